@@ -1,0 +1,62 @@
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# One concept per file: every src/*.cpp belongs to the core library (NLopt code lives in src/nlopt/).
+file(GLOB HEXAPOD_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(hexapod ${HEXAPOD_CORE_SOURCES})
+add_library(hexapod::hexapod ALIAS hexapod)
+target_include_directories(hexapod PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hexapod PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(hexapod PUBLIC Threads::Threads)
+target_compile_features(hexapod PUBLIC cxx_std_17)
+hexapod_set_warnings(hexapod)
+
+install(TARGETS hexapod EXPORT hexapodTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/hexapod DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT hexapodTargets NAMESPACE hexapod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
+
+if(HEXAPOD_BUILD_NLOPT AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/nlopt")
+  file(GLOB HEXAPOD_NLOPT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/nlopt/*.cpp")
+  add_library(hexapod_nlopt ${HEXAPOD_NLOPT_SOURCES})
+  add_library(hexapod::nlopt ALIAS hexapod_nlopt)
+  set_target_properties(hexapod_nlopt PROPERTIES EXPORT_NAME nlopt)
+  target_link_libraries(hexapod_nlopt PUBLIC hexapod ${HEXAPOD_NLOPT_TARGET})
+  hexapod_set_warnings(hexapod_nlopt)
+  install(TARGETS hexapod_nlopt EXPORT hexapodNloptTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT hexapodNloptTargets NAMESPACE hexapod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
+endif()
+
+configure_package_config_file(
+  "${PROJECT_SOURCE_DIR}/cmake/hexapodConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/hexapodConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/hexapodConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hexapodConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/hexapodConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
+
+if(HEXAPOD_BUILD_PYTHON)
+  file(GLOB HEXAPOD_BINDING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp")
+  pybind11_add_module(_core ${HEXAPOD_BINDING_SOURCES})
+  target_link_libraries(_core PRIVATE hexapod)
+  if(TARGET hexapod_nlopt)
+    target_link_libraries(_core PRIVATE hexapod_nlopt)
+    target_compile_definitions(_core PRIVATE HEXAPOD_WITH_NLOPT=1)
+  endif()
+  if(SKBUILD)
+    install(TARGETS _core LIBRARY DESTINATION hexapod)
+  else()
+    # Development build: drop the module next to the Python sources (git-ignored), so that
+    # PYTHONPATH=python imports the package straight from the tree.
+    set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_SOURCE_DIR}/python/hexapod")
+  endif()
+endif()

@@ -1,0 +1,11 @@
+#pragma once
+// Umbrella header: everything a controller needs.
+
+#include "hexapod/constraints.hpp"
+#include "hexapod/errors.hpp"
+#include "hexapod/guideway.hpp"
+#include "hexapod/metrics.hpp"
+#include "hexapod/pose.hpp"
+#include "hexapod/status.hpp"
+#include "hexapod/stewart.hpp"
+#include "hexapod/types.hpp"

@@ -1,0 +1,19 @@
+#pragma once
+// Fixed-size Eigen aliases used throughout the real-time API. No Dynamic sizes here.
+
+#include <Eigen/Core>
+
+namespace hexapod {
+
+inline constexpr int kNumLegs = 6;
+
+using Vector3d = Eigen::Vector3d;
+using Matrix3d = Eigen::Matrix3d;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+/// One value per leg (strut lengths, slider parameters, ...).
+using LegVector = Eigen::Matrix<double, kNumLegs, 1>;
+/// Six 3-D points, column i belongs to leg i.
+using Anchors = Eigen::Matrix<double, 3, kNumLegs>;
+
+}  // namespace hexapod

@@ -1,0 +1,126 @@
+#include "hexapod/constraints.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <sstream>
+
+#include "hexapod/errors.hpp"
+
+namespace hexapod {
+
+const char* to_string(Constraint constraint) noexcept {
+  switch (constraint) {
+    case Constraint::None: return "none";
+    case Constraint::Stroke: return "stroke";
+    case Constraint::Slider: return "slider";
+    case Constraint::BaseJoint: return "base_joint";
+    case Constraint::PlatformJoint: return "platform_joint";
+    case Constraint::Collision: return "collision";
+    case Constraint::InvalidPose: return "invalid_pose";
+  }
+  return "unknown";
+}
+
+namespace detail {
+
+double segment_distance(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0, const Vector3d& q1) noexcept {
+  // Closest points p0 + s d1, q0 + t d2 with s, t clamped to [0, 1].
+  const Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0.0, t = 0.0;
+  if (a <= 1e-300 && e <= 1e-300) return r.norm();
+  if (a <= 1e-300) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-300) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 1e-14 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (p0 + s * d1 - (q0 + t * d2)).norm();
+}
+
+Constraint check_joints_and_collisions(const JointLimits& limits, const Anchors& lower, const Anchors& upper,
+                                       const Matrix3d& platform_rotation) noexcept {
+  const bool base_cone = limits.base_half_angle < kNoJointLimit;
+  const bool platform_cone = limits.platform_half_angle < kNoJointLimit;
+  if (base_cone || platform_cone) {
+    const double cos_base = std::cos(limits.base_half_angle);
+    const double cos_platform = std::cos(limits.platform_half_angle);
+    for (int i = 0; i < kNumLegs; ++i) {
+      const Vector3d strut = upper.col(i) - lower.col(i);
+      const double length = strut.norm();
+      if (base_cone && strut.dot(limits.base_axes.col(i)) < cos_base * length) return Constraint::BaseJoint;
+      if (platform_cone && -strut.dot(platform_rotation * limits.platform_axes.col(i)) < cos_platform * length)
+        return Constraint::PlatformJoint;
+    }
+  }
+  if (limits.strut_diameter > 0.0) {
+    const double shared = 1e-9 * std::max(1.0, upper.cwiseAbs().maxCoeff());
+    for (int i = 0; i < kNumLegs; ++i) {
+      for (int j = i + 1; j < kNumLegs; ++j) {
+        // Struts that meet in a common joint (3-3 layouts) touch there by design.
+        if ((lower.col(i) - lower.col(j)).norm() < shared || (upper.col(i) - upper.col(j)).norm() < shared) continue;
+        if (segment_distance(lower.col(i), upper.col(i), lower.col(j), upper.col(j)) < limits.strut_diameter)
+          return Constraint::Collision;
+      }
+    }
+  }
+  return Constraint::None;
+}
+
+void validate_joint_limits(const JointLimits& limits) {
+  auto fail = [](const std::string& what) { throw InvalidGeometry(what); };
+  if (!(limits.base_half_angle > 0.0)) fail("joint_limits.base_half_angle must be > 0 (got " + std::to_string(limits.base_half_angle) + ")");
+  if (!(limits.platform_half_angle > 0.0))
+    fail("joint_limits.platform_half_angle must be > 0 (got " + std::to_string(limits.platform_half_angle) + ")");
+  if (!(limits.strut_diameter >= 0.0) || !std::isfinite(limits.strut_diameter))
+    fail("joint_limits.strut_diameter must be finite and >= 0 (got " + std::to_string(limits.strut_diameter) + ")");
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!limits.base_axes.col(i).allFinite() || std::abs(limits.base_axes.col(i).norm() - 1.0) > 1e-9)
+      fail("joint_limits.base_axes[" + std::to_string(i) + "] must be a finite unit vector");
+    if (!limits.platform_axes.col(i).allFinite() || std::abs(limits.platform_axes.col(i).norm() - 1.0) > 1e-9)
+      fail("joint_limits.platform_axes[" + std::to_string(i) + "] must be a finite unit vector");
+  }
+}
+
+void validate_anchors(const Anchors& anchors, const char* name) {
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!anchors.col(i).allFinite()) {
+      std::ostringstream msg;
+      msg << name << "[" << i << "] is not finite: (" << anchors.col(i).transpose() << ")";
+      throw InvalidGeometry(msg.str());
+    }
+  }
+  const double scale = std::max(1e-300, (anchors.colwise() - anchors.rowwise().mean()).cwiseAbs().maxCoeff());
+  const double tol = 1e-9 * scale;
+  for (int i = 0; i < kNumLegs; ++i) {
+    int shared = 0;
+    for (int j = 0; j < kNumLegs; ++j) shared += (anchors.col(i) - anchors.col(j)).norm() <= tol;
+    if (shared > 2) {
+      std::ostringstream msg;
+      msg << name << ": " << shared << " legs share the anchor (" << anchors.col(i).transpose()
+          << "); at most two legs may meet in one joint (coincident anchors)";
+      throw InvalidGeometry(msg.str());
+    }
+  }
+  const Eigen::Matrix<double, 3, kNumLegs> centred = anchors.colwise() - anchors.rowwise().mean();
+  const Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix<double, 3, kNumLegs>>(centred).singularValues();
+  if (!(sv[1] > 1e-9 * sv[0])) {
+    throw InvalidGeometry(std::string(name) + ": the anchors are collinear or coincident (they must span a plane)");
+  }
+}
+
+}  // namespace detail
+}  // namespace hexapod

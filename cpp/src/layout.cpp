@@ -1,0 +1,42 @@
+#include "layout.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "hexapod/errors.hpp"
+
+namespace hexapod::detail {
+
+PairedLayout paired_layout(double alpha, double beta) noexcept {
+  constexpr double third = 2.0 * M_PI / 3.0, sixth = M_PI / 3.0;
+  PairedLayout out;
+  for (int k = 0; k < 3; ++k) {
+    const double centre = k * third;
+    out.base[2 * k] = centre - 0.5 * alpha;
+    out.base[2 * k + 1] = centre + 0.5 * alpha;
+    out.platform[2 * k] = centre - sixth + 0.5 * beta;
+    out.platform[2 * k + 1] = centre + sixth - 0.5 * beta;
+    out.pair_centre[2 * k] = out.pair_centre[2 * k + 1] = centre;
+    out.pair_side[2 * k] = -1.0;
+    out.pair_side[2 * k + 1] = 1.0;
+  }
+  return out;
+}
+
+void check_pair_angle(double angle, const char* name) {
+  if (!(angle >= 0.0) || !(angle < 2.0 * M_PI / 3.0))
+    throw InvalidGeometry(std::string(name) + " must lie in [0, 120) degrees (got " + number(angle) + " rad)");
+}
+
+double mean_radius(const Anchors& anchors) noexcept {
+  return (anchors.colwise() - anchors.rowwise().mean()).colwise().norm().mean();
+}
+
+std::string number(double value) {
+  std::ostringstream s;
+  s.precision(10);
+  s << value;
+  return s.str();
+}
+
+}  // namespace hexapod::detail

@@ -1,0 +1,29 @@
+#include "hexapod/metrics.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+
+namespace hexapod {
+
+KinematicMetrics kinematic_metrics(const Matrix6d& J, double characteristic_length) noexcept {
+  KinematicMetrics m;
+  if (!J.allFinite() || !(characteristic_length > 0.0) || !std::isfinite(characteristic_length)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    m.singular_values.setConstant(nan);
+    m.condition_number = m.sigma_min = m.sigma_max = m.manipulability = nan;
+    return m;
+  }
+  Matrix6d scaled = J;
+  scaled.rightCols<3>() /= characteristic_length;
+  // SVD, not eig(J^T J): squaring would lose half the digits of a small sigma_min.
+  const Eigen::JacobiSVD<Matrix6d> svd(scaled);
+  m.singular_values = svd.singularValues();
+  m.sigma_max = m.singular_values[0];
+  m.sigma_min = m.singular_values[kNumLegs - 1];
+  m.manipulability = m.singular_values.prod();
+  m.condition_number = m.sigma_min > 0.0 ? m.sigma_max / m.sigma_min : std::numeric_limits<double>::infinity();
+  return m;
+}
+
+}  // namespace hexapod

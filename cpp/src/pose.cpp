@@ -1,0 +1,147 @@
+#include "hexapod/pose.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+
+namespace hexapod {
+
+Pose Pose::inverse() const noexcept {
+  Pose out;
+  out.rotation = rotation.transpose();
+  out.translation = -(out.rotation * translation);
+  return out;
+}
+
+Pose Pose::operator*(const Pose& other) const noexcept {
+  Pose out;
+  out.rotation = rotation * other.rotation;
+  out.translation = rotation * other.translation + translation;
+  return out;
+}
+
+Eigen::Matrix4d Pose::matrix() const noexcept {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.topLeftCorner<3, 3>() = rotation;
+  m.topRightCorner<3, 1>() = translation;
+  return m;
+}
+
+bool Pose::is_finite() const noexcept { return translation.allFinite() && rotation.allFinite(); }
+
+Pose pose_from_matrix(const Eigen::Matrix4d& matrix) noexcept {
+  Pose out;
+  out.rotation = matrix.topLeftCorner<3, 3>();
+  out.translation = matrix.topRightCorner<3, 1>();
+  return out;
+}
+
+double rotation_defect(const Matrix3d& rotation) noexcept {
+  const double orthogonality = (rotation.transpose() * rotation - Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  return orthogonality + std::abs(rotation.determinant() - 1.0);
+}
+
+bool is_rigid_matrix(const Eigen::Matrix4d& matrix, double tolerance) noexcept {
+  if (!matrix.allFinite()) return false;
+  const Eigen::RowVector4d last_row(0.0, 0.0, 0.0, 1.0);
+  if ((matrix.row(3) - last_row).cwiseAbs().maxCoeff() > tolerance) return false;
+  return rotation_defect(matrix.topLeftCorner<3, 3>()) <= tolerance;
+}
+
+Matrix3d nearest_rotation(const Matrix3d& matrix) noexcept {
+  Eigen::JacobiSVD<Matrix3d> svd(matrix, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Matrix3d d = Matrix3d::Identity();
+  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  return svd.matrixU() * d * svd.matrixV().transpose();
+}
+
+Matrix3d rotation_from_rpy(const Vector3d& rpy) noexcept {
+  return (Eigen::AngleAxisd(rpy.z(), Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Vector3d rpy_from_rotation(const Matrix3d& r) noexcept {
+  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin p, R(2,1) = cos p sin r, R(2,2) = cos p cos r,
+  // R(1,0) = sin y cos p, R(0,0) = cos y cos p.
+  const double cos_pitch = std::hypot(r(0, 0), r(1, 0));
+  const double pitch = std::atan2(-r(2, 0), cos_pitch);
+  if (cos_pitch < 1e-12) {
+    // Gimbal lock: only yaw - roll (pitch = +pi/2) or yaw + roll (pitch = -pi/2) is defined.
+    return Vector3d(0.0, pitch, std::atan2(-r(0, 1), r(1, 1)));
+  }
+  return Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
+}
+
+Pose pose_from_xyz_rpy(const Vector6d& xyz_rpy) noexcept {
+  Pose out;
+  out.translation = xyz_rpy.head<3>();
+  out.rotation = rotation_from_rpy(xyz_rpy.tail<3>());
+  return out;
+}
+
+Vector6d xyz_rpy_from_pose(const Pose& pose) noexcept {
+  Vector6d out;
+  out << pose.translation, rpy_from_rotation(pose.rotation);
+  return out;
+}
+
+Matrix3d rotation_from_quaternion(const Eigen::Vector4d& wxyz) noexcept {
+  const double norm = wxyz.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) return Matrix3d::Identity();
+  const Eigen::Quaterniond q(wxyz[0] / norm, wxyz[1] / norm, wxyz[2] / norm, wxyz[3] / norm);
+  return q.toRotationMatrix();
+}
+
+Eigen::Vector4d quaternion_from_rotation(const Matrix3d& rotation) noexcept {
+  Eigen::Quaterniond q(rotation);
+  q.normalize();
+  Eigen::Vector4d out(q.w(), q.x(), q.y(), q.z());
+  return out[0] < 0.0 ? Eigen::Vector4d(-out) : out;
+}
+
+Matrix3d skew(const Vector3d& v) noexcept {
+  Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+Matrix3d so3_exp(const Vector3d& w) noexcept {
+  const double theta2 = w.squaredNorm();
+  const Matrix3d k = skew(w);
+  double a, b;  // R = I + a [w]x + b [w]x^2
+  if (theta2 < 1e-12) {
+    a = 1.0 - theta2 / 6.0;
+    b = 0.5 - theta2 / 24.0;
+  } else {
+    const double theta = std::sqrt(theta2);
+    a = std::sin(theta) / theta;
+    b = (1.0 - std::cos(theta)) / theta2;
+  }
+  return Matrix3d::Identity() + a * k + b * (k * k);
+}
+
+Vector3d so3_log(const Matrix3d& rotation) noexcept {
+  // Through the quaternion: Eigen's conversion is stable for every angle, including pi.
+  Eigen::Quaterniond q(rotation);
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const Vector3d v = q.vec();
+  const double s = v.norm();
+  if (s < 1e-12) return 2.0 * v / q.w();  // angle ~ 2 s / w; avoids 0/0
+  return (2.0 * std::atan2(s, q.w()) / s) * v;
+}
+
+Pose retract(const Pose& pose, const Vector6d& twist) noexcept {
+  Pose out;
+  out.translation = pose.translation + twist.head<3>();
+  out.rotation = so3_exp(twist.tail<3>()) * pose.rotation;
+  return out;
+}
+
+Vector6d pose_error(const Pose& a, const Pose& b) noexcept {
+  Vector6d out;
+  out << a.translation - b.translation, so3_log(a.rotation * b.rotation.transpose());
+  return out;
+}
+
+}  // namespace hexapod

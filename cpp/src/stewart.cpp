@@ -1,0 +1,124 @@
+#include "hexapod/stewart.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "hexapod/errors.hpp"
+#include "layout.hpp"
+
+namespace hexapod {
+
+
+StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(geometry) {
+  detail::validate_anchors(geometry.base_anchors, "base_anchors");
+  detail::validate_anchors(geometry.platform_anchors, "platform_anchors");
+  detail::validate_joint_limits(geometry.joint_limits);
+  if (!std::isfinite(geometry.min_length) || !std::isfinite(geometry.max_length))
+    throw InvalidGeometry("min_length and max_length must be finite (got " + detail::number(geometry.min_length) + ", " +
+                          detail::number(geometry.max_length) + ")");
+  if (!(geometry.min_length >= 0.0))
+    throw InvalidGeometry("min_length must be >= 0 (got " + detail::number(geometry.min_length) + ")");
+  if (!(geometry.max_length > geometry.min_length))
+    throw InvalidGeometry("max_length must be greater than min_length (got min_length = " +
+                          detail::number(geometry.min_length) + ", max_length = " + detail::number(geometry.max_length) + ")");
+  if (!geometry.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
+  for (int i = 0; i < kNumLegs; ++i) {
+    for (int j = i + 1; j < kNumLegs; ++j) {
+      const double tol = 1e-9 * std::max(1.0, geometry.base_anchors.cwiseAbs().maxCoeff());
+      if ((geometry.base_anchors.col(i) - geometry.base_anchors.col(j)).norm() <= tol &&
+          (geometry.platform_anchors.col(i) - geometry.platform_anchors.col(j)).norm() <= tol)
+        throw InvalidGeometry("legs " + std::to_string(i) + " and " + std::to_string(j) +
+                              " join the same two anchors (duplicated leg)");
+    }
+  }
+  platform_anchors_ = geometry.platform_anchors.colwise() - geometry.tool_offset;
+  characteristic_length_ = detail::mean_radius(geometry.platform_anchors);
+}
+
+StewartPlatform StewartPlatform::from_parameters(const StewartParameters& p) {
+  if (!(p.base_radius > 0.0) || !std::isfinite(p.base_radius))
+    throw InvalidGeometry("base_radius (r1) must be finite and > 0 (got " + detail::number(p.base_radius) + ")");
+  if (!(p.platform_radius > 0.0) || !std::isfinite(p.platform_radius))
+    throw InvalidGeometry("platform_radius (r2) must be finite and > 0 (got " + detail::number(p.platform_radius) + ")");
+  detail::check_pair_angle(p.alpha, "alpha");
+  detail::check_pair_angle(p.beta, "beta");
+  if (!std::isfinite(p.tool_length)) throw InvalidGeometry("tool_length is not finite");
+  StewartGeometry g;
+  const detail::PairedLayout layout = detail::paired_layout(p.alpha, p.beta);
+  for (int i = 0; i < kNumLegs; ++i) {
+    g.base_anchors.col(i) = p.base_radius * Vector3d(std::cos(layout.base[i]), std::sin(layout.base[i]), 0.0);
+    g.platform_anchors.col(i) =
+        p.platform_radius * Vector3d(std::cos(layout.platform[i]), std::sin(layout.platform[i]), 0.0);
+  }
+  g.min_length = p.min_length;
+  g.max_length = p.max_length;
+  g.tool_offset = Vector3d(0.0, 0.0, p.tool_length);
+  g.joint_limits.base_half_angle = p.joint_half_angle;
+  g.joint_limits.platform_half_angle = p.joint_half_angle;
+  g.joint_limits.strut_diameter = p.strut_diameter;
+  return StewartPlatform(g);
+}
+
+StewartPlatform StewartPlatform::paper_type1() { return from_parameters(StewartParameters{}); }
+
+Status StewartPlatform::inverse_kinematics(const Pose& T, LegVector& lengths) const noexcept {
+  if (!T.is_finite()) return Status::InvalidInput;
+  const Anchors struts = (T.rotation * platform_anchors_).colwise() + (T.translation) - geometry_.base_anchors;
+  lengths = struts.colwise().norm().transpose();
+  const bool in_stroke = (lengths.array() >= geometry_.min_length).all() && (lengths.array() <= geometry_.max_length).all();
+  return in_stroke ? Status::Ok : Status::Unreachable;
+}
+
+Status StewartPlatform::inverse_kinematics(const Pose& T, LegVector& lengths, Anchors& directions) const noexcept {
+  const Status status = inverse_kinematics(T, lengths);
+  if (status == Status::InvalidInput) return status;
+  const Anchors struts = (T.rotation * platform_anchors_).colwise() + (T.translation) - geometry_.base_anchors;
+  for (int i = 0; i < kNumLegs; ++i) directions.col(i) = lengths[i] > 0.0 ? Vector3d(struts.col(i) / lengths[i]) : Vector3d::Zero();
+  return status;
+}
+
+Status StewartPlatform::jacobian(const Pose& T, Matrix6d& J_q_x) const noexcept {
+  if (!T.is_finite()) return Status::InvalidInput;
+  const Anchors rotated = T.rotation * platform_anchors_;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d strut = rotated.col(i) + T.translation - geometry_.base_anchors.col(i);
+    const double length = strut.norm();
+    if (!(length > 1e-300)) return Status::SingularJacobian;
+    const Vector3d w = strut / length;
+    J_q_x.row(i).head<3>() = w.transpose();
+    J_q_x.row(i).tail<3>() = rotated.col(i).cross(w).transpose();
+  }
+  return Status::Ok;
+}
+
+Constraint StewartPlatform::check_constraints(const Pose& T) const noexcept {
+  LegVector lengths;
+  const Status status = inverse_kinematics(T, lengths);
+  if (status == Status::InvalidInput) return Constraint::InvalidPose;
+  if (status == Status::Unreachable) return Constraint::Stroke;
+  const Anchors upper = (T.rotation * platform_anchors_).colwise() + T.translation;
+  return detail::check_joints_and_collisions(geometry_.joint_limits, geometry_.base_anchors, upper, T.rotation);
+}
+
+Pose StewartPlatform::home_pose() const {
+  const double target = 0.5 * (geometry_.min_length + geometry_.max_length);
+  Pose home;
+  home.translation.head<2>() = geometry_.base_anchors.rowwise().mean().head<2>();
+  // Mean length grows monotonically with height above the base for z >= the base's top: bisection.
+  auto mean_length = [&](double z) {
+    home.translation.z() = z;
+    const Anchors struts = platform_anchors_.colwise() + home.translation - geometry_.base_anchors;
+    return struts.colwise().norm().mean();
+  };
+  double lo = geometry_.base_anchors.row(2).maxCoeff() - platform_anchors_.row(2).minCoeff();
+  double hi = lo + 2.0 * geometry_.max_length + 1.0;
+  if (mean_length(lo) > target) return home;  // already past mid-stroke at the lowest height
+  for (int k = 0; k < 200 && hi - lo > 1e-15 * std::max(1.0, hi); ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (mean_length(mid) < target ? lo : hi) = mid;
+  }
+  home.translation.z() = 0.5 * (lo + hi);
+  return home;
+}
+
+}  // namespace hexapod
