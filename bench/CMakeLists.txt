@@ -1,0 +1,11 @@
+# C++ benchmarks: one executable per bench/bench_*.cpp (chrono, min/median/p99; see bench/README.md).
+file(GLOB HEXAPOD_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(source ${HEXAPOD_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE hexapod)
+  if(TARGET hexapod_nlopt)
+    target_link_libraries(${name} PRIVATE hexapod_nlopt)
+    target_compile_definitions(${name} PRIVATE HEXAPOD_WITH_NLOPT=1)
+  endif()
+endforeach()

@@ -1,0 +1,10 @@
+# Examples: examples/NN_name.cpp next to NN_name.py; each C++ example is built and run as a test.
+file(GLOB HEXAPOD_EXAMPLE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(source ${HEXAPOD_EXAMPLE_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(example_${name} ${source})
+  target_link_libraries(example_${name} PRIVATE hexapod)
+  if(HEXAPOD_BUILD_TESTS)
+    add_test(NAME example_${name} COMMAND example_${name})
+  endif()
+endforeach()
