@@ -12,7 +12,7 @@ TEST_CASE("the allocation counter sees operator new, malloc and Eigen") {
   hexapod::test::CountAllocations counter;
   { auto p = std::make_unique<int>(3); CHECK(*p == 3); }
   CHECK(counter.count() == 1);
-  void* raw = std::malloc(64);
+  void* volatile raw = std::malloc(64);  // volatile: keeps the pair from being elided
   std::free(raw);
   CHECK(counter.count() == 2);
   Eigen::MatrixXd dynamic = Eigen::MatrixXd::Identity(7, 7);

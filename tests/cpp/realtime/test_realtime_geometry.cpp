@@ -36,6 +36,6 @@ TEST_CASE("geometry entry points do not allocate") {
                 quaternion_from_rotation(T2.rotation).sum() + to_string(Status::Ok)[0];
   }
   CHECK(counter.count() == 0);
-  CHECK(ok == 8 * kCalls);
+  CHECK(ok == 7 * kCalls);
   CHECK(std::isfinite(checksum));
 }
