@@ -3,6 +3,8 @@
 
 #include "hexapod/constraints.hpp"
 #include "hexapod/errors.hpp"
+#include "hexapod/fk/forward_kinematics.hpp"
+#include "hexapod/fk/options.hpp"
 #include "hexapod/guideway.hpp"
 #include "hexapod/metrics.hpp"
 #include "hexapod/pose.hpp"

@@ -1,0 +1,61 @@
+#pragma once
+// Forward kinematics of the 6-6 Stewart platform: strut lengths -> pose, by one of several
+// formulations x algorithms (fk/options.hpp). One entry point for all of them.
+//
+//   ForwardKinematics fk(platform);                 // set-up: validates, precomputes
+//   FkResult result;
+//   fk.solve(lengths, initial_guess, result);        // every control cycle
+//   if (result.status == Status::Ok) use(result.T_base_platform);
+//
+// The answer is the assembly mode Newton reaches from the initial guess: the 6-6 has up to 40.
+
+#include "hexapod/fk/model.hpp"
+#include "hexapod/fk/options.hpp"
+#include "hexapod/stewart.hpp"
+
+namespace hexapod {
+
+class ForwardKinematics {
+ public:
+  /// Set-up path: precomputes the geometry data (including the canonical frames of F2).
+  /// Throws InvalidGeometry when an option is out of range (field and value in the message).
+  explicit ForwardKinematics(const StewartPlatform& platform, const FkOptions& options = {});
+
+  const FkOptions& options() const noexcept { return options_; }
+  /// False for Formulation::Canonical on a geometry it cannot handle (non-planar platforms).
+  bool supports(Formulation formulation) const noexcept;
+
+  /// Solves with the options given at construction. Writes `out` completely; returns out.status:
+  /// Ok / NearSingular (answer found), MaxIterations (no convergence within the bounds; out holds
+  /// the last iterate), SingularJacobian (singular Newton system, e.g. a singular initial guess),
+  /// Unreachable (lengths outside the stroke, or no real solution by the pairwise distance test),
+  /// InvalidInput (NaN/Inf or non-positive lengths, non-finite or non-rigid guess, bad options),
+  /// Unsupported (formulation cannot handle this geometry).
+  /// Real-time safe: no allocation, no exceptions.
+  Status solve(const LegVector& lengths, const Pose& initial_guess, FkResult& out) const noexcept;
+  /// Same, with per-call options. Real-time safe: no allocation, no exceptions.
+  Status solve(const LegVector& lengths, const Pose& initial_guess, const FkOptions& options,
+               FkResult& out) const noexcept;
+
+  const detail::FkModel& model() const noexcept { return model_; }
+
+ private:
+  detail::FkModel model_;
+  FkOptions options_;
+};
+
+/// Set-up path convenience (builds a ForwardKinematics each call; not for control loops).
+FkResult solve_forward_kinematics(const StewartPlatform& platform, const LegVector& lengths,
+                                  const Pose& initial_guess, const FkOptions& options = {});
+
+/// Validity of options for solve(): Ok or InvalidInput. Real-time safe.
+Status check_fk_options(const FkOptions& options) noexcept;
+
+namespace detail {
+/// The solve itself, on a prepared model (used by ForwardKinematics and GuidewayForwardKinematics).
+/// Real-time safe: no allocation, no exceptions.
+Status solve_fk(const FkModel& model, const LegVector& lengths, const Pose& initial_guess, const FkOptions& options,
+                FkResult& out) noexcept;
+}  // namespace detail
+
+}  // namespace hexapod

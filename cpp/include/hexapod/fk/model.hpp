@@ -1,0 +1,41 @@
+#pragma once
+// What the forward-kinematics solvers precompute from a geometry. Internal (hexapod::detail):
+// held by value in ForwardKinematics so that solve() needs no set-up; fixed-size, no heap.
+
+#include "hexapod/pose.hpp"
+#include "hexapod/status.hpp"
+#include "hexapod/types.hpp"
+
+namespace hexapod::detail {
+
+/// The canonical frames and constants of formulation F2 (PAPER.md 3.2).
+struct CanonicalModel {
+  bool supported = false;  ///< false: a platform is not planar or no leg order is regular
+  /// order[k] = original leg playing canonical leg k (k = 0 is the paper's leg 1).
+  int order[kNumLegs] = {0, 1, 2, 3, 4, 5};
+  Pose T_base_canonical{};      ///< base canonical frame: origin b_1, x towards b_2, z = base normal
+  Pose T_tool_canonical{};      ///< platform canonical frame: origin p_1, x towards p_2
+  Eigen::Matrix<double, 2, kNumLegs> b;  ///< (x, y) of the base joints in canonical order and frame
+  Eigen::Matrix<double, 2, kNumLegs> p;  ///< (x, y) of the platform joints, likewise
+  double A1 = 0, A2 = 0, B1 = 0, B2 = 0, B3 = 0, B4 = 0, B5 = 0, B6 = 0;
+  /// Legs 4-6: M (t_x, t_y, n_y) + N (n_x, o_x, o_y) = rhs(K); M_inverse = M^-1.
+  Matrix3d M = Matrix3d::Zero(), N = Matrix3d::Zero(), M_inverse = Matrix3d::Zero();
+};
+
+struct FkModel {
+  Anchors base = Anchors::Zero();      ///< b_i, base frame
+  Anchors platform = Anchors::Zero();  ///< p_i, tool (pose) frame
+  double min_length = 0.0, max_length = 0.0;
+  double characteristic_length = 1.0;
+  /// Pairwise joint distances |b_i - b_j| and |p_i - p_j|, for the no-real-solution test.
+  Matrix6d base_distance = Matrix6d::Zero(), platform_distance = Matrix6d::Zero();
+  CanonicalModel canonical{};
+};
+
+/// Fills `model` from anchors (base frame / tool frame). Computes the canonical data only when
+/// `with_canonical`. Returns Ok or InvalidInput (non-finite anchors).
+/// Real-time safe: no allocation, no exceptions.
+Status build_fk_model(const Anchors& base, const Anchors& platform, double min_length, double max_length,
+                      double characteristic_length, bool with_canonical, FkModel& model) noexcept;
+
+}  // namespace hexapod::detail

@@ -1,0 +1,186 @@
+#include "hexapod/fk/forward_kinematics.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "fk_canonical.hpp"
+#include "fk_formulations.hpp"
+#include "fk_solvers.hpp"
+#include "hexapod/errors.hpp"
+#include "hexapod/metrics.hpp"
+
+namespace hexapod {
+
+const char* to_string(Formulation formulation) noexcept {
+  switch (formulation) {
+    case Formulation::LengthSO3: return "length_so3";
+    case Formulation::SquaredRpy: return "squared_rpy";
+    case Formulation::Canonical: return "canonical";
+    case Formulation::SquaredQuaternion: return "squared_quaternion";
+  }
+  return "unknown";
+}
+
+const char* to_string(Algorithm algorithm) noexcept {
+  switch (algorithm) {
+    case Algorithm::NewtonRaphson: return "newton_raphson";
+    case Algorithm::NewtonConstantJacobian: return "newton_constant_jacobian";
+    case Algorithm::HookeJeeves: return "hooke_jeeves";
+    case Algorithm::SteepestDescent: return "steepest_descent";
+    case Algorithm::FletcherPowell: return "fletcher_powell";
+    case Algorithm::LevenbergMarquardt: return "levenberg_marquardt";
+  }
+  return "unknown";
+}
+
+Status check_fk_options(const FkOptions& o) noexcept {
+  const int f = static_cast<int>(o.formulation), a = static_cast<int>(o.algorithm);
+  if (f < 0 || f >= kNumFormulations || a < 0 || a >= kNumAlgorithms) return Status::InvalidInput;
+  if (o.max_iterations < 1 || o.max_evaluations < 1) return Status::InvalidInput;
+  for (const double t : {o.residual_tolerance, o.step_tolerance, o.accept_tolerance, o.near_singular_sigma})
+    if (!(t >= 0.0) || !std::isfinite(t)) return Status::InvalidInput;
+  return Status::Ok;
+}
+
+namespace detail {
+namespace {
+
+bool lengths_reachable(const FkModel& m, const LegVector& q) noexcept {
+  // Upper joints P_i, P_j lie on spheres (b_i, q_i), (b_j, q_j); their fixed distance |p_i - p_j|
+  // must lie between the nearest and farthest distance of two such points.
+  for (int i = 0; i < kNumLegs; ++i)
+    for (int j = i + 1; j < kNumLegs; ++j) {
+      const double db = m.base_distance(i, j), dp = m.platform_distance(i, j);
+      const double slack = 1e-9 * (q[i] + q[j] + db + dp);
+      if (dp > q[i] + q[j] + db + slack) return false;
+      if (dp + slack < std::abs(q[i] - q[j]) - db) return false;
+      if (dp + slack < db - q[i] - q[j]) return false;
+    }
+  return true;
+}
+
+Status status_of(SolverExit exit) noexcept {
+  switch (exit) {
+    case SolverExit::Converged: return Status::Ok;
+    case SolverExit::Singular: return Status::SingularJacobian;
+    case SolverExit::Stalled:
+    case SolverExit::MaxIterations:
+    case SolverExit::NonFinite: return Status::MaxIterations;
+  }
+  return Status::MaxIterations;
+}
+
+template <class P>
+SolverExit run(const P& problem, typename P::State& x, Algorithm algorithm, const SolverSettings& s,
+               SolverCounters& c) noexcept {
+  switch (algorithm) {
+    case Algorithm::NewtonRaphson: return newton(problem, x, s, false, c);
+    case Algorithm::NewtonConstantJacobian: return newton(problem, x, s, true, c);
+    case Algorithm::HookeJeeves: return hooke_jeeves(problem, x, s, c);
+    case Algorithm::SteepestDescent: return descent(problem, x, s, false, c);
+    case Algorithm::FletcherPowell: return descent(problem, x, s, true, c);
+    case Algorithm::LevenbergMarquardt: return levenberg_marquardt(problem, x, s, c);
+  }
+  return SolverExit::MaxIterations;
+}
+
+template <class P>
+SolverExit run_problem(const P& problem, const Pose& guess, Algorithm algorithm, const SolverSettings& s,
+                       SolverCounters& c, Pose& answer) noexcept {
+  typename P::State x = problem.state(guess);
+  const SolverExit exit = run(problem, x, algorithm, s, c);
+  answer = problem.pose(x);
+  return exit;
+}
+
+}  // namespace
+
+Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const FkOptions& o, FkResult& out) noexcept {
+  out = FkResult{};
+  out.T_base_platform = guess;
+  out.residual_norm = std::numeric_limits<double>::quiet_NaN();
+  out.sigma_min = std::numeric_limits<double>::quiet_NaN();
+  if (check_fk_options(o) != Status::Ok || !q.allFinite() || !(q.array() > 0.0).all() || !guess.is_finite() ||
+      rotation_defect(guess.rotation) > 1e-6)
+    return out.status = Status::InvalidInput;
+  if (o.check_stroke && ((q.array() < m.min_length).any() || (q.array() > m.max_length).any()))
+    return out.status = Status::Unreachable;
+  if (o.formulation == Formulation::Canonical && !m.canonical.supported) return out.status = Status::Unsupported;
+  if (!lengths_reachable(m, q)) return out.status = Status::Unreachable;
+
+  SolverSettings s;
+  s.max_iterations = o.max_iterations;
+  s.max_evaluations = o.max_evaluations;
+  const double scale = std::max(1.0, q.maxCoeff());
+  s.residual_tolerance = o.residual_tolerance * scale;
+  s.accept_tolerance = std::max(o.accept_tolerance * scale, s.residual_tolerance);
+  s.step_tolerance = o.step_tolerance;
+  SolverCounters c;
+  Pose answer = guess;
+  SolverExit exit = SolverExit::MaxIterations;
+  switch (o.formulation) {
+    case Formulation::LengthSO3: exit = run_problem(LengthSO3Problem{m, q}, guess, o.algorithm, s, c, answer); break;
+    case Formulation::SquaredRpy: exit = run_problem(SquaredRpyProblem{m, q}, guess, o.algorithm, s, c, answer); break;
+    case Formulation::SquaredQuaternion:
+      exit = run_problem(SquaredQuaternionProblem{m, q}, guess, o.algorithm, s, c, answer);
+      break;
+    case Formulation::Canonical: {
+      const CanonicalProblem problem(m, q);
+      exit = run_problem(problem, guess, o.algorithm, s, c, answer);
+      break;
+    }
+  }
+  out.T_base_platform = answer;
+  out.iterations = c.iterations;
+  out.evaluations = c.evaluations;
+  out.status = status_of(exit);
+
+  // Judge the answer the same way for every formulation: length residual and sigma_min of J_q_x.
+  const LengthSO3Problem lengths{m, q};
+  Vector6d r;
+  Matrix6d J;
+  if (!answer.is_finite() || !lengths.jacobian(answer, r, J)) {
+    if (has_answer(out.status)) out.status = Status::MaxIterations;
+    return out.status;
+  }
+  out.residual_norm = r.cwiseAbs().maxCoeff();
+  if (o.compute_sigma_min) {
+    out.sigma_min = kinematic_metrics(J, m.characteristic_length).sigma_min;
+    if (out.status == Status::Ok && out.sigma_min < o.near_singular_sigma) out.status = Status::NearSingular;
+  }
+  return out.status;
+}
+
+}  // namespace detail
+
+ForwardKinematics::ForwardKinematics(const StewartPlatform& platform, const FkOptions& options) : options_(options) {
+  if (check_fk_options(options) != Status::Ok)
+    throw InvalidGeometry("FkOptions out of range (formulation " + std::to_string(static_cast<int>(options.formulation)) +
+                          ", algorithm " + std::to_string(static_cast<int>(options.algorithm)) + ", max_iterations " +
+                          std::to_string(options.max_iterations) + ", max_evaluations " +
+                          std::to_string(options.max_evaluations) + "; tolerances must be finite and >= 0)");
+  detail::build_fk_model(platform.base_anchors(), platform.platform_anchors(), platform.min_length(),
+                         platform.max_length(), platform.characteristic_length(), true, model_);
+}
+
+bool ForwardKinematics::supports(Formulation formulation) const noexcept {
+  return formulation != Formulation::Canonical || model_.canonical.supported;
+}
+
+Status ForwardKinematics::solve(const LegVector& lengths, const Pose& initial_guess, FkResult& out) const noexcept {
+  return detail::solve_fk(model_, lengths, initial_guess, options_, out);
+}
+
+Status ForwardKinematics::solve(const LegVector& lengths, const Pose& initial_guess, const FkOptions& options,
+                                FkResult& out) const noexcept {
+  return detail::solve_fk(model_, lengths, initial_guess, options, out);
+}
+
+FkResult solve_forward_kinematics(const StewartPlatform& platform, const LegVector& lengths, const Pose& initial_guess,
+                                  const FkOptions& options) {
+  FkResult result;
+  ForwardKinematics(platform, options).solve(lengths, initial_guess, result);
+  return result;
+}
+
+}  // namespace hexapod
