@@ -4,6 +4,7 @@
 #include "hexapod/constraints.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
+#include "hexapod/fk/guideway_fk.hpp"
 #include "hexapod/fk/options.hpp"
 #include "hexapod/guideway.hpp"
 #include "hexapod/metrics.hpp"

@@ -47,3 +47,25 @@ TEST_CASE("forward kinematics solves do not allocate") {
   CHECK(answered == kCalls);
   CHECK(std::isfinite(checksum));
 }
+
+TEST_CASE("guideway forward kinematics does not allocate") {
+  const GuidewayHexapod hexapod = GuidewayHexapod::paper_type2();
+  const GuidewayForwardKinematics fk(hexapod);
+  const Pose home = hexapod.home_pose();
+  FkOptions canonical;
+  canonical.formulation = Formulation::Canonical;
+  FkResult result;
+  int ok = 0;
+  constexpr int kCalls = 5000;
+  hexapod::test::CountAllocations counter;
+  for (int k = 0; k < kCalls; ++k) {
+    Vector6d twist;
+    twist << 1e-2 * (k % 17), -1e-2 * (k % 13), 1e-2 * (k % 7), 1e-3 * (k % 5), 1e-3 * (k % 3), -1e-3 * (k % 11);
+    LegVector s;
+    hexapod.inverse_kinematics(retract(home, twist), s);
+    ok += fk.solve(s, home, result) == Status::Ok;
+    fk.solve(s, home, canonical, result);  // Unsupported or Ok, never allocating
+  }
+  CHECK(counter.count() == 0);
+  CHECK(ok == kCalls);
+}

@@ -1,0 +1,42 @@
+#include "hexapod/fk/guideway_fk.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "hexapod/errors.hpp"
+
+namespace hexapod {
+
+GuidewayForwardKinematics::GuidewayForwardKinematics(const GuidewayHexapod& hexapod, const FkOptions& options)
+    : hexapod_(hexapod), options_(options) {
+  if (check_fk_options(options) != Status::Ok)
+    throw InvalidGeometry("FkOptions out of range (max_iterations " + std::to_string(options.max_iterations) +
+                          ", max_evaluations " + std::to_string(options.max_evaluations) +
+                          "; tolerances must be finite and >= 0)");
+}
+
+Status GuidewayForwardKinematics::solve(const LegVector& s, const Pose& guess, FkResult& out) const noexcept {
+  return solve(s, guess, options_, out);
+}
+
+Status GuidewayForwardKinematics::solve(const LegVector& s, const Pose& guess, const FkOptions& options,
+                                        FkResult& out) const noexcept {
+  out = FkResult{};
+  out.T_base_platform = guess;
+  out.residual_norm = out.sigma_min = std::numeric_limits<double>::quiet_NaN();
+  if (!s.allFinite()) return out.status = Status::InvalidInput;
+  if (options.check_stroke && ((s.array() < 0.0).any() || (s.array() > 1.0).any()))
+    return out.status = Status::Unreachable;
+  detail::FkModel model;
+  const double l = hexapod_.strut_length();
+  if (detail::build_fk_model(hexapod_.slider_points(s), hexapod_.platform_anchors(), l, l,
+                             hexapod_.characteristic_length(), options.formulation == Formulation::Canonical,
+                             model) != Status::Ok)
+    return out.status = Status::InvalidInput;
+  FkOptions inner = options;
+  inner.check_stroke = false;  // every strut has length l exactly
+  return detail::solve_fk(model, LegVector::Constant(l), guess, inner, out);
+}
+
+}  // namespace hexapod
