@@ -32,36 +32,31 @@ const char* to_string(Predictor predictor) noexcept {
 Eigen::Vector3d predictor_coefficients(Predictor predictor) noexcept { return coefficients_at(predictor, 1.0); }
 
 void PoseHistory::push(const Pose& pose) noexcept {
+  push(pose, size_ > 0 ? pose_error(pose, poses_[0]) : Vector6d::Zero());
+}
+
+void PoseHistory::push(const Pose& pose, const Vector6d& increment) noexcept {
   poses_[2] = poses_[1];
   poses_[1] = poses_[0];
   poses_[0] = pose;
+  increments_[1] = increments_[0];
+  increments_[0] = increment;
   if (size_ < 3) ++size_;
 }
 
-Pose combine(const PoseHistory& history, const Eigen::Vector3d& c) noexcept {
+Vector6d predicted_increment(Predictor predictor, const PoseHistory& history, int steps) noexcept {
   const int n = history.size();
-  if (n == 0) return Pose::identity();
-  const Pose& p0 = history[0];
-  Pose out;
-  out.translation = c[0] * p0.translation;
-  Vector3d rotation_vector = Vector3d::Zero();
-  for (int k = 1; k < 3; ++k) {
-    if (c[k] == 0.0) continue;
-    const Pose& pk = history[k < n ? k : n - 1];
-    out.translation += c[k] * pk.translation;
-    rotation_vector += c[k] * so3_log(pk.rotation * p0.rotation.transpose());
-  }
-  out.rotation = so3_exp(rotation_vector) * p0.rotation;
-  return out;
+  if (n < 2 || predictor == Predictor::Previous) return Vector6d::Zero();
+  const Predictor effective = n == 2 ? Predictor::Linear : predictor;
+  const Eigen::Vector3d c = coefficients_at(effective, static_cast<double>(steps < 1 ? 1 : steps));
+  Vector6d twist = -(c[1] + c[2]) * history.increment(0);
+  if (n == 3 && c[2] != 0.0) twist -= c[2] * history.increment(1);
+  return twist;
 }
 
 Pose predict(Predictor predictor, const PoseHistory& history, int steps) noexcept {
-  const int n = history.size();
-  if (n == 0) return Pose::identity();
-  Predictor effective = predictor;
-  if (n == 1) effective = Predictor::Previous;
-  else if (n == 2 && predictor != Predictor::Previous) effective = Predictor::Linear;
-  return combine(history, coefficients_at(effective, static_cast<double>(steps < 1 ? 1 : steps)));
+  if (history.size() == 0) return Pose::identity();
+  return retract(history[0], predicted_increment(predictor, history, steps));
 }
 
 }  // namespace hexapod

@@ -4,7 +4,8 @@
 // Random planar 6-6 geometries in the frames of the paper's eq. 18 (b1 = p1 = 0, b2 and p2 on the
 // x axis), coordinates on a 0.5 grid. Kept: det J keeps its sign along movement A (no singularity)
 // and changes sign along movement B (B crosses the singular surface: a division point where two
-// real FK solutions merge). Ranked by A's smallest normalised sigma_min times B's crossing speed.
+// real FK solutions merge). Ranked by A's smallest sigma_min (normalised) times the characteristic
+// length (the pose error's rounding floor scales with its inverse), times B's crossing speed.
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -61,8 +62,8 @@ int main(int argc, char** argv) {
     for (int i = 2; i < 6; ++i) {
       g.base_anchors(0, i) = 0.5 * grid(rng) + 2.0;
       g.base_anchors(1, i) = 0.5 * grid(rng);
-      g.platform_anchors(0, i) = 0.5 * grid(rng) * 0.75 + 1.5;
-      g.platform_anchors(1, i) = 0.5 * grid(rng) * 0.75;
+      g.platform_anchors(0, i) = 0.5 * grid(rng) + 1.5;
+      g.platform_anchors(1, i) = 0.5 * grid(rng);
     }
     // At x = y = 0, R = I the platform should sit roughly over the base.
     const Vector3d offset = g.base_anchors.rowwise().mean() - g.platform_anchors.rowwise().mean();
@@ -72,6 +73,14 @@ int main(int argc, char** argv) {
       for (int j = i + 1; j < 6; ++j)
         spread = spread && (g.base_anchors.col(i) - g.base_anchors.col(j)).norm() >= 1.0 &&
                  (g.platform_anchors.col(i) - g.platform_anchors.col(j)).norm() >= 1.0;
+    // No three joints of a platform on one line (that would be a special, not a general, 6-6).
+    for (int i = 0; i < 6 && spread; ++i)
+      for (int j = i + 1; j < 6 && spread; ++j)
+        for (int k = j + 1; k < 6 && spread; ++k)
+          for (const Anchors* a : {&g.base_anchors, &g.platform_anchors}) {
+            const Vector3d u = a->col(j) - a->col(i), v = a->col(k) - a->col(i);
+            spread = spread && std::abs(u.x() * v.y() - u.y() * v.x()) >= 0.5;
+          }
     if (!spread) continue;
     g.min_length = 0.0;
     g.max_length = 100.0;
@@ -83,10 +92,11 @@ int main(int argc, char** argv) {
       if (!b.ok || b.sign_changes < 1 || b.sign_changes > 2) continue;
       const Scan a2 = scan(s, PaperTrajectory::A, true);
       const Scan b2 = scan(s, PaperTrajectory::B, true);
-      const double score = a2.min_sigma * std::min(1.0, b.crossing_slope);
+      // Rounding floor of the pose error ~ eps * q / (sigma_min * L): favour large sigma_min * L on A.
+      const double score = a2.min_sigma * s.characteristic_length() * std::min(1.0, b.crossing_slope);
       if (score <= best) continue;
       best = score;
-      std::printf("n=%d score=%.4g A: min sigma %.4g | B: %d crossings, slope %.3g, min sigma %.3g\n", n, score,
+      std::printf("n=%d L=%.3f score=%.4g A: min sigma %.4g | B: %d crossings, slope %.3g, min sigma %.3g\n", n, s.characteristic_length(), score,
                   a2.min_sigma, b.sign_changes, b.crossing_slope, b2.min_sigma);
       for (int r = 0; r < 2; ++r) {
         std::printf("  base r%d:", r);

@@ -12,3 +12,7 @@
 #include "hexapod/status.hpp"
 #include "hexapod/stewart.hpp"
 #include "hexapod/types.hpp"
+#include "hexapod/tracking/predictor.hpp"
+#include "hexapod/tracking/presets.hpp"
+#include "hexapod/tracking/tracker.hpp"
+#include "hexapod/tracking/trajectory.hpp"

@@ -2,10 +2,12 @@
 // Initial-guess predictors for tracking (paper section V, eqs. 22-24, plus our own).
 //
 // Each predictor is an affine combination X0 = c0 P0 + c1 P1 + c2 P2 (c0 + c1 + c2 = 1) of the last
-// three solutions, P0 the newest. Translations combine directly. Rotations combine on SO(3), in
-// the tangent space at P0: with r_k = so3_log(R_k R0^T), X0's rotation is so3_exp(c1 r1 + c2 r2) R0.
-// That is exact for motions with constant angular velocity and never leaves SO(3), unlike an
-// extrapolation of raw matrix entries.
+// three solutions, P0 the newest. Written with the increments D0 = P0 - P1 and D1 = P1 - P2 it is
+// X0 = P0 - (c1 + c2) D0 - c2 D1. Increments are twists: the translation difference and, for the
+// rotation, the relative rotation vector so3_log(R0 R1^T) (on SO(3), not on raw matrix entries);
+// X0 = retract(P0, -(c1 + c2) D0 - c2 D1). Exact for a constant twist (Linear, Skip, Midpoint:
+// constant velocity; Quadratic: constant acceleration about a fixed axis), never leaves SO(3), and
+// costs one so3_log per accepted pose (in push) and one so3_exp per prediction.
 
 #include "hexapod/pose.hpp"
 #include "hexapod/types.hpp"
@@ -39,27 +41,31 @@ class PoseHistory {
     size_ = 1;
   }
   void clear() noexcept { size_ = 0; }
-  /// Adds the newest solution.
+  /// Adds the newest solution (computes its increment, one so3_log).
   void push(const Pose& pose) noexcept;
+  /// Adds the newest solution with its increment pose_error(pose, (*this)[0]) already known.
+  void push(const Pose& pose, const Vector6d& increment) noexcept;
   /// Number of stored poses, 0..3.
   int size() const noexcept { return size_; }
   /// k = 0 is the newest. Requires k < size().
   const Pose& operator[](int k) const noexcept { return poses_[k]; }
+  /// Increment k: pose_error(P_k, P_{k+1}), k = 0, 1. Requires k + 1 < size().
+  const Vector6d& increment(int k) const noexcept { return increments_[k]; }
 
  private:
   Pose poses_[3];
+  Vector6d increments_[2];
   int size_ = 0;
 };
 
-/// The predicted pose for the next cycle. With fewer poses than the predictor needs it falls back
-/// to the best one the history supports (3 -> as asked, 2 -> Linear, 1 -> Previous). An empty
-/// history gives the identity. `steps` > 1 extrapolates that many periods ahead (used after
-/// dropped samples); the coefficients then follow the same polynomial.
+/// The twist from P0 to the prediction (X0 = retract(P0, twist)). With fewer poses than the
+/// predictor needs it falls back to the best one the history supports (3 -> as asked, 2 -> Linear,
+/// 1 or 0 -> Previous, a zero twist). `steps` > 1 extrapolates that many periods ahead (used after
+/// dropped samples), along the same polynomial. Real-time safe: no allocation, no exceptions.
+Vector6d predicted_increment(Predictor predictor, const PoseHistory& history, int steps = 1) noexcept;
+
+/// The predicted pose for the next cycle (identity for an empty history).
 /// Real-time safe: no allocation, no exceptions.
 Pose predict(Predictor predictor, const PoseHistory& history, int steps = 1) noexcept;
-
-/// The affine combination c0 P0 + c1 P1 + c2 P2 of the history's poses (see the file comment).
-/// Real-time safe: no allocation, no exceptions.
-Pose combine(const PoseHistory& history, const Eigen::Vector3d& coefficients) noexcept;
 
 }  // namespace hexapod

@@ -1,0 +1,102 @@
+// Per-cycle latency of the tracker on the semi-regular industrial hexapod (see bench/README.md,
+// "Tracking latency"). Baseline in the same run: a plain Newton loop (ForwardKinematics::solve
+// seeded with the previous solution, no monitor, no sigma_min). Usage: bench_tracking [cycles].
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include <hexapod/hexapod.hpp>
+
+using namespace hexapod;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+/// A smooth 6-DOF motion around home at 1 kHz (a few mm and degrees, periods 1-3 s).
+Pose motion(const Pose& home, double t) {
+  Vector6d twist;
+  twist << 0.02 * std::sin(2.1 * t), 0.02 * std::cos(1.7 * t), 0.015 * std::sin(3.1 * t),
+      0.05 * std::sin(1.3 * t), 0.04 * std::cos(2.3 * t), 0.06 * std::sin(0.9 * t);
+  return retract(home, twist);
+}
+
+struct Stats {
+  double min, median, p99, p999, max;
+};
+
+Stats stats(std::vector<double>& ns) {
+  std::sort(ns.begin(), ns.end());
+  auto at = [&](double q) { return ns[static_cast<std::size_t>(q * static_cast<double>(ns.size() - 1))]; };
+  return {ns.front(), at(0.5), at(0.99), at(0.999), ns.back()};
+}
+
+void print(const char* name, const Stats& s, const Stats& base) {
+  std::printf("%-34s min %6.3f  median %6.3f  p99 %6.3f  p99.9 %6.3f  max %7.2f us   (median x%.2f, p99.9 x%.2f)\n",
+              name, s.min / 1e3, s.median / 1e3, s.p99 / 1e3, s.p999 / 1e3, s.max / 1e3, s.median / base.median,
+              s.p999 / base.p999);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int cycles = argc > 1 ? std::atoi(argv[1]) : 1000000;
+  const StewartPlatform platform = semi_regular_hexapod();
+  const Pose home = semi_regular_home();
+  // Lengths precomputed: the loop times only the tracker.
+  std::vector<LegVector> lengths(static_cast<std::size_t>(cycles));
+  for (int k = 0; k < cycles; ++k) platform.inverse_kinematics(motion(home, 1e-3 * k), lengths[static_cast<std::size_t>(k)]);
+  std::vector<double> ns(static_cast<std::size_t>(cycles));
+  double checksum = 0.0;
+
+  auto run = [&](auto&& cycle) {
+    for (int k = 0; k < cycles; ++k) {
+      const auto t0 = Clock::now();
+      checksum += cycle(lengths[static_cast<std::size_t>(k)]);
+      const auto t1 = Clock::now();
+      ns[static_cast<std::size_t>(k)] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+    }
+    return stats(ns);
+  };
+
+  // Baseline: plain Newton from the previous solution.
+  FkOptions plain;
+  plain.compute_sigma_min = false;
+  plain.check_stroke = false;
+  const ForwardKinematics fk(platform, plain);
+  Pose previous = motion(home, 0.0);
+  FkResult fr;
+  const Stats base = run([&](const LegVector& q) {
+    fk.solve(q, previous, fr);
+    previous = fr.T_base_platform;
+    return fr.residual_norm;
+  });
+
+  std::printf("semi-regular industrial hexapod, %d cycles at 1 kHz, home z = %.3f\n", cycles, home.translation.z());
+  print("plain Newton (previous solution)", base, base);
+  for (const auto& [name, predictor, guard] :
+       {std::tuple{"tracker quadratic, guarded", Predictor::Quadratic, true},
+        std::tuple{"tracker linear (eq. 22), guarded", Predictor::Linear, true},
+        std::tuple{"tracker previous, guarded", Predictor::Previous, true},
+        std::tuple{"tracker quadratic, monitor only", Predictor::Quadratic, false}}) {
+    TrackerOptions options;
+    options.predictor = predictor;
+    options.guard_branch = guard;
+    StewartTracker tracker(platform, motion(home, 0.0), options);
+    TrackResult r;
+    int flagged = 0, worst_iterations = 0;
+    TrackStatus last_flag = TrackStatus::Ok;
+    const Stats s = run([&](const LegVector& q) {
+      const TrackStatus status = tracker.update(q, r);
+      if (status != TrackStatus::Ok) ++flagged, last_flag = status;
+      worst_iterations = std::max(worst_iterations, r.iterations);
+      return r.residual_norm;
+    });
+    print(name, s, base);
+    std::printf("   worst Newton iterations in a cycle: %d; cycles not ok: %d%s%s\n", worst_iterations, flagged,
+                flagged ? ", last: " : "", flagged ? to_string(last_flag) : "");
+  }
+  std::printf("checksum %.3g\n", checksum);
+}

@@ -1,0 +1,366 @@
+#include "hexapod/tracking/tracker.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "fk_formulations.hpp"
+#include "hexapod/errors.hpp"
+#include "hexapod/metrics.hpp"
+
+namespace hexapod {
+namespace {
+
+struct Candidate {
+  Pose pose{};
+  Vector6d increment = Vector6d::Zero();  ///< pose_error(pose, previous answer)
+  double residual = 0.0;
+  double disagreement = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+/// Norm of a twist, rotations scaled by the characteristic length L.
+double twist_norm(const Vector6d& e, double L) noexcept {
+  return std::sqrt(e.head<3>().squaredNorm() + L * L * e.tail<3>().squaredNorm());
+}
+double pose_distance(const Pose& a, const Pose& b, double L) noexcept { return twist_norm(pose_error(a, b), L); }
+
+/// The equivalent 6-6 of one measurement: base anchors, platform anchors, strut lengths. For the
+/// Stewart platform the model is the FK's own; for the guideway it is rebuilt from the sliders.
+struct Equivalent {
+  const detail::FkModel* model = nullptr;
+  LegVector lengths;
+};
+
+/// Newton on SO(3) with the FK's length formulation (detail::LengthSO3Problem): the same
+/// residuals, Jacobian and exponential-map update as ForwardKinematics, in a loop that keeps its
+/// last factorisation for the monitor instead of recomputing the Jacobian at the answer. The step
+/// is solved in normalised coordinates (rotation times L), the same matrix the monitor needs.
+/// `lu` holds the factorisation of the last step (or of the answer when no step was needed).
+void newton(const Equivalent& e, const Pose& seed, const TrackerOptions& o, double L, Candidate& c,
+            Eigen::PartialPivLU<Matrix6d>& lu, Matrix6d& J) noexcept {
+  const detail::LengthSO3Problem problem{*e.model, e.lengths};
+  const double scale = std::max(1.0, e.lengths.maxCoeff());
+  const double tolerance = o.residual_tolerance * scale;
+  Vector6d r;
+  c.pose = seed;
+  c.iterations = 0;
+  c.converged = false;
+  c.residual = std::numeric_limits<double>::infinity();
+  if (!problem.jacobian(seed, r, J)) return;
+  bool have_jacobian = true, factorised = false;
+  for (;;) {
+    c.residual = problem.error(r);
+    // At least one step: with a good prediction the residual may already meet the tolerance, and
+    // one step (whose factorisation the monitor needs anyway) takes the answer to rounding level.
+    if (c.residual <= tolerance && c.iterations > 0) {
+      c.converged = true;
+      break;
+    }
+    if (c.iterations == o.max_iterations) break;
+    if (!have_jacobian && !problem.jacobian(c.pose, r, J)) return;
+    J.rightCols<3>() /= L;
+    lu.compute(J);
+    factorised = true;
+    Vector6d step = lu.solve(-r);
+    step.tail<3>() /= L;
+    if (!step.allFinite()) return;
+    c.pose = retract(c.pose, step);
+    ++c.iterations;
+    if (!problem.residual(c.pose, r)) return;
+    have_jacobian = false;
+  }
+  if (!c.converged) c.converged = c.residual <= o.accept_residual * scale;
+  if (c.converged && !factorised) {
+    if (!have_jacobian && !problem.jacobian(c.pose, r, J)) return;
+    J.rightCols<3>() /= L;
+    lu.compute(J);
+  }
+}
+
+/// Normalised sigma_min of J from its factorisation by warm-started inverse iteration on J^T J:
+/// an upper bound, tight near a singularity where it matters; below `exact_below` the exact SVD.
+/// `direction` (normalised coordinates) is the warm start and the output.
+double sigma_min_estimate(const Eigen::PartialPivLU<Matrix6d>& lu, const Matrix6d& J, int iterations,
+                          double exact_below, Vector6d& direction) noexcept {
+  const auto d = lu.matrixLU().diagonal().cwiseAbs();
+  if (!(d.minCoeff() > 1e-12 * d.maxCoeff())) return 0.0;
+  for (int k = 0; k < iterations; ++k) {
+    const Vector6d y = lu.solve(lu.transpose().solve(direction));
+    const double n = y.norm();
+    if (!(n > 0.0) || !std::isfinite(n)) break;
+    direction = y / n;
+  }
+  const double sigma = (J * direction).norm();
+  return sigma < exact_below ? kinematic_metrics(J).sigma_min : sigma;
+}
+
+/// The kinematics one tracker needs: check a measurement and give its equivalent 6-6.
+struct StewartModel {
+  const StewartPlatform& platform;
+  const detail::FkModel& model;
+
+  TrackStatus check(const LegVector& q) const noexcept {
+    if (!q.allFinite()) return TrackStatus::InvalidInput;
+    if ((q.array() < platform.min_length()).any() || (q.array() > platform.max_length()).any())
+      return TrackStatus::OutOfStroke;
+    return TrackStatus::Ok;
+  }
+  Equivalent equivalent(const LegVector& q) const noexcept { return {&model, q}; }
+  double characteristic_length() const noexcept { return platform.characteristic_length(); }
+};
+
+struct GuidewayModel {
+  const GuidewayHexapod& hexapod;
+  detail::FkModel& storage;  // the tracker's workspace
+
+  TrackStatus check(const LegVector& s) const noexcept {
+    if (!s.allFinite()) return TrackStatus::InvalidInput;
+    if ((s.array() < 0.0).any() || (s.array() > 1.0).any()) return TrackStatus::OutOfStroke;
+    return TrackStatus::Ok;
+  }
+  /// Sliders held at s: base anchors B_i(s_i), every strut l long. sigma_min is then that of the
+  /// equivalent 6-6's J_q_x, zero exactly at the FK singularities.
+  Equivalent equivalent(const LegVector& s) const noexcept {
+    storage.base = hexapod.slider_points(s);
+    storage.platform = hexapod.platform_anchors();
+    storage.characteristic_length = hexapod.characteristic_length();
+    return {&storage, LegVector::Constant(hexapod.strut_length())};
+  }
+  double characteristic_length() const noexcept { return hexapod.characteristic_length(); }
+};
+
+/// Solves from `seed` and scores the candidate against the predicted increment (to first order
+/// |answer - prediction|, with one so3_log that also gives the increment for the history).
+void try_seed(const Equivalent& e, const Pose& seed, const Pose& previous, const Vector6d& predicted,
+              const TrackerOptions& o, double L, TrackResult& out, Candidate& trial, Eigen::PartialPivLU<Matrix6d>& lu,
+              Matrix6d& J) noexcept {
+  newton(e, seed, o, L, trial, lu, J);
+  ++out.solves;
+  out.iterations += trial.iterations;
+  trial.disagreement = std::numeric_limits<double>::infinity();
+  if (!trial.converged) return;
+  trial.increment = pose_error(trial.pose, previous);
+  trial.disagreement = twist_norm(trial.increment - predicted, L);
+}
+
+/// One control cycle, shared by both hexapod types. See tracker.hpp for the strategy.
+template <class Model>
+TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step, detail::TrackerState& st,
+                        const LegVector& q, TrackResult& out) noexcept {
+  const double L = m.characteristic_length();
+  const Pose& previous = st.history[0];
+  out.T_base_platform = previous;
+  out.prediction = previous;
+  out.iterations = out.solves = out.candidates = 0;
+  out.residual_norm = out.sigma_min = out.disagreement = out.allowed_disagreement = 0.0;
+
+  // 1. The measurement.
+  TrackStatus verdict = m.check(q);
+  if (verdict == TrackStatus::Ok && st.last_good_measurement.allFinite() &&
+      (q - st.last_good_measurement).cwiseAbs().maxCoeff() > max_step * (st.gap + 1))
+    verdict = TrackStatus::LengthJump;
+  if (verdict != TrackStatus::Ok) {
+    ++st.gap;
+    st.stalled = false;
+    if (verdict != TrackStatus::InvalidInput) st.last_measurement = q;
+    return out.status = verdict;
+  }
+  const int steps = st.gap >= o.max_gap ? 1 : st.gap + 1;
+  if (st.gap >= o.max_gap) st.history.reset(previous);  // too old to extrapolate across
+  const Vector6d predicted = predicted_increment(o.monitor_predictor, st.history, steps);
+  const Pose reference = retract(previous, predicted);
+  const double step = twist_norm(predicted, L);
+  out.prediction = reference;
+  const double floor = o.agreement_floor * L;
+  out.allowed_disagreement = o.agreement_ratio * step + floor;
+  // The motion is known only once three answers after a reset have been accepted.
+  const bool judge_motion = st.accepted >= 3;
+  if (q == st.last_measurement && (st.stalled || (judge_motion && step > floor))) {
+    // The platform was moving and the sensor repeats itself bit for bit: hold, do not learn.
+    st.stalled = true;
+    ++st.gap;
+    return out.status = TrackStatus::Stalled;
+  }
+  st.stalled = false;
+  st.last_measurement = q;
+
+  // 2.-3. Predict and solve.
+  const Equivalent e = m.equivalent(q);
+  Candidate best, trial;
+  Eigen::PartialPivLU<Matrix6d> lu, trial_lu;
+  Matrix6d J, trial_J;
+  const Pose seed = o.predictor == o.monitor_predictor ? reference : predict(o.predictor, st.history, steps);
+  try_seed(e, seed, previous, predicted, o, L, out, best, lu, J);
+
+  Vector6d direction = st.singular_direction;
+  double sigma = 0.0;
+  const double exact_below = 4.0 * o.near_singular_sigma;
+  if (best.converged) sigma = sigma_min_estimate(lu, J, o.sigma_iterations, exact_below, direction);
+
+  // 4. Guard: alternative seeds when the answer disagrees with the motion or sits near a fold.
+  const bool suspicious = !best.converged || (judge_motion && best.disagreement > out.allowed_disagreement) ||
+                          sigma < o.near_singular_sigma;
+  if (o.guard_branch && judge_motion && suspicious) {
+    Pose first = best.pose;
+    bool first_ok = best.converged;
+    const double h = std::max({2.0 * step, best.converged ? best.disagreement : 0.0, 10.0 * floor});
+    Vector6d twist;
+    twist << direction.head<3>(), direction.tail<3>() / L;
+    int fits = best.converged && best.disagreement <= out.allowed_disagreement;
+    Pose fitting = best.pose;
+    for (int k = 0; k < 4 && out.solves < o.max_solves; ++k) {
+      Pose alternative;
+      if (k == 0) {
+        if (o.predictor == o.monitor_predictor) continue;
+        alternative = reference;
+      } else if (k == 1) {
+        if (!first_ok || best.disagreement <= floor) continue;
+        alternative = retract(reference, pose_error(reference, first));  // reflected away from it
+      } else {
+        alternative = retract(reference, (k == 2 ? h : -h) * twist);
+      }
+      try_seed(e, alternative, previous, predicted, o, L, out, trial, trial_lu, trial_J);
+      if (!trial.converged) continue;
+      if (trial.disagreement <= out.allowed_disagreement &&
+          (fits == 0 || pose_distance(trial.pose, fitting, L) > floor)) {
+        fitting = trial.pose;
+        ++fits;
+      }
+      if (trial.disagreement < best.disagreement) {
+        best = trial;
+        lu = trial_lu;
+        J = trial_J;
+      }
+    }
+    out.candidates = fits;
+    if (best.converged && !(best.pose.translation == first.translation && best.pose.rotation == first.rotation))
+      sigma = sigma_min_estimate(lu, J, o.sigma_iterations, exact_below, direction);
+  } else {
+    out.candidates = best.converged && best.disagreement <= out.allowed_disagreement;
+  }
+
+  if (!best.converged) {
+    ++st.gap;
+    return out.status = TrackStatus::Failed;
+  }
+
+  // 5. Verdict; accept the answer. Chained exponential-map updates let R drift from orthonormality
+  // by rounding (about 1e-16 per cycle, linearly): one first-order projection R (3I - R^T R) / 2
+  // per cycle keeps it at rounding level.
+  best.pose.rotation = 0.5 * best.pose.rotation * (3.0 * Matrix3d::Identity() - best.pose.rotation.transpose() * best.pose.rotation);
+  st.singular_direction = direction;
+  out.T_base_platform = best.pose;
+  out.residual_norm = best.residual;
+  out.sigma_min = sigma;
+  out.disagreement = best.disagreement;
+  st.history.push(best.pose, best.increment);
+  ++st.accepted;
+  st.last_good_measurement = q;
+  st.gap = 0;
+  if (judge_motion && best.disagreement > out.allowed_disagreement) {
+    st.latched_jump = o.latch_branch_jump;
+    return out.status = TrackStatus::BranchJump;
+  }
+  if (st.latched_jump) return out.status = TrackStatus::BranchJump;
+  if (sigma < o.near_singular_sigma || out.candidates > 1) return out.status = TrackStatus::NearSingular;
+  return out.status = TrackStatus::Ok;
+}
+
+void reset_state(detail::TrackerState& st, const Pose& pose) noexcept {
+  st = detail::TrackerState{};
+  st.history.reset(pose);
+}
+
+[[noreturn]] void bad_option(const char* field, double value, const char* rule) {
+  throw InvalidGeometry(std::string("TrackerOptions.") + field + " " + rule + " (got " + std::to_string(value) + ")");
+}
+
+}  // namespace
+
+const char* to_string(TrackStatus status) noexcept {
+  switch (status) {
+    case TrackStatus::Ok: return "ok";
+    case TrackStatus::NearSingular: return "near_singular";
+    case TrackStatus::BranchJump: return "branch_jump";
+    case TrackStatus::Stalled: return "stalled";
+    case TrackStatus::InvalidInput: return "invalid_input";
+    case TrackStatus::OutOfStroke: return "out_of_stroke";
+    case TrackStatus::LengthJump: return "length_jump";
+    case TrackStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+Status to_status(TrackStatus status) noexcept {
+  switch (status) {
+    case TrackStatus::Ok: return Status::Ok;
+    case TrackStatus::NearSingular: return Status::NearSingular;
+    case TrackStatus::BranchJump: return Status::BranchJump;
+    case TrackStatus::Stalled: return Status::Ok;
+    case TrackStatus::InvalidInput: return Status::InvalidInput;
+    case TrackStatus::OutOfStroke: return Status::Unreachable;
+    case TrackStatus::LengthJump: return Status::InvalidInput;
+    case TrackStatus::Failed: return Status::MaxIterations;
+  }
+  return Status::InvalidInput;
+}
+
+void validate_tracker_options(const TrackerOptions& o) {
+  const int p = static_cast<int>(o.predictor), mp = static_cast<int>(o.monitor_predictor);
+  if (p < 0 || p >= kNumPredictors) bad_option("predictor", p, "is not a Predictor");
+  if (mp < 1 || mp >= kNumPredictors) bad_option("monitor_predictor", mp, "must extrapolate (not previous)");
+  if (o.max_iterations < 1 || o.max_iterations > 100) bad_option("max_iterations", o.max_iterations, "must be in [1, 100]");
+  if (o.max_solves < 1 || o.max_solves > 8) bad_option("max_solves", o.max_solves, "must be in [1, 8]");
+  if (!(o.residual_tolerance > 0.0) || !std::isfinite(o.residual_tolerance))
+    bad_option("residual_tolerance", o.residual_tolerance, "must be finite and > 0");
+  if (!(o.accept_residual >= o.residual_tolerance) || !std::isfinite(o.accept_residual))
+    bad_option("accept_residual", o.accept_residual, "must be finite and >= residual_tolerance");
+  if (!(o.near_singular_sigma >= 0.0) || !std::isfinite(o.near_singular_sigma))
+    bad_option("near_singular_sigma", o.near_singular_sigma, "must be finite and >= 0");
+  if (!(o.agreement_ratio >= 0.0) || !std::isfinite(o.agreement_ratio))
+    bad_option("agreement_ratio", o.agreement_ratio, "must be finite and >= 0");
+  if (!(o.agreement_floor > 0.0) || !std::isfinite(o.agreement_floor))
+    bad_option("agreement_floor", o.agreement_floor, "must be finite and > 0");
+  if (!std::isnan(o.max_measurement_step) && !(o.max_measurement_step > 0.0))
+    bad_option("max_measurement_step", o.max_measurement_step, "must be > 0 (or NaN for the default)");
+  if (o.max_gap < 1) bad_option("max_gap", o.max_gap, "must be >= 1");
+  if (o.sigma_iterations < 0 || o.sigma_iterations > 20) bad_option("sigma_iterations", o.sigma_iterations, "must be in [0, 20]");
+}
+
+// --- StewartTracker ---
+StewartTracker::StewartTracker(const StewartPlatform& platform, const Pose& initial_pose, const TrackerOptions& options)
+    : platform_(platform), fk_(platform), options_(options) {
+  validate_tracker_options(options);
+  if (!initial_pose.is_finite()) throw InvalidGeometry("initial_pose is not finite");
+  max_step_ = std::isnan(options.max_measurement_step) ? 0.05 * (platform.max_length() - platform.min_length())
+                                                       : options.max_measurement_step;
+  reset_state(state_, initial_pose);
+}
+
+TrackStatus StewartTracker::update(const LegVector& lengths, TrackResult& out) noexcept {
+  const StewartModel model{platform_, fk_.model()};
+  return track_cycle(model, options_, max_step_, state_, lengths, out);
+}
+
+void StewartTracker::reset(const Pose& pose) noexcept { reset_state(state_, pose); }
+
+// --- GuidewayTracker ---
+GuidewayTracker::GuidewayTracker(const GuidewayHexapod& hexapod, const Pose& initial_pose, const TrackerOptions& options)
+    : hexapod_(hexapod), options_(options) {
+  validate_tracker_options(options);
+  if (!initial_pose.is_finite()) throw InvalidGeometry("initial_pose is not finite");
+  max_step_ = std::isnan(options.max_measurement_step) ? 0.05 : options.max_measurement_step;
+  reset_state(state_, initial_pose);
+}
+
+TrackStatus GuidewayTracker::update(const LegVector& sliders, TrackResult& out) noexcept {
+  const GuidewayModel model{hexapod_, workspace_};
+  return track_cycle(model, options_, max_step_, state_, sliders, out);
+}
+
+void GuidewayTracker::reset(const Pose& pose) noexcept { reset_state(state_, pose); }
+
+}  // namespace hexapod
