@@ -256,7 +256,8 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
   out.residual_norm = best.residual;
   out.sigma_min = sigma;
   out.disagreement = best.disagreement;
-  st.history.push(best.pose, best.increment);
+  // After a gap the increment spans `steps` periods; the history keeps per-period increments.
+  st.history.push(best.pose, best.increment / steps);
   ++st.accepted;
   st.last_good_measurement = q;
   st.gap = 0;

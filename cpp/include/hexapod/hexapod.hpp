@@ -16,3 +16,4 @@
 #include "hexapod/tracking/presets.hpp"
 #include "hexapod/tracking/tracker.hpp"
 #include "hexapod/tracking/trajectory.hpp"
+#include "hexapod/tracking/simulation.hpp"
