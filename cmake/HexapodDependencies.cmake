@@ -33,6 +33,14 @@ if(HEXAPOD_BUILD_PYTHON)
   find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 2.12 CONFIG QUIET)
   if(NOT pybind11_FOUND)
+    # pybind11 from PyPI knows where its CMake config is.
+    execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir
+                    OUTPUT_VARIABLE _pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_pybind11_dir)
+      find_package(pybind11 2.12 CONFIG QUIET PATHS "${_pybind11_dir}" NO_DEFAULT_PATH)
+    endif()
+  endif()
+  if(NOT pybind11_FOUND)
     message(FATAL_ERROR
       "pybind11 >= 2.12 not found. Install it from PyPI:  pip install 'pybind11>=2.12'  "
       "(Debian's pybind11 2.10 crashes with numpy 2)")

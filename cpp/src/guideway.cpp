@@ -103,7 +103,7 @@ Status GuidewayHexapod::jacobian(const Pose& T, Matrix6d& J_u_x) const noexcept 
   LegVector s;
   const Status status = inverse_kinematics(T, s);
   if (status == Status::InvalidInput) return status;
-  if (!s.allFinite()) return Status::Unreachable;
+  if (!s.allFinite()) return Status::Unreachable;  // a sphere misses its guideway line: no joint position
   const Anchors joints = slider_points(s);
   for (int i = 0; i < kNumLegs; ++i) {
     const Vector3d rotated = T.rotation * platform_anchors_.col(i);
@@ -113,7 +113,7 @@ Status GuidewayHexapod::jacobian(const Pose& T, Matrix6d& J_u_x) const noexcept 
     J_u_x.row(i).head<3>() = w.transpose() / along;
     J_u_x.row(i).tail<3>() = rotated.cross(w).transpose() / along;
   }
-  return status;
+  return Status::Ok;  // sliders off their guideways still have a Jacobian; check_constraints() tells
 }
 
 Constraint GuidewayHexapod::check_constraints(const Pose& T) const noexcept {

@@ -61,15 +61,14 @@ Matrix3d rotation_from_rpy(const Vector3d& rpy) noexcept {
 }
 
 Vector3d rpy_from_rotation(const Matrix3d& r) noexcept {
-  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin p, R(2,1) = cos p sin r, R(2,2) = cos p cos r,
-  // R(1,0) = sin y cos p, R(0,0) = cos y cos p.
-  const double cos_pitch = std::hypot(r(0, 0), r(1, 0));
-  const double pitch = std::atan2(-r(2, 0), cos_pitch);
-  if (cos_pitch < 1e-12) {
-    // Gimbal lock: only yaw - roll (pitch = +pi/2) or yaw + roll (pitch = -pi/2) is defined.
-    return Vector3d(0.0, pitch, std::atan2(-r(0, 1), r(1, 1)));
-  }
-  return Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
+  // R = Rz(y) Ry(p) Rx(r). Yaw from the first column, then Rz(-yaw) R = Ry(p) Rx(r) gives pitch and roll
+  // from entries of order one, so R is reproduced to rounding even next to gimbal lock, where yaw
+  // itself is ill-defined (at |pitch| = pi/2 exactly, yaw = 0 and roll carries the rotation).
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  const Matrix3d rest = Eigen::AngleAxisd(-yaw, Vector3d::UnitZ()).toRotationMatrix() * r;
+  const double pitch = std::atan2(-rest(2, 0), rest(0, 0));
+  const double roll = std::atan2(-rest(1, 2), rest(1, 1));
+  return Vector3d(roll, pitch, yaw);
 }
 
 Pose pose_from_xyz_rpy(const Vector6d& xyz_rpy) noexcept {

@@ -74,8 +74,9 @@ class GuidewayHexapod {
 
   /// J_u_x = du/dx for the slider travel u_i = s_i * guide_length_i (length units), J = L^-1 K (eq. 8):
   /// row i = [w_i^T, ((R p_i) x w_i)^T] / (w_i . l_i). Divide row i by guide_length_i for ds/dx.
-  /// Returns SingularJacobian (J untouched beyond the rows already written) when |w_i . l_i| < 1e-9,
-  /// i.e. a strut perpendicular to its guideway; Unreachable / InvalidInput as inverse_kinematics.
+  /// Returns Ok (also for sliders beyond the guideway ends: limits are check_constraints()' job);
+  /// SingularJacobian when |w_i . l_i| < 1e-9, i.e. a strut perpendicular to its guideway;
+  /// Unreachable when a strut sphere misses its guideway line; InvalidInput for a non-finite pose.
   /// Real-time safe: no allocation, no exceptions.
   Status jacobian(const Pose& T_base_tool, Matrix6d& J_u_x) const noexcept;
 

@@ -44,7 +44,8 @@ Matrix3d nearest_rotation(const Matrix3d& matrix) noexcept;
 // --- roll-pitch-yaw (the paper's angles) ---
 Matrix3d rotation_from_rpy(const Vector3d& roll_pitch_yaw) noexcept;
 /// Inverse of rotation_from_rpy with pitch in [-pi/2, pi/2] and roll, yaw in (-pi, pi].
-/// At gimbal lock (|pitch| = pi/2) roll is set to 0 and yaw carries the whole rotation.
+/// Reproduces the rotation to rounding everywhere; at gimbal lock (|pitch| = pi/2) yaw = 0 and roll
+/// carries the rotation about the vertical.
 Vector3d rpy_from_rotation(const Matrix3d& rotation) noexcept;
 /// Pose from (x, y, z, roll, pitch, yaw), the paper's X1 vector.
 Pose pose_from_xyz_rpy(const Vector6d& xyz_rpy) noexcept;

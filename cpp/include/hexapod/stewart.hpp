@@ -63,7 +63,8 @@ class StewartPlatform {
   Status inverse_kinematics(const Pose& T_base_tool, LegVector& lengths, Anchors& directions) const noexcept;
 
   /// J_q_x = dq/dx, row i = [w_i^T, ((R p_i) x w_i)^T] (eq. 4), x = base-frame twist (v, w) of the
-  /// tool frame. Returns Ok, InvalidInput, or SingularJacobian when a strut has zero length.
+  /// tool frame. Returns Ok (whatever the stroke: limits are check_constraints()' job), InvalidInput,
+  /// or SingularJacobian when a strut has zero length.
   /// Real-time safe: no allocation, no exceptions.
   Status jacobian(const Pose& T_base_tool, Matrix6d& J_q_x) const noexcept;
 

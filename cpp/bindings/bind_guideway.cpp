@@ -1,0 +1,67 @@
+#include <pybind11/pybind11.h>
+
+#include "convert.hpp"
+#include "hexapod/guideway.hpp"
+#include "model_methods.hpp"
+
+namespace hexapod::bindings {
+
+void bind_guideway(py::module_& m) {
+  py::enum_<SliderBranch>(m, "SliderBranch", "Which root of the slider quadratic is the joint (kept for every pose).")
+      .value("NEAR_START", SliderBranch::NearStart)
+      .value("NEAR_END", SliderBranch::NearEnd);
+  py::class_<GuidewayHexapod> cls(m, "GuidewayHexapod",
+                                  "Hexapod with fixed-length struts whose base joints slide on guideways.");
+  cls.def(py::init([](const py::handle& start, const py::handle& end, const py::handle& platform, double strut_length,
+                      const py::handle& tool_offset, SliderBranch branch, py::object joint_limits) {
+            GuidewayGeometry g;
+            g.guide_start = anchors_from_object(start, "guide_start");
+            g.guide_end = anchors_from_object(end, "guide_end");
+            g.platform_anchors = anchors_from_object(platform, "platform_anchors");
+            g.strut_length = strut_length;
+            g.tool_offset = vector3_from_object(tool_offset, "tool_offset");
+            g.branch = branch;
+            if (!joint_limits.is_none()) g.joint_limits = joint_limits.cast<JointLimits>();
+            return GuidewayHexapod(g);
+          }),
+          py::arg("guide_start"), py::arg("guide_end"), py::arg("platform_anchors"), py::arg("strut_length"),
+          py::arg("tool_offset") = py::make_tuple(0.0, 0.0, 0.0), py::arg("branch") = SliderBranch::NearStart,
+          py::arg("joint_limits") = py::none(),
+          "Guideway i runs from guide_start[i] (s = 0) to guide_end[i] (s = 1); all arrays (6,3).")
+      .def_static("from_parameters",
+                  [](double l, double r11, double r12, double h, double d, double rb2, double beta, double tool_length,
+                     double gamma, double strut_diameter) {
+                    GuidewayParameters p;
+                    p.strut_length = l, p.outer_radius = r11, p.inner_radius = r12, p.height = h;
+                    p.rail_distance = d, p.platform_radius = rb2, p.beta = beta, p.tool_length = tool_length;
+                    p.joint_half_angle = gamma, p.strut_diameter = strut_diameter;
+                    return GuidewayHexapod::from_parameters(p);
+                  },
+                  py::arg("strut_length") = 70.0, py::arg("outer_radius") = 75.0, py::arg("inner_radius") = 10.0,
+                  py::arg("height") = 20.0, py::arg("rail_distance") = 3.5, py::arg("platform_radius") = 30.0,
+                  py::arg("beta") = 0.0, py::arg("tool_length") = 0.0, py::arg("joint_half_angle") = kNoJointLimit,
+                  py::arg("strut_diameter") = 0.0,
+                  "The paper's parametrisation (l, r11, r12, h, d, r_b2, beta, L_tool); angles in radians.")
+      .def_static("paper_type2", &GuidewayHexapod::paper_type2, "TABLE I, type 2.")
+      .def_property_readonly("guide_start", [](const GuidewayHexapod& g) { return anchors_to_array(g.geometry().guide_start); })
+      .def_property_readonly("guide_end", [](const GuidewayHexapod& g) { return anchors_to_array(g.geometry().guide_end); })
+      .def_property_readonly("guide_lengths", [](const GuidewayHexapod& g) { return legs_to_array(g.guide_lengths()); })
+      .def_property_readonly("strut_length", &GuidewayHexapod::strut_length)
+      .def_property_readonly("branch", [](const GuidewayHexapod& g) { return g.geometry().branch; })
+      .def("slider_points", [](const GuidewayHexapod& g, const py::handle& s) {
+            const LegVector v = legs_from_object(s, "sliders");
+            if (!v.allFinite()) throw InvalidArgument("sliders: must be finite");
+            return anchors_to_array(g.slider_points(v));
+          }, py::arg("sliders"), "Base joint positions (6,3) for slider parameters s.")
+      .def("equivalent_stewart", [](const GuidewayHexapod& g, const py::handle& s) {
+            return g.equivalent_stewart(legs_from_object(s, "sliders"));
+          }, py::arg("sliders"), "The 6-6 Stewart platform with base anchors at the sliders and every strut of length l.")
+      .def("__repr__", [](const GuidewayHexapod& g) {
+        return "GuidewayHexapod(strut_length=" + std::to_string(g.strut_length()) + ")";
+      });
+  add_pose_methods<GuidewayHexapod>(cls,
+      "Slider parameters s (6,) in [0,1] at one pose, (N,6) for N poses, on the configured branch. Values\n"
+      "outside [0,1] (off the guideway) or NaN (strut cannot reach the guideway line) mean unreachable.");
+}
+
+}  // namespace hexapod::bindings

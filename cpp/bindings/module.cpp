@@ -1,0 +1,35 @@
+// hexapod._core: thin bindings. Types are converted, exceptions mapped, the GIL released in batches.
+#include <pybind11/pybind11.h>
+
+#include <stdexcept>
+
+namespace py = pybind11;
+
+namespace hexapod::bindings {
+void bind_status(py::module_& m);
+void bind_pose(py::module_& m);
+void bind_metrics(py::module_& m);
+void bind_stewart(py::module_& m);
+void bind_guideway(py::module_& m);
+}  // namespace hexapod::bindings
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "hexapod C++ core: kinematics of Stewart-platform manipulators";
+  // Every std::invalid_argument (InvalidGeometry, bad array shapes, bad options) -> HexapodError.
+  static PyObject* hexapod_error = PyErr_NewException("hexapod.HexapodError", PyExc_ValueError, nullptr);
+  Py_INCREF(hexapod_error);
+  m.add_object("HexapodError", py::handle(hexapod_error));
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(hexapod_error, e.what());
+    }
+  });
+  using namespace hexapod::bindings;
+  bind_status(m);
+  bind_pose(m);
+  bind_metrics(m);
+  bind_stewart(m);
+  bind_guideway(m);
+}

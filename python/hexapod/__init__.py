@@ -1,0 +1,38 @@
+"""hexapod: kinematics of Stewart-platform (hexapod) manipulators.
+
+The algorithms live in the C++ core (``hexapod._core``); this package re-exports them and adds
+ergonomics: pose helpers (4x4 numpy matrices, scipy rotations), presets, file I/O, the CLI and the
+experiment runners. Poses are 4x4 homogeneous matrices T_base_tool; angles are radians.
+"""
+
+from ._core import (  # noqa: F401
+    Constraint,
+    GuidewayHexapod,
+    HexapodError,
+    JointLimits,
+    KinematicMetrics,
+    SliderBranch,
+    Status,
+    StewartPlatform,
+    kinematic_metrics,
+    pose_error,
+    pose_from_quaternion,
+    pose_from_rotation_vector,
+    pose_from_rpy,
+    pose_from_xyz_rpy,
+    quaternion_from_pose,
+    quaternion_from_rotation,
+    retract,
+    rotation_from_quaternion,
+    rotation_from_rpy,
+    rotation_vector_from_pose,
+    rpy_from_pose,
+    rpy_from_rotation,
+    so3_exp,
+    so3_log,
+    xyz_rpy_from_pose,
+)
+from .poses import pose_from_scipy, scipy_rotation  # noqa: F401
+from .presets import PRESETS, preset  # noqa: F401
+
+__version__ = "0.1.0"

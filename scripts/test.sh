@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The whole test suite: C++ (ctest: doctest units, allocation counting, consumer package, examples)
+# and Python (pytest against the in-tree module). Idempotent; CI runs exactly this.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+ensure_system_packages
+ensure_venv
+build_tree
+echo "== ctest"
+(cd "$BUILD" && ctest --output-on-failure -j "$(nproc)")
+echo "== pytest"
+cd "$ROOT"
+PYTHONPATH="$ROOT/python" python -m pytest -q tests/python
