@@ -17,8 +17,7 @@ void bind_status(py::module_& m) {
       .value("UNREACHABLE", Status::Unreachable)
       .value("SINGULAR_JACOBIAN", Status::SingularJacobian)
       .value("UNSUPPORTED", Status::Unsupported)
-      .def_property_readonly("has_answer", [](Status s) { return has_answer(s); })
-      .def("__str__", [](Status s) { return to_string(s); });
+      .def_property_readonly("has_answer", [](Status s) { return has_answer(s); });
   py::enum_<Constraint>(m, "Constraint", "The first mechanical constraint a pose violates.")
       .value("NONE", Constraint::None)
       .value("STROKE", Constraint::Stroke)
@@ -26,8 +25,7 @@ void bind_status(py::module_& m) {
       .value("BASE_JOINT", Constraint::BaseJoint)
       .value("PLATFORM_JOINT", Constraint::PlatformJoint)
       .value("COLLISION", Constraint::Collision)
-      .value("INVALID_POSE", Constraint::InvalidPose)
-      .def("__str__", [](Constraint c) { return to_string(c); });
+      .value("INVALID_POSE", Constraint::InvalidPose);
 }
 
 }  // namespace hexapod::bindings
