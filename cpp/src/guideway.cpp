@@ -55,14 +55,11 @@ GuidewayHexapod GuidewayHexapod::from_parameters(const GuidewayParameters& p) {
     const Vector3d offset = layout.pair_side[i] * half_d * normal;
     g.guide_start.col(i) = outer_along * radial + offset;
     g.guide_end.col(i) = inner_along * radial + offset + Vector3d(0.0, 0.0, p.height);
-    g.platform_anchors.col(i) =
-        p.platform_radius * Vector3d(std::cos(layout.platform[i]), std::sin(layout.platform[i]), 0.0);
+    g.platform_anchors.col(i) = detail::on_circle(p.platform_radius, layout.platform[i]);
   }
   g.strut_length = p.strut_length;
   g.tool_offset = Vector3d(0.0, 0.0, p.tool_length);
-  g.joint_limits.base_half_angle = p.joint_half_angle;
-  g.joint_limits.platform_half_angle = p.joint_half_angle;
-  g.joint_limits.strut_diameter = p.strut_diameter;
+  g.joint_limits = detail::uniform_joint_limits(p.joint_half_angle, p.strut_diameter);
   return GuidewayHexapod(g);
 }
 

@@ -23,6 +23,17 @@ PairedLayout paired_layout(double alpha, double beta) noexcept {
   return out;
 }
 
+Vector3d on_circle(double radius, double angle) noexcept {
+  return Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.0);
+}
+
+JointLimits uniform_joint_limits(double half_angle, double strut_diameter) noexcept {
+  JointLimits limits;
+  limits.base_half_angle = limits.platform_half_angle = half_angle;
+  limits.strut_diameter = strut_diameter;
+  return limits;
+}
+
 void check_pair_angle(double angle, const char* name) {
   if (!(angle >= 0.0) || !(angle < 2.0 * M_PI / 3.0))
     throw InvalidGeometry(std::string(name) + " must lie in [0, 120) degrees (got " + number(angle) + " rad)");

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "hexapod/constraints.hpp"
 #include "hexapod/types.hpp"
 
 namespace hexapod::detail {
@@ -17,6 +18,12 @@ struct PairedLayout {
   LegVector pair_side;    ///< -1 for leg 2k, +1 for leg 2k+1
 };
 PairedLayout paired_layout(double alpha, double beta) noexcept;
+
+/// The point at `angle` on the horizontal circle of `radius` about the origin.
+Vector3d on_circle(double radius, double angle) noexcept;
+
+/// The same cone half-angle for every joint (default axes) and the strut diameter.
+JointLimits uniform_joint_limits(double half_angle, double strut_diameter) noexcept;
 
 /// Throws InvalidGeometry unless 0 <= angle < 120 deg.
 void check_pair_angle(double angle, const char* name);

@@ -46,16 +46,13 @@ StewartPlatform StewartPlatform::from_parameters(const StewartParameters& p) {
   StewartGeometry g;
   const detail::PairedLayout layout = detail::paired_layout(p.alpha, p.beta);
   for (int i = 0; i < kNumLegs; ++i) {
-    g.base_anchors.col(i) = p.base_radius * Vector3d(std::cos(layout.base[i]), std::sin(layout.base[i]), 0.0);
-    g.platform_anchors.col(i) =
-        p.platform_radius * Vector3d(std::cos(layout.platform[i]), std::sin(layout.platform[i]), 0.0);
+    g.base_anchors.col(i) = detail::on_circle(p.base_radius, layout.base[i]);
+    g.platform_anchors.col(i) = detail::on_circle(p.platform_radius, layout.platform[i]);
   }
   g.min_length = p.min_length;
   g.max_length = p.max_length;
   g.tool_offset = Vector3d(0.0, 0.0, p.tool_length);
-  g.joint_limits.base_half_angle = p.joint_half_angle;
-  g.joint_limits.platform_half_angle = p.joint_half_angle;
-  g.joint_limits.strut_diameter = p.strut_diameter;
+  g.joint_limits = detail::uniform_joint_limits(p.joint_half_angle, p.strut_diameter);
   return StewartPlatform(g);
 }
 
