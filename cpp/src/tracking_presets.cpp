@@ -28,8 +28,8 @@ StewartPlatform semi_regular_hexapod() {
     g.base_anchors.col(i) = Vector3d(0.5 * std::cos(b), 0.5 * std::sin(b), 0.0);
     g.platform_anchors.col(i) = Vector3d(0.3 * std::cos(p), 0.3 * std::sin(p), 0.0);
   }
-  g.min_length = 0.35;
-  g.max_length = 0.85;
+  g.min_length = 0.3;
+  g.max_length = 0.9;
   return StewartPlatform(g);
 }
 

@@ -229,7 +229,10 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
         fitting = trial.pose;
         ++fits;
       }
-      if (trial.disagreement < best.disagreement) {
+      // The same root reached twice (Newton converges only linearly at a fold): keep the more
+      // accurate one; different roots: keep the one closer to the predicted motion.
+      const bool same_root = best.converged && pose_distance(trial.pose, best.pose, L) <= floor;
+      if (same_root ? trial.residual < best.residual : trial.disagreement < best.disagreement) {
         best = trial;
         lu = trial_lu;
         J = trial_J;
