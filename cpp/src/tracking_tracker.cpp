@@ -87,8 +87,15 @@ double sigma_min_estimate(const Eigen::PartialPivLU<Matrix6d>& lu, const Matrix6
                           double exact_below, Vector6d& direction) noexcept {
   const auto d = lu.matrixLU().diagonal().cwiseAbs();
   if (!(d.minCoeff() > 1e-12 * d.maxCoeff())) return 0.0;
+  // (J^T J)^-1 = J^-1 J^-T = U^-1 L^-1 P P^T L^-T U^-T = U^-1 L^-1 L^-T U^-T with P J = L U: the
+  // permutation cancels. Fixed-size triangular solves on the factors directly (Eigen's generic
+  // transposed solve costs several times more).
+  const Matrix6d& f = lu.matrixLU();
   for (int k = 0; k < iterations; ++k) {
-    const Vector6d y = lu.solve(lu.transpose().solve(direction));
+    Vector6d y = f.transpose().triangularView<Eigen::Lower>().solve(direction);
+    f.transpose().triangularView<Eigen::UnitUpper>().solveInPlace(y);
+    f.triangularView<Eigen::UnitLower>().solveInPlace(y);
+    f.triangularView<Eigen::Upper>().solveInPlace(y);
     const double n = y.norm();
     if (!(n > 0.0) || !std::isfinite(n)) break;
     direction = y / n;

@@ -80,7 +80,7 @@ struct TrackerOptions {
   /// Gaps (rejected or stalled cycles) longer than this restart the prediction from the last pose.
   int max_gap = 10;
   /// Inverse-iteration steps for the sigma_min estimate (warm-started across cycles).
-  int sigma_iterations = 2;
+  int sigma_iterations = 1;
 };
 
 struct TrackResult {
