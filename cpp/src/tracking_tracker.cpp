@@ -88,14 +88,23 @@ double sigma_min_estimate(const Eigen::PartialPivLU<Matrix6d>& lu, const Matrix6
   const auto d = lu.matrixLU().diagonal().cwiseAbs();
   if (!(d.minCoeff() > 1e-12 * d.maxCoeff())) return 0.0;
   // (J^T J)^-1 = J^-1 J^-T = U^-1 L^-1 P P^T L^-T U^-T = U^-1 L^-1 L^-T U^-T with P J = L U: the
-  // permutation cancels. Fixed-size triangular solves on the factors directly (Eigen's generic
-  // transposed solve costs several times more).
+  // permutation cancels. Four 6x6 triangular solves on the factors, reciprocal pivots computed once.
   const Matrix6d& f = lu.matrixLU();
+  const Vector6d inverse_pivot = f.diagonal().cwiseInverse();
   for (int k = 0; k < iterations; ++k) {
-    Vector6d y = f.transpose().triangularView<Eigen::Lower>().solve(direction);
-    f.transpose().triangularView<Eigen::UnitUpper>().solveInPlace(y);
-    f.triangularView<Eigen::UnitLower>().solveInPlace(y);
-    f.triangularView<Eigen::Upper>().solveInPlace(y);
+    Vector6d y = direction;
+    for (int i = 0; i < 6; ++i) {  // U^T (lower) y = v
+      for (int j = 0; j < i; ++j) y[i] -= f(j, i) * y[j];
+      y[i] *= inverse_pivot[i];
+    }
+    for (int i = 5; i >= 0; --i)  // L^T (unit upper)
+      for (int j = i + 1; j < 6; ++j) y[i] -= f(j, i) * y[j];
+    for (int i = 0; i < 6; ++i)  // L (unit lower)
+      for (int j = 0; j < i; ++j) y[i] -= f(i, j) * y[j];
+    for (int i = 5; i >= 0; --i) {  // U (upper)
+      for (int j = i + 1; j < 6; ++j) y[i] -= f(i, j) * y[j];
+      y[i] *= inverse_pivot[i];
+    }
     const double n = y.norm();
     if (!(n > 0.0) || !std::isfinite(n)) break;
     direction = y / n;

@@ -197,3 +197,25 @@ TEST_CASE("guideway tracker follows a motion of the paper's type-2 hexapod") {
   bad[1] = 1.5;
   CHECK(tracker.update(bad, r) == TrackStatus::OutOfStroke);
 }
+
+TEST_CASE("sigma_min estimate: an upper bound close to the SVD value along A and B") {
+  const StewartPlatform s = division_point_hexapod();
+  for (PaperTrajectory which : {PaperTrajectory::A, PaperTrajectory::B}) {
+    const std::vector<Pose> truth = sample_paper_trajectory(which);
+    StewartTracker tracker(s, truth[0]);
+    TrackResult r;
+    double worst_ratio = 1.0, lowest_ratio = 1.0;
+    for (std::size_t k = 1; k < truth.size(); ++k) {
+      tracker.update(lengths_of(s, truth[k]), r);
+      Matrix6d J;
+      s.jacobian(r.T_base_platform, J);
+      const double exact = kinematic_metrics(J, s.characteristic_length()).sigma_min;
+      if (k > 20) worst_ratio = std::max(worst_ratio, r.sigma_min / exact);
+      lowest_ratio = std::min(lowest_ratio, r.sigma_min / exact);
+    }
+    // J is that of the last Newton iterate, one step (about 1e-9) from the answer: at most a hair below.
+    CHECK(lowest_ratio > 1.0 - 1e-4);
+    INFO("worst ratio " << worst_ratio);
+    CHECK(worst_ratio < 1.15);         // warm start keeps it within 15% (measured: 5%)
+  }
+}

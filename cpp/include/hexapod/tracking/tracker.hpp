@@ -91,7 +91,9 @@ struct TrackResult {
   int solves = 0;                  ///< FK solves this cycle (0 when the measurement was rejected)
   int candidates = 0;              ///< distinct converged candidates that fit the prediction
   double residual_norm = 0.0;      ///< max length residual of the answer
-  double sigma_min = 0.0;          ///< normalised sigma_min of J at the answer (estimate, upper bound)
+  /// Normalised sigma_min of J_q_x at the last Newton iterate (one step from the answer): an upper-bound
+  /// estimate by one warm-started inverse iteration, the exact SVD value below 4 * near_singular_sigma.
+  double sigma_min = 0.0;
   double disagreement = 0.0;       ///< d = |answer - prediction|
   double allowed_disagreement = 0.0;  ///< agreement_ratio * s + agreement_floor
 };
