@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <tuple>
 #include <vector>
 
+#include <Eigen/LU>
 #include <hexapod/hexapod.hpp>
 
 using namespace hexapod;
@@ -74,8 +76,26 @@ int main(int argc, char** argv) {
     return fr.residual_norm;
   });
 
+  // Second baseline: a bare Newton step loop (IK + Jacobian + LU, no checks), from the previous solution.
+  Pose bare_pose = motion(home, 0.0);
+  const Stats bare = run([&](const LegVector& q) {
+    Matrix6d J;
+    LegVector l;
+    double err = 0.0;
+    for (int it = 0; it < 6; ++it) {
+      platform.inverse_kinematics(bare_pose, l);
+      err = (l - q).cwiseAbs().maxCoeff();
+      if (err < 1e-13 && it > 0) break;
+      platform.jacobian(bare_pose, J);
+      const Vector6d dx = J.partialPivLu().solve(q - l);
+      bare_pose = retract(bare_pose, dx);
+    }
+    return err;
+  });
+
   std::printf("semi-regular industrial hexapod, %d cycles at 1 kHz, home z = %.3f\n", cycles, home.translation.z());
   print("plain Newton (previous solution)", base, base);
+  print("bare Newton step loop", bare, base);
   for (const auto& [name, predictor, guard] :
        {std::tuple{"tracker quadratic, guarded", Predictor::Quadratic, true},
         std::tuple{"tracker linear (eq. 22), guarded", Predictor::Linear, true},
@@ -97,6 +117,31 @@ int main(int argc, char** argv) {
     print(name, s, base);
     std::printf("   worst Newton iterations in a cycle: %d; cycles not ok: %d%s%s\n", worst_iterations, flagged,
                 flagged ? ", last: " : "", flagged ? to_string(last_flag) : "");
+  }
+
+  // Movement B on the division-point preset: the guard's extra solves at the two division points.
+  {
+    const StewartPlatform b = division_point_hexapod();
+    std::vector<LegVector> qb(4001);
+    for (int k = 0; k <= 4000; ++k) b.inverse_kinematics(paper_trajectory_pose(PaperTrajectory::B, 1e-3 * k), qb[k]);
+    StewartTracker tracker(b, paper_trajectory_pose(PaperTrajectory::B, 0.0));
+    TrackResult r;
+    std::vector<double> all, flagged;
+    const int repeats = std::max(1, cycles / 4000 / 4);
+    for (int rep = 0; rep < repeats; ++rep) {
+      tracker.reset(paper_trajectory_pose(PaperTrajectory::B, 0.0));
+      for (int k = 1; k <= 4000; ++k) {
+        const auto t0 = Clock::now();
+        tracker.update(qb[k], r);
+        const auto t1 = Clock::now();
+        const double dt = std::chrono::duration<double, std::nano>(t1 - t0).count();
+        all.push_back(dt);
+        if (r.solves > 1) flagged.push_back(dt);
+      }
+    }
+    std::printf("movement B, division-point preset, quadratic guarded, %d runs of 4000 cycles:\n", repeats);
+    print("  all cycles", stats(all), base);
+    if (!flagged.empty()) print("  cycles with guard re-solves", stats(flagged), base);
   }
   std::printf("checksum %.3g\n", checksum);
 }
