@@ -7,6 +7,7 @@ tables and draws the plots (matplotlib imported lazily).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence, Union
@@ -182,7 +183,8 @@ def plot_errors(result: Dict, path: Path, title: str) -> None:
 
 
 def slug(text: str) -> str:
-    return "".join(c if c.isalnum() else "_" for c in text.lower()).strip("_").replace("__", "_")
+    """'eq. 24 midpoint (reconstr.), guarded' -> 'eq_24_midpoint_reconstr_guarded'."""
+    return re.sub(r"[^0-9a-z]+", "_", text.lower()).strip("_")
 
 
 def write_report(out: Path, trajectories: Sequence[str] = ("A", "B"), plots: bool = True,
