@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fk_canonical.hpp"
+#include "fk_detail.hpp"
 #include "fk_formulations.hpp"
 #include "fk_solvers.hpp"
 #include "hexapod/errors.hpp"
@@ -95,7 +96,8 @@ SolverExit run_problem(const P& problem, const Pose& guess, Algorithm algorithm,
 
 }  // namespace
 
-Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const FkOptions& o, FkResult& out) noexcept {
+Status prepare_fk(const FkModel& m, const LegVector& q, const Pose& guess, const FkOptions& o, SolverSettings& s,
+                  FkResult& out) noexcept {
   out = FkResult{};
   out.T_base_platform = guess;
   out.residual_norm = std::numeric_limits<double>::quiet_NaN();
@@ -107,14 +109,40 @@ Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const F
     return out.status = Status::Unreachable;
   if (o.formulation == Formulation::Canonical && !m.canonical.supported) return out.status = Status::Unsupported;
   if (!lengths_reachable(m, q)) return out.status = Status::Unreachable;
-
-  SolverSettings s;
   s.max_iterations = o.max_iterations;
   s.max_evaluations = o.max_evaluations;
   const double scale = std::max(1.0, q.maxCoeff());
   s.residual_tolerance = o.residual_tolerance * scale;
   s.accept_tolerance = std::max(o.accept_tolerance * scale, s.residual_tolerance);
   s.step_tolerance = o.step_tolerance;
+  return out.status = Status::Ok;
+}
+
+Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, SolverExit exit, const SolverCounters& c,
+                 const FkOptions& o, FkResult& out) noexcept {
+  out.T_base_platform = answer;
+  out.iterations = c.iterations;
+  out.evaluations = c.evaluations;
+  out.status = status_of(exit);
+  // Judge the answer the same way for every formulation: length residual and sigma_min of J_q_x.
+  const LengthSO3Problem lengths{m, q};
+  Vector6d r;
+  Matrix6d J;
+  if (!answer.is_finite() || !lengths.jacobian(answer, r, J)) {
+    if (has_answer(out.status)) out.status = Status::MaxIterations;
+    return out.status;
+  }
+  out.residual_norm = r.cwiseAbs().maxCoeff();
+  if (o.compute_sigma_min) {
+    out.sigma_min = kinematic_metrics(J, m.characteristic_length).sigma_min;
+    if (out.status == Status::Ok && out.sigma_min < o.near_singular_sigma) out.status = Status::NearSingular;
+  }
+  return out.status;
+}
+
+Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const FkOptions& o, FkResult& out) noexcept {
+  SolverSettings s;
+  if (prepare_fk(m, q, guess, o, s, out) != Status::Ok) return out.status;
   SolverCounters c;
   Pose answer = guess;
   SolverExit exit = SolverExit::MaxIterations;
@@ -130,25 +158,7 @@ Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const F
       break;
     }
   }
-  out.T_base_platform = answer;
-  out.iterations = c.iterations;
-  out.evaluations = c.evaluations;
-  out.status = status_of(exit);
-
-  // Judge the answer the same way for every formulation: length residual and sigma_min of J_q_x.
-  const LengthSO3Problem lengths{m, q};
-  Vector6d r;
-  Matrix6d J;
-  if (!answer.is_finite() || !lengths.jacobian(answer, r, J)) {
-    if (has_answer(out.status)) out.status = Status::MaxIterations;
-    return out.status;
-  }
-  out.residual_norm = r.cwiseAbs().maxCoeff();
-  if (o.compute_sigma_min) {
-    out.sigma_min = kinematic_metrics(J, m.characteristic_length).sigma_min;
-    if (out.status == Status::Ok && out.sigma_min < o.near_singular_sigma) out.status = Status::NearSingular;
-  }
-  return out.status;
+  return finish_fk(m, q, answer, exit, c, o, out);
 }
 
 }  // namespace detail

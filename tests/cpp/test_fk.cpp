@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "fk_test_util.hpp"
 
@@ -62,7 +63,8 @@ TEST_CASE("Newton on SO(3) recovers random poses of paper type 1") {
 TEST_CASE("every formulation with Newton-Raphson recovers nearby poses") {
   for (const Formulation f : {Formulation::LengthSO3, Formulation::SquaredRpy, Formulation::Canonical,
                               Formulation::SquaredQuaternion}) {
-    CAPTURE(to_string(f));
+    const std::string name = to_string(f);
+    CAPTURE(name);
     FkOptions options;
     options.formulation = f;
     const RoundTrip r = round_trips(industrial_hexapod(), industrial_home(), 0.05, fk_test::deg(8), options,
@@ -81,7 +83,8 @@ TEST_CASE("every algorithm converges from a close start on F1 and on SO(3)") {
       options.max_iterations = 2000;
       options.max_evaluations = 200000;
       options.residual_tolerance = 1e-10;
-      CAPTURE(to_string(f));
+      const std::string name = to_string(f);
+    CAPTURE(name);
       CAPTURE(to_string(options.algorithm));
       const StewartPlatform platform = industrial_hexapod();
       const ForwardKinematics fk(platform, options);
@@ -177,7 +180,8 @@ TEST_CASE("bad input gives a defined status") {
     for (const Formulation f : {Formulation::LengthSO3, Formulation::SquaredRpy, Formulation::SquaredQuaternion}) {
       FkOptions options;
       options.formulation = f;
-      CAPTURE(to_string(f));
+      const std::string name = to_string(f);
+    CAPTURE(name);
       CHECK(fk.solve(q, guess, options, result) == Status::SingularJacobian);
     }
   }

@@ -1,0 +1,21 @@
+#pragma once
+// Shared by the hand-written solvers and the NLopt comparators (private header): the input checks
+// before a solve and the judging of its answer after it, so that every solver reports alike.
+
+#include "fk_solvers.hpp"
+#include "hexapod/fk/model.hpp"
+#include "hexapod/fk/options.hpp"
+
+namespace hexapod::detail {
+
+/// Checks lengths, guess and options; fills the solver settings. Returns Ok to go on, otherwise the
+/// status (already written into out, with out.T_base_platform = guess). Real-time safe.
+Status prepare_fk(const FkModel& model, const LegVector& lengths, const Pose& guess, const FkOptions& options,
+                  SolverSettings& settings, FkResult& out) noexcept;
+
+/// Writes answer, counters and status into out; residual_norm and sigma_min at the answer.
+/// Real-time safe.
+Status finish_fk(const FkModel& model, const LegVector& lengths, const Pose& answer, SolverExit exit,
+                 const SolverCounters& counters, const FkOptions& options, FkResult& out) noexcept;
+
+}  // namespace hexapod::detail
