@@ -120,7 +120,7 @@ Status prepare_fk(const FkModel& m, const LegVector& q, const Pose& guess, const
 
 Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, SolverExit exit, const SolverCounters& c,
                  const FkOptions& o, FkResult& out) noexcept {
-  out.T_base_platform = answer;
+  if (answer.is_finite()) out.T_base_platform = answer;  // else keep the initial guess
   out.iterations = c.iterations;
   out.evaluations = c.evaluations;
   out.status = status_of(exit);

@@ -6,6 +6,12 @@ experiment runners. Poses are 4x4 homogeneous matrices T_base_tool; angles are r
 """
 
 from ._core import (  # noqa: F401
+    Algorithm,
+    FkOptions,
+    FkResult,
+    Formulation,
+    ForwardKinematics,
+    GuidewayForwardKinematics,
     Constraint,
     GuidewayHexapod,
     HexapodError,
@@ -32,7 +38,22 @@ from ._core import (  # noqa: F401
     so3_log,
     xyz_rpy_from_pose,
 )
+try:  # the NLopt comparators are optional (built with HEXAPOD_BUILD_NLOPT)
+    from ._core import NloptAlgorithm, solve_nlopt_batch  # noqa: F401
+except ImportError:  # pragma: no cover
+    pass
 from .poses import pose_from_scipy, scipy_rotation  # noqa: F401
 from .presets import PRESETS, preset  # noqa: F401
+
+
+
+def forward_kinematics(model, lengths, initial_guess, options=None):
+    """Forward kinematics of one length set (a convenience; build a ForwardKinematics once for loops)."""
+    if isinstance(model, GuidewayHexapod):
+        solver = GuidewayForwardKinematics(model)
+    else:
+        solver = ForwardKinematics(model)
+    return solver.solve(lengths, initial_guess, options)
+
 
 __version__ = "0.1.0"

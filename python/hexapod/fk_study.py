@@ -1,0 +1,229 @@
+"""The static forward-kinematics study (paper section V): every formulation x solver on seeded random
+poses in the working area, from initial guesses at controlled distances from the truth.
+
+All solving and timing happens in C++ (``ForwardKinematics.solve_batch`` / ``solve_nlopt_batch``, each
+solve timed with a steady clock); this module only draws the poses, counts and writes the tables.
+A run counts as a success when its status is OK and its pose error (max over |dt|, |log(R R_true^T)|)
+is at most ``SUCCESS_ERROR``: converged, and to the true assembly mode.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import pathlib
+from dataclasses import dataclass
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from . import _core
+from .presets import preset
+
+SUCCESS_ERROR = 1e-6
+
+#: Working area per preset: half-width of the translation box and of each angle (rad), around home.
+WORKING_AREA: Dict[str, tuple] = {
+    "industrial": (0.1, math.radians(15.0)),
+    "paper-type1": (10.0, math.radians(15.0)),
+}
+
+#: Initial-guess distances: fraction of the translation half-width, rotation angle in degrees.
+DISTANCES = (("near", 0.1, 1.5), ("mid", 0.5, 7.5), ("far", 1.0, 15.0), ("very-far", 2.0, 30.0))
+
+
+@dataclass
+class Solver:
+    name: str
+    formulation: "_core.Formulation"
+    algorithm: object  # _core.Algorithm or _core.NloptAlgorithm
+    nlopt: bool
+
+
+def solvers(include_nlopt: bool = True) -> List[Solver]:
+    out = []
+    for f in _core.Formulation.__members__.values():
+        for a in _core.Algorithm.__members__.values():
+            out.append(Solver(f"{f} + {a}", f, a, False))
+        if include_nlopt and hasattr(_core, "NloptAlgorithm"):
+            for a in _core.NloptAlgorithm.__members__.values():
+                out.append(Solver(f"{f} + {a}", f, a, True))
+    return out
+
+
+def draw_cases(model, poses: int, seed: int, half_width: float, half_angle: float):
+    """Seeded random poses in the working area (in stroke) with their lengths."""
+    rng = np.random.default_rng(seed)
+    home = _core.xyz_rpy_from_pose(model.home_pose())
+    truths, lengths = [], []
+    while len(truths) < poses:
+        x = home + np.concatenate([rng.uniform(-half_width, half_width, 3), rng.uniform(-half_angle, half_angle, 3)])
+        T = _core.pose_from_xyz_rpy(x)
+        q = model.inverse_kinematics(T)
+        if np.all(q >= model.min_length) and np.all(q <= model.max_length):
+            truths.append(T)
+            lengths.append(q)
+    return np.array(truths), np.array(lengths), rng
+
+
+def guesses_at(truths: np.ndarray, rng, translation: float, angle_deg: float) -> np.ndarray:
+    """Each truth moved by exactly `translation` and rotated by exactly `angle_deg`, random directions."""
+    out = []
+    for T in truths:
+        v = rng.normal(size=3)
+        w = rng.normal(size=3)
+        twist = np.concatenate([translation * v / np.linalg.norm(v), math.radians(angle_deg) * w / np.linalg.norm(w)])
+        out.append(_core.retract(T, twist))
+    return np.array(out)
+
+
+def _pose_error(P: np.ndarray, T: np.ndarray) -> float:
+    try:
+        return float(np.abs(_core.pose_error(P, T)).max())
+    except _core.HexapodError:  # not a rigid pose: a diverged run
+        return math.inf
+
+
+def run_study(
+    preset_name: str = "industrial",
+    poses: int = 200,
+    seed: int = 1,
+    max_evaluations: int = 20000,
+    include_nlopt: bool = True,
+    progress=None,
+) -> List[dict]:
+    model = preset(preset_name)
+    half_width, half_angle = WORKING_AREA.get(preset_name, (0.1, math.radians(15.0)))
+    truths, lengths, rng = draw_cases(model, poses, seed, half_width, half_angle)
+    guesses = {name: guesses_at(truths, rng, frac * half_width, deg) for name, frac, deg in DISTANCES}
+    fk = _core.ForwardKinematics(model)
+    rows = []
+    for solver in solvers(include_nlopt):
+        if not fk.supports(solver.formulation):
+            continue
+        options = _core.FkOptions(
+            formulation=solver.formulation,
+            max_iterations=1000,
+            max_evaluations=max_evaluations,
+            residual_tolerance=1e-12,
+            compute_sigma_min=False,
+        )
+        for distance, _, _ in DISTANCES:
+            if solver.nlopt:
+                out = _core.solve_nlopt_batch(fk, lengths, guesses[distance], solver.algorithm, options, seed)
+            else:
+                options.algorithm = solver.algorithm
+                out = fk.solve_batch(lengths, guesses[distance], options)
+            errors = np.array([_pose_error(P, T) for P, T in zip(out["poses"], truths)])
+            ok = (out["status"] == 0) & (errors <= SUCCESS_ERROR)
+            rows.append(
+                {
+                    "formulation": str(solver.formulation),
+                    "algorithm": str(solver.algorithm),
+                    "real_time": not solver.nlopt,
+                    "distance": distance,
+                    "runs": len(truths),
+                    "success_rate": float(ok.mean()),
+                    "median_iterations": float(np.median(out["iterations"])),
+                    "median_evaluations": float(np.median(out["evaluations"])),
+                    "median_time_us": float(np.median(out["time_ns"]) / 1e3),
+                    "p99_time_us": float(np.quantile(out["time_ns"], 0.99) / 1e3),
+                    "median_error": float(np.median(errors[ok])) if ok.any() else float("nan"),
+                    "max_error": float(errors[ok].max()) if ok.any() else float("nan"),
+                }
+            )
+            if progress:
+                progress(rows[-1])
+    return rows
+
+
+def summary(rows: List[dict]) -> List[dict]:
+    """One row per combination over all distances, best first (success rate, then median time)."""
+    by: Dict[tuple, List[dict]] = {}
+    for r in rows:
+        by.setdefault((r["formulation"], r["algorithm"]), []).append(r)
+    out = []
+    for (f, a), rs in by.items():
+        out.append(
+            {
+                "formulation": f,
+                "algorithm": a,
+                "real_time": rs[0]["real_time"],
+                "success_rate": float(np.mean([r["success_rate"] for r in rs])),
+                "median_time_us": float(np.median([r["median_time_us"] for r in rs])),
+                "median_evaluations": float(np.median([r["median_evaluations"] for r in rs])),
+                "max_error": float(np.nanmax([r["max_error"] for r in rs])) if any(
+                    not math.isnan(r["max_error"]) for r in rs) else float("nan"),
+            }
+        )
+    out.sort(key=lambda r: (-round(r["success_rate"], 4), r["median_time_us"]))
+    return out
+
+
+def _fmt(v) -> str:
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "-"
+        return f"{v:.3g}" if abs(v) >= 1e-3 or v == 0 else f"{v:.1e}"
+    return str(v)
+
+
+def markdown_table(rows: List[dict]) -> str:
+    keys = list(rows[0].keys())
+    lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+    lines += ["| " + " | ".join(_fmt(r[k]) for k in keys) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def write_outputs(rows: List[dict], out_dir: pathlib.Path, title: str, command: str, plot: bool = True) -> List[pathlib.Path]:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = []
+    csv_path = out_dir / "fk_study.csv"
+    with csv_path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+    paths.append(csv_path)
+    best = summary(rows)
+    md = out_dir / "fk_study.md"
+    md.write_text(
+        f"# {title}\n\nRegenerate with `{command}`.\n\n"
+        f"Success = status OK and pose error <= {SUCCESS_ERROR:g}; times are per solve, measured in C++.\n\n"
+        "## Ranking (all distances)\n\n" + markdown_table(best) + "\n\n## Per initial-guess distance\n\n"
+        + markdown_table(rows) + "\n"
+    )
+    paths.append(md)
+    if plot:
+        paths.append(plot_study(rows, best, out_dir / "fk_study.png", title))
+    return paths
+
+
+def plot_study(rows: List[dict], best: List[dict], path: pathlib.Path, title: str) -> pathlib.Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = [f"{r['formulation']}\n{r['algorithm']}" for r in best]
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(max(10, 0.45 * len(names)), 8), sharex=True)
+    x = np.arange(len(names))
+    width = 0.27
+    for k, (distance, _, _) in enumerate(DISTANCES):
+        lookup = {(r["formulation"], r["algorithm"]): r for r in rows if r["distance"] == distance}
+        rates = [lookup[(b["formulation"], b["algorithm"])]["success_rate"] for b in best]
+        times = [lookup[(b["formulation"], b["algorithm"])]["median_time_us"] for b in best]
+        ax1.bar(x + (k - 1) * width, rates, width, label=distance)
+        ax2.bar(x + (k - 1) * width, times, width, label=distance)
+    ax1.set_ylabel("success rate")
+    ax1.legend(title="initial guess")
+    ax1.set_title(title)
+    ax2.set_yscale("log")
+    ax2.set_ylabel("median time per solve [us]")
+    ax2.set_xticks(x)
+    ax2.set_xticklabels(names, rotation=90, fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
