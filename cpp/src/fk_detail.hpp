@@ -2,6 +2,7 @@
 // Shared by the hand-written solvers and the NLopt comparators (private header): the input checks
 // before a solve and the judging of its answer after it, so that every solver reports alike.
 
+#include "fk_formulations.hpp"
 #include "fk_solvers.hpp"
 #include "hexapod/fk/model.hpp"
 #include "hexapod/fk/options.hpp"
@@ -15,7 +16,9 @@ Status prepare_fk(const FkModel& model, const LegVector& lengths, const Pose& gu
 
 /// Writes answer, counters and status into out; residual_norm and sigma_min at the answer.
 /// Real-time safe.
+/// `length_jacobian`, when valid, holds the length residuals and J_q_x already evaluated at answer.
 Status finish_fk(const FkModel& model, const LegVector& lengths, const Pose& answer, SolverExit exit,
-                 const SolverCounters& counters, const FkOptions& options, FkResult& out) noexcept;
+                 const SolverCounters& counters, const FkOptions& options, FkResult& out,
+                 const Evaluation<LengthSO3Problem>* length_jacobian = nullptr) noexcept;
 
 }  // namespace hexapod::detail

@@ -48,9 +48,18 @@ inline SolverExit stalled_exit(double error, const SolverSettings& s) noexcept {
 
 /// Newton-Raphson on the square system J dx = -r; with `constant_jacobian` the Jacobian of the
 /// initial guess is factorised once and kept (linear convergence, one residual per iteration).
+/// When `at_answer` is given and the solve converges on a fresh Jacobian, it receives r and J at the
+/// returned x (saves the caller one evaluation) and `at_answer->valid` is set.
+template <class P>
+struct Evaluation {
+  bool valid = false;
+  typename P::Vec r;
+  typename P::Mat J;
+};
+
 template <class P>
 SolverExit newton(const P& p, typename P::State& x, const SolverSettings& s, bool constant_jacobian,
-                  SolverCounters& c) noexcept {
+                  SolverCounters& c, Evaluation<P>* at_answer = nullptr) noexcept {
   typename P::Vec r, dx;
   typename P::Mat J;
   Eigen::PartialPivLU<typename P::Mat> lu;
@@ -60,7 +69,14 @@ SolverExit newton(const P& p, typename P::State& x, const SolverSettings& s, boo
     if (!(fresh ? p.jacobian(x, r, J) : p.residual(x, r))) return SolverExit::NonFinite;
     c.evaluations += fresh ? 2 : 1;
     const double error = p.error(r);
-    if (error <= s.residual_tolerance) return SolverExit::Converged;
+    if (error <= s.residual_tolerance) {
+      if (at_answer && fresh) {
+        at_answer->valid = true;
+        at_answer->r = r;
+        at_answer->J = J;
+      }
+      return SolverExit::Converged;
+    }
     if (fresh) {
       lu.compute(J);
       if (lu_is_singular(lu)) return SolverExit::Singular;

@@ -119,7 +119,7 @@ Status prepare_fk(const FkModel& m, const LegVector& q, const Pose& guess, const
 }
 
 Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, SolverExit exit, const SolverCounters& c,
-                 const FkOptions& o, FkResult& out) noexcept {
+                 const FkOptions& o, FkResult& out, const Evaluation<LengthSO3Problem>* length_jacobian) noexcept {
   if (answer.is_finite()) out.T_base_platform = answer;  // else keep the initial guess
   out.iterations = c.iterations;
   out.evaluations = c.evaluations;
@@ -128,7 +128,10 @@ Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, Solve
   const LengthSO3Problem lengths{m, q};
   Vector6d r;
   Matrix6d J;
-  if (!answer.is_finite() || !lengths.jacobian(answer, r, J)) {
+  if (length_jacobian && length_jacobian->valid) {
+    r = length_jacobian->r;
+    J = length_jacobian->J;
+  } else if (!answer.is_finite() || !lengths.jacobian(answer, r, J)) {
     if (has_answer(out.status)) out.status = Status::MaxIterations;
     return out.status;
   }
@@ -146,6 +149,12 @@ Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const F
   SolverCounters c;
   Pose answer = guess;
   SolverExit exit = SolverExit::MaxIterations;
+  if (o.formulation == Formulation::LengthSO3 && o.algorithm == Algorithm::NewtonRaphson) {  // the fast path
+    Evaluation<LengthSO3Problem> at_answer;
+    answer = guess;
+    exit = newton(LengthSO3Problem{m, q}, answer, s, false, c, &at_answer);
+    return finish_fk(m, q, answer, exit, c, o, out, &at_answer);
+  }
   switch (o.formulation) {
     case Formulation::LengthSO3: exit = run_problem(LengthSO3Problem{m, q}, guess, o.algorithm, s, c, answer); break;
     case Formulation::SquaredRpy: exit = run_problem(SquaredRpyProblem{m, q}, guess, o.algorithm, s, c, answer); break;

@@ -4,7 +4,8 @@ poses in the working area, from initial guesses at controlled distances from the
 All solving and timing happens in C++ (``ForwardKinematics.solve_batch`` / ``solve_nlopt_batch``, each
 solve timed with a steady clock); this module only draws the poses, counts and writes the tables.
 A run counts as a success when its status is OK and its pose error (max over |dt|, |log(R R_true^T)|)
-is at most ``SUCCESS_ERROR``: converged, and to the true assembly mode.
+is at most ``SUCCESS_ERROR``: converged, and to the true assembly mode. ``other_mode_rate`` counts the
+runs that converged (status OK) to another solution of the same lengths.
 """
 
 from __future__ import annotations
@@ -124,6 +125,7 @@ def run_study(
                     "distance": distance,
                     "runs": len(truths),
                     "success_rate": float(ok.mean()),
+                    "other_mode_rate": float(((out["status"] == 0) & (errors > SUCCESS_ERROR)).mean()),
                     "median_iterations": float(np.median(out["iterations"])),
                     "median_evaluations": float(np.median(out["evaluations"])),
                     "median_time_us": float(np.median(out["time_ns"]) / 1e3),
@@ -150,6 +152,7 @@ def summary(rows: List[dict]) -> List[dict]:
                 "algorithm": a,
                 "real_time": rs[0]["real_time"],
                 "success_rate": float(np.mean([r["success_rate"] for r in rs])),
+                "other_mode_rate": float(np.mean([r["other_mode_rate"] for r in rs])),
                 "median_time_us": float(np.median([r["median_time_us"] for r in rs])),
                 "median_evaluations": float(np.median([r["median_evaluations"] for r in rs])),
                 "max_error": float(np.nanmax([r["max_error"] for r in rs])) if any(
@@ -190,7 +193,9 @@ def write_outputs(rows: List[dict], out_dir: pathlib.Path, title: str, command: 
     md = out_dir / "fk_study.md"
     md.write_text(
         f"# {title}\n\nRegenerate with `{command}`.\n\n"
-        f"Success = status OK and pose error <= {SUCCESS_ERROR:g}; times are per solve, measured in C++.\n\n"
+        f"Success = status OK and pose error <= {SUCCESS_ERROR:g}; other_mode = status OK at another solution of the "
+        "same lengths (another assembly mode); times are per solve, measured in C++ (medians; the machine is shared, "
+        "so p99 includes preemption).\n\n"
         "## Ranking (all distances)\n\n" + markdown_table(best) + "\n\n## Per initial-guess distance\n\n"
         + markdown_table(rows) + "\n"
     )
@@ -209,13 +214,13 @@ def plot_study(rows: List[dict], best: List[dict], path: pathlib.Path, title: st
     names = [f"{r['formulation']}\n{r['algorithm']}" for r in best]
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(max(10, 0.45 * len(names)), 8), sharex=True)
     x = np.arange(len(names))
-    width = 0.27
+    width = 0.8 / len(DISTANCES)
     for k, (distance, _, _) in enumerate(DISTANCES):
         lookup = {(r["formulation"], r["algorithm"]): r for r in rows if r["distance"] == distance}
         rates = [lookup[(b["formulation"], b["algorithm"])]["success_rate"] for b in best]
         times = [lookup[(b["formulation"], b["algorithm"])]["median_time_us"] for b in best]
-        ax1.bar(x + (k - 1) * width, rates, width, label=distance)
-        ax2.bar(x + (k - 1) * width, times, width, label=distance)
+        ax1.bar(x + (k - 1.5) * width, rates, width, label=distance)
+        ax2.bar(x + (k - 1.5) * width, times, width, label=distance)
     ax1.set_ylabel("success rate")
     ax1.legend(title="initial guess")
     ax1.set_title(title)
