@@ -17,6 +17,7 @@ namespace {
 
 struct RoundTrip {
   int failures = 0;
+  int solved = 0;
   double worst_error = 0.0;
   int worst_iterations = 0;
 };
@@ -32,6 +33,7 @@ RoundTrip round_trips(const StewartPlatform& platform, const Pose& home, double 
     if (platform.inverse_kinematics(truth, q) != Status::Ok) continue;
     FkResult result;
     fk.solve(q, home, result);
+    ++out.solved;
     const double error = pose_error(result.T_base_platform, truth).cwiseAbs().maxCoeff();
     if (result.status != Status::Ok || !(error <= tolerance)) ++out.failures;
     if (result.status == Status::Ok) out.worst_error = std::max(out.worst_error, error);
@@ -48,7 +50,7 @@ TEST_CASE("Newton on SO(3) recovers random poses of the industrial hexapod to 1e
   CHECK(r.failures == 0);
   CHECK(r.worst_error <= 1e-12);
   CHECK(r.worst_iterations <= 10);
-  MESSAGE("industrial, length_so3 + NR: worst pose error " << r.worst_error << ", worst iterations "
+  MESSAGE("industrial, length_so3 + NR: " << r.solved << " round trips, worst pose error " << r.worst_error << ", worst iterations "
                                                             << r.worst_iterations);
 }
 
@@ -57,7 +59,7 @@ TEST_CASE("Newton on SO(3) recovers random poses of paper type 1") {
   const RoundTrip r =
       round_trips(platform, platform.home_pose(), 8.0, fk_test::deg(12), FkOptions{}, fk_test::samples(2000), 2, 1e-11);
   CHECK(r.failures == 0);
-  MESSAGE("paper type 1, length_so3 + NR: worst pose error " << r.worst_error);
+  MESSAGE("paper type 1, length_so3 + NR: " << r.solved << " round trips, worst pose error " << r.worst_error);
 }
 
 TEST_CASE("every formulation with Newton-Raphson recovers nearby poses") {
