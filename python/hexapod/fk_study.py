@@ -22,6 +22,8 @@ from . import _core
 from .presets import preset
 
 SUCCESS_ERROR = 1e-6
+#: The ranking lists the combinations with at least this success rate (all distances) fastest first.
+RANK_SUCCESS = 0.95
 
 #: Working area per preset: half-width of the translation box and of each angle (rad), around home.
 WORKING_AREA: Dict[str, tuple] = {
@@ -140,7 +142,8 @@ def run_study(
 
 
 def summary(rows: List[dict]) -> List[dict]:
-    """One row per combination over all distances, best first (success rate, then median time)."""
+    """One row per combination over all distances: those with at least RANK_SUCCESS success fastest first,
+    then the others by success rate."""
     by: Dict[tuple, List[dict]] = {}
     for r in rows:
         by.setdefault((r["formulation"], r["algorithm"]), []).append(r)
@@ -159,49 +162,55 @@ def summary(rows: List[dict]) -> List[dict]:
                     not math.isnan(r["max_error"]) for r in rs) else float("nan"),
             }
         )
-    out.sort(key=lambda r: (-round(r["success_rate"], 4), r["median_time_us"]))
+    out.sort(key=lambda r: (r["success_rate"] < RANK_SUCCESS, r["median_time_us"] if r["success_rate"] >= RANK_SUCCESS
+                            else -r["success_rate"]))
     return out
 
 
-def _fmt(v) -> str:
+def _cell(v):
     if isinstance(v, bool):
         return "yes" if v else "no"
     if isinstance(v, float):
         if math.isnan(v):
             return "-"
         return f"{v:.3g}" if abs(v) >= 1e-3 or v == 0 else f"{v:.1e}"
-    return str(v)
+    return v
 
 
-def markdown_table(rows: List[dict]) -> str:
+def _table(report, rows: List[dict], caption: str = "") -> None:
     keys = list(rows[0].keys())
-    lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
-    lines += ["| " + " | ".join(_fmt(r[k]) for k in keys) + " |" for r in rows]
-    return "\n".join(lines)
+    report.table(keys, [[_cell(r[k]) for k in keys] for r in rows], caption)
 
 
 def write_outputs(rows: List[dict], out_dir: pathlib.Path, title: str, command: str, plot: bool = True) -> List[pathlib.Path]:
-    out_dir.mkdir(parents=True, exist_ok=True)
-    paths = []
-    csv_path = out_dir / "fk_study.csv"
+    """fk_study.csv, fk_study.md + fk_study.html (shared Report), fk_study.png."""
+    from .report import Report
+
+    report = Report(out_dir, title)
+    csv_path = report.out_dir / "fk_study.csv"
     with csv_path.open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         writer.writeheader()
         writer.writerows(rows)
-    paths.append(csv_path)
     best = summary(rows)
-    md = out_dir / "fk_study.md"
-    md.write_text(
-        f"# {title}\n\nRegenerate with `{command}`.\n\n"
-        f"Success = status OK and pose error <= {SUCCESS_ERROR:g}; other_mode = status OK at another solution of the "
-        "same lengths (another assembly mode); times are per solve, measured in C++ (medians; the machine is shared, "
-        "so p99 includes preemption).\n\n"
-        "## Ranking (all distances)\n\n" + markdown_table(best) + "\n\n## Per initial-guess distance\n\n"
-        + markdown_table(rows) + "\n"
+    report.paragraph(f"Regenerate with `{command}`.")
+    report.paragraph(
+        f"Success = status OK and pose error <= {SUCCESS_ERROR:g}; other_mode = status OK at another solution of "
+        "the same lengths (another assembly mode); times are per solve, measured in C++ (medians; the machine is "
+        "shared, so p99 includes preemption)."
     )
-    paths.append(md)
+    report.heading("Ranking (all distances)")
+    report.paragraph(f"Combinations with success rate >= {RANK_SUCCESS:.0%} over all four distances, fastest "
+                     "first; then the others, most successful first.")
+    _table(report, best)
+    paths = [csv_path]
     if plot:
-        paths.append(plot_study(rows, best, out_dir / "fk_study.png", title))
+        png = plot_study(rows, best, report.figure_path("fk_study.png"), title)
+        report.figure(png, "Success rate and median time per solve, per initial-guess distance")
+        paths.append(png)
+    report.heading("Per initial-guess distance")
+    _table(report, rows)
+    paths.extend(report.write("fk_study"))
     return paths
 
 

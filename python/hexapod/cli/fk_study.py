@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pathlib
-import sys
 
 
 def register(subparsers) -> None:
@@ -21,14 +20,12 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from .. import fk_study
 
-    def progress(row):
-        print(
-            f"{row['formulation']:>18} + {row['algorithm']:<26} {row['distance']:>4}: "
-            f"success {row['success_rate']:6.1%}  median {row['median_time_us']:9.2f} us",
-            file=sys.stderr,
-        )
+    from ..progress import ProgressBar
 
-    rows = fk_study.run_study(args.preset, args.poses, args.seed, args.max_evaluations, not args.no_nlopt, progress)
+    total = len(fk_study.solvers(not args.no_nlopt)) * len(fk_study.DISTANCES)
+    with ProgressBar(total, "fk-study") as bar:
+        rows = fk_study.run_study(args.preset, args.poses, args.seed, args.max_evaluations, not args.no_nlopt,
+                                  lambda row: bar.advance())
     command = (
         f"hexapod fk-study --preset {args.preset} --poses {args.poses} --seed {args.seed} "
         f"--max-evaluations {args.max_evaluations}" + (" --no-nlopt" if args.no_nlopt else "") + f" --out {args.out}"
