@@ -1,6 +1,7 @@
 #include "hexapod/fk/forward_kinematics.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "fk_canonical.hpp"

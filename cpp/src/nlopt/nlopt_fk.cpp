@@ -1,6 +1,8 @@
 #include "hexapod/nlopt/nlopt_fk.hpp"
 
+#include <limits>
 #include <nlopt.hpp>
+#include <type_traits>
 #include <vector>
 
 #include "../fk_canonical.hpp"
