@@ -94,16 +94,20 @@ def run_study(
     max_evaluations: int = 20000,
     include_nlopt: bool = True,
     progress=None,
+    repeats: int = 3,
 ) -> List[dict]:
+    """Runs the grid. The solves are deterministic; only their times vary, so the whole grid is timed
+    `repeats` times, interleaved, and each case keeps its fastest time (the machine is shared: this
+    removes preemption from the medians without favouring the combinations that ran first)."""
     model = preset(preset_name)
     half_width, half_angle = WORKING_AREA.get(preset_name, (0.1, math.radians(15.0)))
     truths, lengths, rng = draw_cases(model, poses, seed, half_width, half_angle)
     guesses = {name: guesses_at(truths, rng, frac * half_width, deg) for name, frac, deg in DISTANCES}
     fk = _core.ForwardKinematics(model)
-    rows = []
-    for solver in solvers(include_nlopt):
-        if not fk.supports(solver.formulation):
-            continue
+    grid = [(solver, distance) for solver in solvers(include_nlopt) if fk.supports(solver.formulation)
+            for distance, _, _ in DISTANCES]
+
+    def solve(solver: Solver, distance: str) -> dict:
         options = _core.FkOptions(
             formulation=solver.formulation,
             max_iterations=1000,
@@ -111,33 +115,42 @@ def run_study(
             residual_tolerance=1e-12,
             compute_sigma_min=False,
         )
-        for distance, _, _ in DISTANCES:
-            if solver.nlopt:
-                out = _core.solve_nlopt_batch(fk, lengths, guesses[distance], solver.algorithm, options, seed)
-            else:
-                options.algorithm = solver.algorithm
-                out = fk.solve_batch(lengths, guesses[distance], options)
-            errors = np.array([_pose_error(P, T) for P, T in zip(out["poses"], truths)])
-            ok = (out["status"] == 0) & (errors <= SUCCESS_ERROR)
-            rows.append(
-                {
-                    "formulation": str(solver.formulation),
-                    "algorithm": str(solver.algorithm),
-                    "real_time": not solver.nlopt,
-                    "distance": distance,
-                    "runs": len(truths),
-                    "success_rate": float(ok.mean()),
-                    "other_mode_rate": float(((out["status"] == 0) & (errors > SUCCESS_ERROR)).mean()),
-                    "median_iterations": float(np.median(out["iterations"])),
-                    "median_evaluations": float(np.median(out["evaluations"])),
-                    "median_time_us": float(np.median(out["time_ns"]) / 1e3),
-                    "p99_time_us": float(np.quantile(out["time_ns"], 0.99) / 1e3),
-                    "median_error": float(np.median(errors[ok])) if ok.any() else float("nan"),
-                    "max_error": float(errors[ok].max()) if ok.any() else float("nan"),
-                }
-            )
+        if solver.nlopt:
+            return _core.solve_nlopt_batch(fk, lengths, guesses[distance], solver.algorithm, options, seed)
+        options.algorithm = solver.algorithm
+        return fk.solve_batch(lengths, guesses[distance], options)
+
+    results = []
+    for solver, distance in grid:
+        results.append(solve(solver, distance))
+        if progress:
+            progress()
+    for _ in range(repeats - 1):
+        for k, (solver, distance) in enumerate(grid):
+            results[k]["time_ns"] = np.minimum(results[k]["time_ns"], solve(solver, distance)["time_ns"])
             if progress:
-                progress(rows[-1])
+                progress()
+    rows = []
+    for (solver, distance), out in zip(grid, results):
+        errors = np.array([_pose_error(P, T) for P, T in zip(out["poses"], truths)])
+        ok = (out["status"] == 0) & (errors <= SUCCESS_ERROR)
+        rows.append(
+            {
+                "formulation": str(solver.formulation),
+                "algorithm": str(solver.algorithm),
+                "real_time": not solver.nlopt,
+                "distance": distance,
+                "runs": len(truths),
+                "success_rate": float(ok.mean()),
+                "other_mode_rate": float(((out["status"] == 0) & (errors > SUCCESS_ERROR)).mean()),
+                "median_iterations": float(np.median(out["iterations"])),
+                "median_evaluations": float(np.median(out["evaluations"])),
+                "median_time_us": float(np.median(out["time_ns"]) / 1e3),
+                "p99_time_us": float(np.quantile(out["time_ns"], 0.99) / 1e3),
+                "median_error": float(np.median(errors[ok])) if ok.any() else float("nan"),
+                "max_error": float(errors[ok].max()) if ok.any() else float("nan"),
+            }
+        )
     return rows
 
 
@@ -196,8 +209,8 @@ def write_outputs(rows: List[dict], out_dir: pathlib.Path, title: str, command: 
     report.paragraph(f"Regenerate with `{command}`.")
     report.paragraph(
         f"Success = status OK and pose error <= {SUCCESS_ERROR:g}; other_mode = status OK at another solution of "
-        "the same lengths (another assembly mode); times are per solve, measured in C++ (medians; the machine is "
-        "shared, so p99 includes preemption)."
+        "the same lengths (another assembly mode); times are per solve, measured in C++ (each case's fastest of "
+        "`repeats` interleaved runs; medians and p99 over the cases)."
     )
     report.heading("Ranking (all distances)")
     report.paragraph(f"Combinations with success rate >= {RANK_SUCCESS:.0%} over all four distances, fastest "
