@@ -1,0 +1,17 @@
+#pragma once
+// Private helpers shared by the all_solutions_*.cpp files.
+
+#include <array>
+
+#include "hexapod/all_solutions/homotopy.hpp"
+
+namespace hexapod::all_solutions::detail {
+
+using Quat = std::array<Complex, 4>;
+
+/// w = g + e p - b e (quaternion products, p and b pure).
+void leg_terms(const Complex* e, const Complex* g, const ComplexPoint& b, const ComplexPoint& p, Quat& w) noexcept;
+/// b w - w p: half the gradient of w.w with respect to e.
+void leg_gradient_e(const Quat& w, const ComplexPoint& b, const ComplexPoint& p, Quat& out) noexcept;
+
+}  // namespace hexapod::all_solutions::detail

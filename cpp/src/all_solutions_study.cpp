@@ -1,0 +1,105 @@
+// The Study-parameter system of the 6-6 forward kinematics (see all_solutions/homotopy.hpp).
+
+#include <cmath>
+
+#include "all_solutions_internal.hpp"
+
+namespace hexapod::all_solutions {
+
+namespace detail {
+
+void leg_terms(const Complex* e, const Complex* g, const ComplexPoint& b, const ComplexPoint& p, Quat& w) noexcept {
+  // w = g + e p - b e with p, b pure quaternions.
+  const Complex ep0 = -(e[1] * p[0] + e[2] * p[1] + e[3] * p[2]);
+  const Complex be0 = -(b[0] * e[1] + b[1] * e[2] + b[2] * e[3]);
+  w[0] = g[0] + ep0 - be0;
+  // vector part: e0 p + ev x p - (e0 b + b x ev)
+  w[1] = g[1] + e[0] * (p[0] - b[0]) + (e[2] * p[2] - e[3] * p[1]) - (b[1] * e[3] - b[2] * e[2]);
+  w[2] = g[2] + e[0] * (p[1] - b[1]) + (e[3] * p[0] - e[1] * p[2]) - (b[2] * e[1] - b[0] * e[3]);
+  w[3] = g[3] + e[0] * (p[2] - b[2]) + (e[1] * p[1] - e[2] * p[0]) - (b[0] * e[2] - b[1] * e[1]);
+}
+
+void leg_gradient_e(const Quat& w, const ComplexPoint& b, const ComplexPoint& p, Quat& out) noexcept {
+  // d(w.w)/de / 2 = b w - w p (the adjoints of left/right multiplication by pure b, p).
+  // b w = (-b.wv, w0 b + b x wv);  w p = (-wv.p, w0 p + wv x p)
+  out[0] = -(b[0] * w[1] + b[1] * w[2] + b[2] * w[3]) + (w[1] * p[0] + w[2] * p[1] + w[3] * p[2]);
+  out[1] = w[0] * (b[0] - p[0]) + (b[1] * w[3] - b[2] * w[2]) - (w[2] * p[2] - w[3] * p[1]);
+  out[2] = w[0] * (b[1] - p[1]) + (b[2] * w[1] - b[0] * w[3]) - (w[3] * p[0] - w[1] * p[2]);
+  out[3] = w[0] * (b[2] - p[2]) + (b[0] * w[2] - b[1] * w[1]) - (w[1] * p[1] - w[2] * p[0]);
+}
+
+}  // namespace detail
+
+StudyVector evaluate(const StudyParameters& P, const StudyVector& chart, const StudyVector& x) noexcept {
+  StudyVector F;
+  const Complex* e = x.data();
+  const Complex* g = x.data() + 4;
+  const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
+  F[0] = e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3];
+  for (int i = 0; i < 6; ++i) {
+    detail::Quat w;
+    detail::leg_terms(e, g, P.base[i], P.platform[i], w);
+    F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
+  }
+  F[7] = chart.cwiseProduct(x).sum() - Complex(1.0);
+  return F;
+}
+
+void evaluate_with_jacobian(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
+                            StudyMatrix& J) noexcept {
+  const Complex* e = x.data();
+  const Complex* g = x.data() + 4;
+  const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
+  F[0] = e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3];
+  for (int k = 0; k < 4; ++k) {
+    J(0, k) = g[k];
+    J(0, 4 + k) = e[k];
+  }
+  for (int i = 0; i < 6; ++i) {
+    detail::Quat w, ge;
+    detail::leg_terms(e, g, P.base[i], P.platform[i], w);
+    detail::leg_gradient_e(w, P.base[i], P.platform[i], ge);
+    F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
+    for (int k = 0; k < 4; ++k) {
+      J(1 + i, k) = 2.0 * (ge[k] - P.length_sq[i] * e[k]);
+      J(1 + i, 4 + k) = 2.0 * w[k];
+    }
+  }
+  F[7] = chart.cwiseProduct(x).sum() - Complex(1.0);
+  J.row(7) = chart.transpose();
+}
+
+bool solve_linear(StudyMatrix& A, StudyVector& b) noexcept {
+  constexpr int n = 8;
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    double best = std::norm(A(c, c));
+    for (int r = c + 1; r < n; ++r) {
+      const double v = std::norm(A(r, c));
+      if (v > best) {
+        best = v;
+        pivot = r;
+      }
+    }
+    if (!(best > 0.0) || !std::isfinite(best)) return false;
+    if (pivot != c) {
+      A.row(c).swap(A.row(pivot));
+      std::swap(b[c], b[pivot]);
+    }
+    const Complex inv = 1.0 / A(c, c);
+    for (int r = c + 1; r < n; ++r) {
+      const Complex f = A(r, c) * inv;
+      if (f == Complex(0.0)) continue;
+      for (int k = c + 1; k < n; ++k) A(r, k) -= f * A(c, k);
+      b[r] -= f * b[c];
+    }
+  }
+  for (int c = n - 1; c >= 0; --c) {
+    Complex s = b[c];
+    for (int k = c + 1; k < n; ++k) s -= A(c, k) * b[k];
+    b[c] = s / A(c, c);
+  }
+  return true;
+}
+
+}  // namespace hexapod::all_solutions
