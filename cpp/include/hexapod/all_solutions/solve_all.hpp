@@ -1,0 +1,77 @@
+#pragma once
+// All assembly modes: every real forward-kinematics solution of a general 6-6 Stewart platform.
+// Method (docs/all_solutions.md): a parameter homotopy in Study parameters from a stored generic
+// complex instance with its 40 solutions to the target, then Newton polish of each real end point
+// on the leg-length residuals. Set-up path: allocates, not real-time.
+
+#include <limits>
+#include <vector>
+
+#include "hexapod/pose.hpp"
+#include "hexapod/status.hpp"
+#include "hexapod/stewart.hpp"
+#include "hexapod/types.hpp"
+
+namespace hexapod {
+
+/// One real solution (assembly mode).
+struct AssemblyMode {
+  Pose T_base_tool;            ///< the pose, in the platform's tool frame (as inverse_kinematics takes it)
+  double residual_norm = 0.0;  ///< max_i |q_i(T) - L_i| after the polish
+  double sigma_min = 0.0;      ///< smallest singular value of J_q_x (characteristic length): 0 = singular
+  bool feasible = false;       ///< check_constraints(T) == None: stroke, joint cones, strut collision
+};
+
+/// How complete the answer is.
+struct AllSolutionsReport {
+  int num_paths = 0;        ///< paths tracked per attempt (40, the generic count)
+  int num_finite = 0;       ///< distinct finite, nonsingular complex solutions found
+  int num_real = 0;         ///< distinct real solutions (= solutions.size())
+  int num_at_infinity = 0;  ///< paths that ended at infinity (e.e = 0) in the last attempt
+  int num_singular = 0;     ///< paths that ended at a singular point in the last attempt
+  int num_failed = 0;       ///< paths the tracker gave up on in the last attempt
+  int attempts = 0;         ///< homotopies run (a retry uses a new gamma)
+  /// True when 40 distinct nonsingular finite solutions were found: the generic count is an upper
+  /// bound on the isolated nonsingular solutions, so none is missing.
+  bool complete = false;
+};
+
+struct AllSolutionsResult {
+  Status status = Status::Ok;           ///< Ok, or InvalidInput (non-finite or non-positive lengths)
+  std::vector<AssemblyMode> solutions;  ///< real solutions, sorted by descending z of the tool
+  AllSolutionsReport report;
+};
+
+struct AllSolutionsOptions {
+  int max_attempts = 3;              ///< homotopies with new gammas while paths fail or collide
+  double max_residual = 1e-9;        ///< accept a polished real pose when max |q_i - L_i| <= this
+                                     ///< times max(1, geometry scale)
+  double imaginary_tolerance = 1e-5; ///< relative imaginary part below which an end point is a real candidate
+};
+
+/// Every real solution for `lengths`. Lengths with no real solution give an empty list and
+/// status Ok; non-finite or non-positive lengths give status InvalidInput.
+AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& lengths,
+                             const AllSolutionsOptions& options = {});
+
+/// solve_all for many length sets, spread over `num_threads` threads (0 = hardware concurrency).
+std::vector<AllSolutionsResult> solve_all_batch(const StewartPlatform& platform, const std::vector<LegVector>& lengths,
+                                                int num_threads = 0, const AllSolutionsOptions& options = {});
+
+/// An assembly mode seen from a current pose.
+struct NearbyAssemblyMode {
+  AssemblyMode mode;
+  Vector6d error = Vector6d::Zero();  ///< pose_error(mode, current): (dt, so3_log(R_mode R_current^T))
+  /// sqrt(|dt|^2 + (characteristic_length * |dtheta|)^2): a rotation counts as the motion of a
+  /// platform joint at the characteristic radius.
+  double distance = 0.0;
+};
+
+/// The assembly modes for `lengths` sorted by distance from `current` (the first one is normally
+/// the branch the current pose is on). For a tracker that flags an ambiguous branch.
+std::vector<NearbyAssemblyMode> nearby_assembly_modes(const StewartPlatform& platform, const LegVector& lengths,
+                                                      const Pose& current,
+                                                      double max_distance = std::numeric_limits<double>::infinity(),
+                                                      const AllSolutionsOptions& options = {});
+
+}  // namespace hexapod

@@ -1,0 +1,213 @@
+// solve_all: parameter homotopy from the stored start system, real extraction, Newton polish,
+// merging of duplicates, completeness report (see all_solutions/solve_all.hpp).
+
+#include "hexapod/all_solutions/solve_all.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include <Eigen/LU>
+
+#include "hexapod/all_solutions/homotopy.hpp"
+#include "hexapod/metrics.hpp"
+
+namespace hexapod {
+namespace {
+
+using all_solutions::Complex;
+using all_solutions::PathEnd;
+using all_solutions::PathResult;
+using all_solutions::StudyParameters;
+using all_solutions::StudyVector;
+
+// The target in normalised coordinates: anchors centred on their centroids and everything divided
+// by `scale`, so that the homotopy works on numbers of order one.
+struct Normalisation {
+  Vector3d base_centre, platform_centre;
+  double scale = 1.0;
+};
+
+StudyParameters target_parameters(const StewartPlatform& platform, const LegVector& lengths, Normalisation& n) {
+  const Anchors& b = platform.base_anchors();
+  const Anchors& p = platform.platform_anchors();
+  n.base_centre = b.rowwise().mean();
+  n.platform_centre = p.rowwise().mean();
+  const Anchors bc = b.colwise() - n.base_centre, pc = p.colwise() - n.platform_centre;
+  n.scale = std::max({bc.colwise().norm().maxCoeff(), pc.colwise().norm().maxCoeff(), lengths.maxCoeff()});
+  StudyParameters P;
+  for (int i = 0; i < 6; ++i) {
+    P.base[i] = (bc.col(i) / n.scale).cast<Complex>();
+    P.platform[i] = (pc.col(i) / n.scale).cast<Complex>();
+    P.length_sq[i] = (lengths[i] / n.scale) * (lengths[i] / n.scale);
+  }
+  return P;
+}
+
+bool same_point(const StudyVector& a, const StudyVector& b) { return (a - b).norm() <= 1e-7 * (1.0 + a.norm()); }
+
+// A real pose from a complex end point, or false when it is not (close to) real.
+bool real_pose(const StudyVector& x, const Normalisation& n, double imaginary_tolerance, Pose& T) {
+  int k = 0;
+  for (int j = 1; j < 4; ++j)
+    if (std::abs(x[j]) > std::abs(x[k])) k = j;
+  const StudyVector y = x / x[k];  // a real point of P^7 times a complex number: divide it out
+  if (!(y.imag().norm() <= imaginary_tolerance * y.norm())) return false;
+  Eigen::Vector4d e = y.head<4>().real(), g = y.tail<4>().real();
+  const double ne = e.norm();
+  e /= ne;
+  g /= ne;
+  // t = g e^-1 = g conj(e) for a unit quaternion: vector part of the product.
+  const Vector3d ev = e.tail<3>(), gv = g.tail<3>();
+  const Vector3d t = e[0] * gv - g[0] * ev - gv.cross(ev);
+  T.rotation = rotation_from_quaternion(e);
+  T.translation = n.scale * t + n.base_centre - T.rotation * n.platform_centre;
+  return T.is_finite();
+}
+
+// Newton on the length residuals q(T) - L in the pose's twist coordinates.
+double polish(const StewartPlatform& platform, const LegVector& lengths, Pose& T) {
+  LegVector q;
+  double residual = HUGE_VAL;
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    platform.inverse_kinematics(T, q);
+    const double r = (q - lengths).cwiseAbs().maxCoeff();
+    if (!std::isfinite(r)) return HUGE_VAL;
+    if (r >= residual && r < 1e-12 * lengths.maxCoeff()) break;  // converged to rounding level
+    residual = r;
+    Matrix6d J;
+    if (platform.jacobian(T, J) != Status::Ok) return HUGE_VAL;
+    const Eigen::PartialPivLU<Matrix6d> lu(J);
+    const Vector6d dx = lu.solve(lengths - q);
+    if (!dx.allFinite()) break;
+    T = retract(T, dx);
+    if (dx.norm() <= 1e-15 * lengths.maxCoeff()) {
+      platform.inverse_kinematics(T, q);
+      residual = (q - lengths).cwiseAbs().maxCoeff();
+      break;
+    }
+  }
+  platform.inverse_kinematics(T, q);
+  return std::min(residual, (q - lengths).cwiseAbs().maxCoeff());
+}
+
+double pose_distance(const Pose& a, const Pose& b, double characteristic_length) {
+  const Vector6d e = pose_error(a, b);
+  return std::hypot(e.head<3>().norm(), characteristic_length * e.tail<3>().norm());
+}
+
+}  // namespace
+
+AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& lengths,
+                             const AllSolutionsOptions& options) {
+  AllSolutionsResult result;
+  if (!lengths.allFinite() || !(lengths.array() > 0.0).all()) {
+    result.status = Status::InvalidInput;
+    return result;
+  }
+  const all_solutions::StartSystem& start = all_solutions::stored_start_system();
+  Normalisation n;
+  const StudyParameters target = target_parameters(platform, lengths, n);
+
+  // Track every start solution; retry with another gamma while paths fail or two paths collide.
+  std::vector<StudyVector> finite, candidates;  // distinct nonsingular / all finite end points
+  const Complex gammas[] = {std::polar(1.0, 2.0), std::polar(1.0, -1.1), std::polar(1.0, 0.55), std::polar(1.0, -2.6)};
+  const int max_attempts = std::clamp(options.max_attempts, 1, 4);
+  for (int attempt = 0; attempt < max_attempts; ++attempt) {
+    AllSolutionsReport& r = result.report;
+    r.attempts = attempt + 1;
+    r.num_paths = static_cast<int>(start.solutions.size());
+    r.num_at_infinity = r.num_singular = r.num_failed = 0;
+    bool collided = false;
+    std::vector<StudyVector> this_attempt;
+    for (const StudyVector& x0 : start.solutions) {
+      const PathResult path = all_solutions::track_path(start.parameters, target, start.chart, gammas[attempt], x0);
+      switch (path.end) {
+        case PathEnd::Finite: {
+          const bool seen = std::any_of(this_attempt.begin(), this_attempt.end(),
+                                        [&](const StudyVector& y) { return same_point(path.x, y); });
+          collided = collided || seen;
+          this_attempt.push_back(path.x);
+          if (std::none_of(finite.begin(), finite.end(), [&](const StudyVector& y) { return same_point(path.x, y); }))
+            finite.push_back(path.x);
+          break;
+        }
+        case PathEnd::Singular:
+          ++r.num_singular;
+          candidates.push_back(path.x);  // may be a real multiple solution: let the polish decide
+          break;
+        case PathEnd::AtInfinity: ++r.num_at_infinity; break;
+        case PathEnd::Failed: ++r.num_failed; break;
+      }
+    }
+    r.num_finite = static_cast<int>(finite.size());
+    if (r.num_finite == all_solutions::kGenericSolutionCount || (r.num_failed == 0 && !collided)) break;
+  }
+  result.report.complete = result.report.num_finite == all_solutions::kGenericSolutionCount;
+
+  // Real solutions: real end points, polished and merged.
+  candidates.insert(candidates.begin(), finite.begin(), finite.end());
+  const double tolerance = options.max_residual * std::max(1.0, n.scale);
+  const double merge = 1e-7 * n.scale;
+  const double lc = platform.characteristic_length();
+  for (const StudyVector& x : candidates) {
+    Pose T;
+    if (!real_pose(x, n, options.imaginary_tolerance, T)) continue;
+    const double residual = polish(platform, lengths, T);
+    if (!(residual <= tolerance)) continue;
+    if (std::any_of(result.solutions.begin(), result.solutions.end(),
+                    [&](const AssemblyMode& m) { return pose_distance(m.T_base_tool, T, lc) <= merge; }))
+      continue;
+    AssemblyMode mode;
+    mode.T_base_tool = T;
+    mode.residual_norm = residual;
+    Matrix6d J;
+    platform.jacobian(T, J);
+    mode.sigma_min = kinematic_metrics(J, lc).sigma_min;
+    mode.feasible = platform.check_constraints(T) == Constraint::None;
+    result.solutions.push_back(mode);
+  }
+  std::sort(result.solutions.begin(), result.solutions.end(), [](const AssemblyMode& a, const AssemblyMode& b) {
+    return a.T_base_tool.translation.z() > b.T_base_tool.translation.z();
+  });
+  result.report.num_real = static_cast<int>(result.solutions.size());
+  return result;
+}
+
+std::vector<AllSolutionsResult> solve_all_batch(const StewartPlatform& platform, const std::vector<LegVector>& lengths,
+                                                int num_threads, const AllSolutionsOptions& options) {
+  std::vector<AllSolutionsResult> results(lengths.size());
+  all_solutions::stored_start_system();  // build the static start system before the threads start
+  int threads = num_threads > 0 ? num_threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min<int>(threads, static_cast<int>(lengths.size()));
+  auto work = [&](int first) {
+    for (std::size_t i = static_cast<std::size_t>(first); i < lengths.size(); i += static_cast<std::size_t>(threads))
+      results[i] = solve_all(platform, lengths[i], options);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  if (threads > 0) work(0);
+  for (std::thread& t : pool) t.join();
+  return results;
+}
+
+std::vector<NearbyAssemblyMode> nearby_assembly_modes(const StewartPlatform& platform, const LegVector& lengths,
+                                                      const Pose& current, double max_distance,
+                                                      const AllSolutionsOptions& options) {
+  std::vector<NearbyAssemblyMode> modes;
+  if (!current.is_finite()) return modes;
+  const AllSolutionsResult all = solve_all(platform, lengths, options);
+  const double lc = platform.characteristic_length();
+  for (const AssemblyMode& m : all.solutions) {
+    NearbyAssemblyMode nearby;
+    nearby.mode = m;
+    nearby.error = pose_error(m.T_base_tool, current);
+    nearby.distance = std::hypot(nearby.error.head<3>().norm(), lc * nearby.error.tail<3>().norm());
+    if (nearby.distance <= max_distance) modes.push_back(nearby);
+  }
+  std::sort(modes.begin(), modes.end(),
+            [](const NearbyAssemblyMode& a, const NearbyAssemblyMode& b) { return a.distance < b.distance; });
+  return modes;
+}
+
+}  // namespace hexapod

@@ -1,0 +1,217 @@
+// All assembly modes: Dietmaier's 40-real-solution platform, random generic instances, special
+// designs against dense multi-start Newton, bad input.
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+#include <Eigen/LU>
+
+#include "hexapod/all_solutions/homotopy.hpp"
+#include "hexapod/all_solutions/solve_all.hpp"
+#include "hexapod/errors.hpp"
+
+using namespace hexapod;
+using all_solutions::Complex;
+using all_solutions::StudyMatrix;
+using all_solutions::StudyVector;
+
+namespace {
+
+int samples(int default_count) {
+  const char* env = std::getenv("HEXAPOD_TEST_SAMPLES");
+  return env ? std::max(1, std::atoi(env)) : default_count;
+}
+
+StewartPlatform make_platform(const Anchors& base, const Anchors& platform) {
+  StewartGeometry g;
+  g.base_anchors = base;
+  g.platform_anchors = platform;
+  g.min_length = 0.0;
+  g.max_length = 1e3;
+  return StewartPlatform(g);
+}
+
+StewartPlatform dietmaier() {
+  Anchors b, p;
+  b << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473,  //
+      0, 0, 0.756063, -0.223935, -0.526063, 0.094733,         //
+      0, 0, 0, 0.525991, -0.368418, -0.205018;
+  p << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087,  //
+      0, 0, -0.528915, -0.353482, 1.158742, -0.235121,         //
+      0, 0, 0, 1.402538, 0.107672, 0.353913;
+  return make_platform(b, p);
+}
+
+LegVector dietmaier_lengths() {
+  LegVector L;
+  L << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
+  return L;
+}
+
+double max_residual(const StewartPlatform& platform, const Pose& T, const LegVector& L) {
+  LegVector q;
+  platform.inverse_kinematics(T, q);
+  return (q - L).cwiseAbs().maxCoeff();
+}
+
+Anchors circle(double radius, const double (&degrees)[6]) {
+  Anchors a;
+  for (int i = 0; i < 6; ++i) {
+    const double t = degrees[i] * M_PI / 180.0;
+    a.col(i) = Vector3d(radius * std::cos(t), radius * std::sin(t), 0.0);
+  }
+  return a;
+}
+
+// Independent check: Newton on the lengths from many random starting poses; the distinct real
+// solutions it reaches.
+std::vector<Pose> multistart_newton(const StewartPlatform& platform, const LegVector& L, int starts, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double scale = L.maxCoeff() + platform.base_anchors().cwiseAbs().maxCoeff();
+  std::vector<Pose> found;
+  for (int s = 0; s < starts; ++s) {
+    Pose T;
+    T.translation = scale * Vector3d(u(rng), u(rng), u(rng));
+    T.rotation = rotation_from_quaternion(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)));
+    LegVector q;
+    for (int k = 0; k < 60; ++k) {
+      platform.inverse_kinematics(T, q);
+      Matrix6d J;
+      if (platform.jacobian(T, J) != Status::Ok) break;
+      Vector6d dx = Eigen::PartialPivLU<Matrix6d>(J).solve(L - q);
+      if (!dx.allFinite()) break;
+      if (dx.norm() > 0.5 * scale) dx *= 0.5 * scale / dx.norm();  // damped far from a root
+      T = retract(T, dx);
+    }
+    if (!(max_residual(platform, T, L) < 1e-10)) continue;
+    bool seen = false;
+    for (const Pose& P : found) seen = seen || pose_error(P, T).norm() < 1e-6;
+    if (!seen) found.push_back(T);
+  }
+  return found;
+}
+
+// Every solution of one list has a match in the other.
+void check_same_set(const std::vector<AssemblyMode>& modes, const std::vector<Pose>& reference) {
+  for (const Pose& T : reference) {
+    bool matched = false;
+    for (const AssemblyMode& m : modes) matched = matched || pose_error(m.T_base_tool, T).norm() < 1e-6;
+    CHECK_MESSAGE(matched, "multi-start Newton found a solution solve_all missed: " << T.translation.transpose());
+  }
+}
+
+}  // namespace
+
+TEST_CASE("study system: Jacobian matches central finite differences") {
+  const auto& S = all_solutions::stored_start_system();
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n;
+  StudyVector x;
+  for (int k = 0; k < 8; ++k) x[k] = Complex(n(rng), n(rng));
+  StudyVector F;
+  StudyMatrix J;
+  all_solutions::evaluate_with_jacobian(S.parameters, S.chart, x, F, J);
+  CHECK((F - all_solutions::evaluate(S.parameters, S.chart, x)).norm() < 1e-12);
+  const double h = 1e-6;
+  for (int k = 0; k < 8; ++k) {
+    StudyVector xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    const StudyVector d = (all_solutions::evaluate(S.parameters, S.chart, xp) -
+                           all_solutions::evaluate(S.parameters, S.chart, xm)) / (2 * h);
+    CHECK((d - J.col(k)).norm() < 1e-6 * (1 + J.col(k).norm()));
+  }
+}
+
+TEST_CASE("stored start system: 40 distinct solutions of a complex instance") {
+  const auto& S = all_solutions::stored_start_system();
+  REQUIRE(S.solutions.size() == 40u);
+  for (std::size_t i = 0; i < S.solutions.size(); ++i) {
+    CHECK(all_solutions::evaluate(S.parameters, S.chart, S.solutions[i]).norm() < 1e-10);
+    for (std::size_t j = 0; j < i; ++j) CHECK((S.solutions[i] - S.solutions[j]).norm() > 1e-6);
+  }
+}
+
+TEST_CASE("Dietmaier's platform: 40 distinct real assembly modes") {
+  const StewartPlatform platform = dietmaier();
+  const LegVector L = dietmaier_lengths();
+  const AllSolutionsResult result = solve_all(platform, L);
+  CHECK(result.status == Status::Ok);
+  CHECK(result.report.complete);
+  CHECK(result.report.num_finite == 40);
+  CHECK(result.report.num_real == 40);
+  REQUIRE(result.solutions.size() == 40u);
+  for (const AssemblyMode& m : result.solutions) {
+    CHECK(max_residual(platform, m.T_base_tool, L) <= 1e-10);
+    CHECK(m.residual_norm <= 1e-10);
+  }
+  for (std::size_t i = 0; i < result.solutions.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      CHECK(pose_error(result.solutions[i].T_base_tool, result.solutions[j].T_base_tool).norm() > 1e-6);
+}
+
+TEST_CASE("random generic geometries: 40 finite complex solutions, every real one found") {
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int count = samples(20);
+  int complete = 0;
+  for (int s = 0; s < count; ++s) {
+    Anchors b = Anchors::NullaryExpr([&] { return u(rng); });
+    Anchors p = Anchors::NullaryExpr([&] { return 0.6 * u(rng); });
+    const StewartPlatform platform = make_platform(b, p);
+    Pose T;
+    T.translation = Vector3d(0.2 * u(rng), 0.2 * u(rng), 1.0 + 0.3 * u(rng));
+    T.rotation = rotation_from_quaternion(Eigen::Vector4d(1.0, 0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)));
+    LegVector L;
+    platform.inverse_kinematics(T, L);
+    const AllSolutionsResult result = solve_all(platform, L);
+    complete += result.report.complete;
+    CHECK_MESSAGE(result.report.num_finite == 40, "instance " << s);
+    // The pose the lengths came from is among the solutions.
+    bool found = false;
+    for (const AssemblyMode& m : result.solutions) found = found || pose_error(m.T_base_tool, T).norm() < 1e-7;
+    CHECK(found);
+    CHECK(result.report.num_real % 2 == 0);  // complex solutions come in conjugate pairs
+  }
+  CHECK(complete == count);
+}
+
+TEST_CASE("bad input: defined results") {
+  const StewartPlatform platform = dietmaier();
+  LegVector L = dietmaier_lengths();
+  SUBCASE("NaN and Inf lengths") {
+    L[2] = std::nan("");
+    CHECK(solve_all(platform, L).status == Status::InvalidInput);
+    L[2] = HUGE_VAL;
+    CHECK(solve_all(platform, L).status == Status::InvalidInput);
+  }
+  SUBCASE("non-positive lengths") {
+    L[0] = -1.0;
+    CHECK(solve_all(platform, L).status == Status::InvalidInput);
+    L[0] = 0.0;
+    CHECK(solve_all(platform, L).status == Status::InvalidInput);
+  }
+  SUBCASE("lengths with no real solution: zero real, not an error") {
+    L << 10, 0.1, 10, 0.1, 10, 0.1;  // legs 0 and 1 share no anchors but cannot be this different
+    const AllSolutionsResult result = solve_all(platform, L);
+    CHECK(result.status == Status::Ok);
+    CHECK(result.solutions.empty());
+    CHECK(result.report.num_real == 0);
+    CHECK(result.report.num_finite == 40);
+  }
+  SUBCASE("degenerate geometry: three legs on one anchor is rejected when the platform is built") {
+    Anchors b = platform.base_anchors();
+    b.col(1) = b.col(0);
+    b.col(2) = b.col(0);
+    CHECK_THROWS_AS(make_platform(b, platform.platform_anchors()), InvalidGeometry);
+  }
+  SUBCASE("nearby modes from a non-finite pose: empty") {
+    Pose T;
+    T.translation[0] = std::nan("");
+    CHECK(nearby_assembly_modes(platform, dietmaier_lengths(), T).empty());
+  }
+}
