@@ -4,6 +4,15 @@ include(CMakePackageConfigHelpers)
 # One concept per file: every src/*.cpp belongs to the core library (NLopt code lives in src/nlopt/).
 file(GLOB HEXAPOD_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(hexapod ${HEXAPOD_CORE_SOURCES})
+# The homotopy tracker of all_solutions works on complex numbers of order one: textbook complex
+# multiplication and division (no C99 Annex G NaN/overflow recovery via __muldc3) is safe there and
+# several times faster.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fcx-limited-range HEXAPOD_HAS_CX_LIMITED_RANGE)
+if(HEXAPOD_HAS_CX_LIMITED_RANGE)
+  file(GLOB HEXAPOD_ALL_SOLUTIONS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_*.cpp")
+  set_source_files_properties(${HEXAPOD_ALL_SOLUTIONS_SOURCES} PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
+endif()
 add_library(hexapod::hexapod ALIAS hexapod)
 target_include_directories(hexapod PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

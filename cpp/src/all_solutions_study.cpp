@@ -69,36 +69,54 @@ void evaluate_with_jacobian(const StudyParameters& P, const StudyVector& chart, 
   J.row(7) = chart.transpose();
 }
 
-bool solve_linear(StudyMatrix& A, StudyVector& b) noexcept {
+namespace detail {
+
+bool LuFactor::factor(const StudyMatrix& A) noexcept {
   constexpr int n = 8;
+  lu = A;
   for (int c = 0; c < n; ++c) {
-    int pivot = c;
-    double best = std::norm(A(c, c));
+    int p = c;
+    double best = std::norm(lu(c, c));
     for (int r = c + 1; r < n; ++r) {
-      const double v = std::norm(A(r, c));
+      const double v = std::norm(lu(r, c));
       if (v > best) {
         best = v;
-        pivot = r;
+        p = r;
       }
     }
+    pivot[c] = p;
     if (!(best > 0.0) || !std::isfinite(best)) return false;
-    if (pivot != c) {
-      A.row(c).swap(A.row(pivot));
-      std::swap(b[c], b[pivot]);
-    }
-    const Complex inv = 1.0 / A(c, c);
+    if (p != c) lu.row(c).swap(lu.row(p));
+    const Complex inv = 1.0 / lu(c, c);
     for (int r = c + 1; r < n; ++r) {
-      const Complex f = A(r, c) * inv;
-      if (f == Complex(0.0)) continue;
-      for (int k = c + 1; k < n; ++k) A(r, k) -= f * A(c, k);
-      b[r] -= f * b[c];
+      const Complex f = lu(r, c) * inv;
+      lu(r, c) = f;
+      for (int k = c + 1; k < n; ++k) lu(r, k) -= f * lu(c, k);
     }
   }
+  return true;
+}
+
+void LuFactor::solve(StudyVector& b) const noexcept {
+  constexpr int n = 8;
+  // P A = L U (whole rows were swapped during the factorisation): permute b first, then substitute.
+  for (int c = 0; c < n; ++c)
+    if (pivot[c] != c) std::swap(b[c], b[pivot[c]]);
+  for (int c = 0; c < n; ++c)
+    for (int r = c + 1; r < n; ++r) b[r] -= lu(r, c) * b[c];
   for (int c = n - 1; c >= 0; --c) {
     Complex s = b[c];
-    for (int k = c + 1; k < n; ++k) s -= A(c, k) * b[k];
-    b[c] = s / A(c, c);
+    for (int k = c + 1; k < n; ++k) s -= lu(c, k) * b[k];
+    b[c] = s / lu(c, c);
   }
+}
+
+}  // namespace detail
+
+bool solve_linear(StudyMatrix& A, StudyVector& b) noexcept {
+  detail::LuFactor lu;
+  if (!lu.factor(A)) return false;
+  lu.solve(b);
   return true;
 }
 

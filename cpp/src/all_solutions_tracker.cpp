@@ -1,6 +1,8 @@
 // Predictor-corrector path tracking for the parameter homotopy (see all_solutions/homotopy.hpp).
-// Predictor: classical RK4 on dx/ds = -F_x^-1 F_s. Corrector: up to three Newton steps at the new
-// s. Step size: halved on a failed step, doubled after three successes in a row.
+// Predictor: cubic Hermite extrapolation from the last two points and their tangents
+// dx/ds = -F_x^-1 F_s (RK4 for the first step). Corrector: up to three Newton steps at the new s,
+// which must contract; the tangent comes from the same factorisations. Step size: from the size of
+// the first correction (the predictor error, O(h^4)), halved on a rejected step.
 
 #include <algorithm>
 #include <cmath>
@@ -61,6 +63,57 @@ struct Homotopy {
   }
 };
 
+// The last accepted points with their tangents; the predictor is the Hermite interpolation
+// polynomial through them (degree 3 from two points, 5 from three), evaluated ahead.
+struct History {
+  static constexpr int kMax = 3;
+  std::array<double, kMax> s{};
+  std::array<StudyVector, kMax> x, v;
+  int count = 0;
+
+  void push(double si, const StudyVector& xi, const StudyVector& vi) noexcept {
+    if (count == kMax) {
+      for (int k = 1; k < kMax; ++k) {
+        s[k - 1] = s[k];
+        x[k - 1] = x[k];
+        v[k - 1] = v[k];
+      }
+      --count;
+    }
+    s[count] = si;
+    x[count] = xi;
+    v[count] = vi;
+    ++count;
+  }
+
+  StudyVector extrapolate(double t) const noexcept {
+    // Newton divided differences on the doubled nodes z = (s0, s0, s1, s1, ...).
+    const int n = 2 * count;
+    std::array<double, 2 * kMax> z{};
+    std::array<StudyVector, 2 * kMax> q;  // q[i] holds the current column of the table
+    for (int i = 0; i < count; ++i) {
+      z[2 * i] = z[2 * i + 1] = s[i];
+      q[2 * i] = q[2 * i + 1] = x[i];
+    }
+    StudyVector result = q[0];
+    double w = 1.0;
+    std::array<StudyVector, 2 * kMax> next;
+    for (int j = 1; j < n; ++j) {
+      for (int i = n - 1; i >= j; --i) {
+        if (j == 1 && z[i] == z[i - 1]) {
+          next[i] = v[i / 2];
+        } else {
+          next[i] = (q[i] - q[i - 1]) / (z[i] - z[i - j]);
+        }
+      }
+      for (int i = j; i < n; ++i) q[i] = next[i];
+      w *= (t - z[j - 1]);
+      result += w * q[j];
+    }
+    return result;
+  }
+};
+
 double relative(const StudyVector& dx, const StudyVector& x) noexcept { return dx.norm() / (1.0 + x.norm()); }
 
 // Newton at fixed parameters: up to max_iterations; true when the last step is below tolerance.
@@ -113,34 +166,76 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
     H.delta.length_sq[i] = target.length_sq[i] - start.length_sq[i];
   }
   PathResult result;
-  StudyVector x = x0;
+  StudyVector x = x0, v;
   double s = 0.0;
+  History history;
   double h = options.initial_step;
-  int successes = 0;
+  if (!H.velocity(x, s, v)) {
+    result.x = x;
+    return result;
+  }
+  history.push(s, x, v);
   while (s < 1.0) {
     if (result.steps >= options.max_steps || h < options.min_step) break;
     ++result.steps;
     h = std::min(h, 1.0 - s);
     const double s1 = (s + h >= 1.0) ? 1.0 : s + h;
-    StudyVector k1, k2, k3, k4;
-    bool ok = H.velocity(x, s, k1) && H.velocity(x + 0.5 * h * k1, s + 0.5 * h, k2) &&
-              H.velocity(x + 0.5 * h * k2, s + 0.5 * h, k3) && H.velocity(x + h * k3, s1, k4);
-    StudyVector xp = x;
+    const double dh = s1 - s;
+    // Predictor: cubic Hermite extrapolation through the last two points and tangents; RK4 for
+    // the first step.
+    StudyVector xp;
+    bool ok = true;
+    if (history.count >= 2) {
+      xp = history.extrapolate(s1);
+    } else {
+      StudyVector k2, k3, k4;
+      ok = H.velocity(x + 0.5 * dh * v, s + 0.5 * dh, k2) && H.velocity(x + 0.5 * dh * k2, s + 0.5 * dh, k3) &&
+           H.velocity(x + dh * k3, s1, k4);
+      xp = x + (dh / 6.0) * (v + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    // Corrector: Newton at s1; the first correction measures the predictor error.
+    double first = 0.0, last = HUGE_VAL;
+    StudyVector v1;
     if (ok) {
-      xp += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-      ok = newton(H.at(s1), chart, xp, 3, options.corrector_tolerance, 1e-3);
+      const StudyParameters P = H.at(s1);
+      for (int k = 0; k < 3 && ok; ++k) {
+        StudyVector F;
+        StudyMatrix J;
+        evaluate_with_jacobian(P, chart, xp, F, J);
+        detail::LuFactor lu;
+        if (!lu.factor(J)) {
+          ok = false;
+          break;
+        }
+        StudyVector dx = -F;
+        lu.solve(dx);
+        v1 = -H.dF_ds(xp, P, s1);
+        lu.solve(v1);
+        xp += dx;
+        const double r = relative(dx, xp);
+        if (!std::isfinite(r)) ok = false;
+        if (k == 0) {
+          first = r;
+          if (r > options.max_first_correction) ok = false;
+        } else if (r > 0.25 * last && r > 1e-13) {
+          ok = false;  // not contracting: we are not in the basin of this path
+        }
+        last = r;
+        if (r <= options.corrector_tolerance) break;
+      }
+      ok = ok && last <= options.corrector_tolerance;
     }
     if (!ok) {
       h *= 0.5;
-      successes = 0;
       continue;
     }
+    const double order = history.count >= 2 ? 2.0 * history.count : 4.0;
     x = xp;
+    v = v1;
     s = s1;
-    if (++successes >= 3) {
-      h = std::min(2.0 * h, 0.25);
-      successes = 0;
-    }
+    history.push(s, x, v);
+    const double factor = first > 0.0 ? 0.8 * std::pow(options.predictor_target / first, 1.0 / order) : 2.0;
+    h = std::min(dh * std::clamp(factor, 0.5, 2.0), options.max_step);
   }
   result.x = x;
   const StudyParameters P1 = H.at(1.0);

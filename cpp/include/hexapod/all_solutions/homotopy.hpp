@@ -70,9 +70,12 @@ struct PathResult {
 
 struct TrackerOptions {
   double initial_step = 0.05;
+  double max_step = 0.2;
   double min_step = 1e-13;
   int max_steps = 2000;
-  double corrector_tolerance = 1e-10;  ///< relative Newton step accepted during tracking
+  double predictor_target = 1e-3;      ///< relative predictor error the step size aims at
+  double max_first_correction = 5e-2;  ///< larger first Newton corrections reject the step
+  double corrector_tolerance = 1e-7;   ///< relative Newton step accepted during tracking
   double end_tolerance = 1e-13;        ///< relative Newton step at the target
   double singular_condition = 1e10;    ///< condition number above which an end point is singular
   double infinity_ratio = 1e-7;        ///< |e.e| / |x|^2 below which a point is at infinity

@@ -1,0 +1,197 @@
+// All assembly modes: timing of solve_all on Dietmaier's platform (40 real solutions), the
+// completeness count over seeded random generic instances, special designs, and the batch form
+// on 1 vs 2 threads. Baseline in the same run: dense multi-start Newton (real arithmetic).
+//   bench_all_solutions [random_instances=1000] [repeats=200]
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include <Eigen/LU>
+
+#include "hexapod/all_solutions/solve_all.hpp"
+
+using namespace hexapod;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Stats {
+  double min, median, p99, max;
+};
+
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))]; };
+  return {v.front(), at(0.5), at(0.99), v.back()};
+}
+
+void print(const char* name, const Stats& s) {
+  std::printf("%-44s min %8.3f  median %8.3f  p99 %8.3f  max %8.3f ms\n", name, s.min, s.median, s.p99, s.max);
+}
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+StewartPlatform make_platform(const Anchors& base, const Anchors& platform) {
+  StewartGeometry g;
+  g.base_anchors = base;
+  g.platform_anchors = platform;
+  g.min_length = 0.0;
+  g.max_length = 1e3;
+  return StewartPlatform(g);
+}
+
+Anchors circle(double radius, const double (&degrees)[6]) {
+  Anchors a;
+  for (int i = 0; i < 6; ++i) {
+    const double t = degrees[i] * M_PI / 180.0;
+    a.col(i) = Vector3d(radius * std::cos(t), radius * std::sin(t), 0.0);
+  }
+  return a;
+}
+
+// Baseline: Newton on the lengths from `starts` random poses; returns the distinct real solutions.
+int multistart_newton(const StewartPlatform& platform, const LegVector& L, int starts) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double scale = L.maxCoeff() + platform.base_anchors().cwiseAbs().maxCoeff();
+  std::vector<Pose> found;
+  for (int s = 0; s < starts; ++s) {
+    Pose T;
+    T.translation = scale * Vector3d(u(rng), u(rng), u(rng));
+    T.rotation = rotation_from_quaternion(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)));
+    LegVector q;
+    for (int k = 0; k < 60; ++k) {
+      platform.inverse_kinematics(T, q);
+      Matrix6d J;
+      if (platform.jacobian(T, J) != Status::Ok) break;
+      Vector6d dx = Eigen::PartialPivLU<Matrix6d>(J).solve(L - q);
+      if (!dx.allFinite()) break;
+      if (dx.norm() > 0.5 * scale) dx *= 0.5 * scale / dx.norm();
+      T = retract(T, dx);
+    }
+    platform.inverse_kinematics(T, q);
+    if (!((q - L).cwiseAbs().maxCoeff() < 1e-10)) continue;
+    bool seen = false;
+    for (const Pose& P : found) seen = seen || pose_error(P, T).norm() < 1e-6;
+    if (!seen) found.push_back(T);
+  }
+  return static_cast<int>(found.size());
+}
+
+void report_design(const char* name, const StewartPlatform& platform, const LegVector& L) {
+  const AllSolutionsResult r = solve_all(platform, L);
+  const int reference = multistart_newton(platform, L, 20000);
+  std::printf("%-34s finite %2d  real %2d  at-infinity %2d  singular %2d  failed %2d  attempts %d  complete %s"
+              "  | multi-start Newton (20000 starts): %d real\n",
+              name, r.report.num_finite, r.report.num_real, r.report.num_at_infinity, r.report.num_singular,
+              r.report.num_failed, r.report.attempts, r.report.complete ? "yes" : "no", reference);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int instances = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 200;
+
+  Anchors b, p;
+  b << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473, 0, 0, 0.756063, -0.223935, -0.526063, 0.094733, 0, 0, 0,
+      0.525991, -0.368418, -0.205018;
+  p << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087, 0, 0, -0.528915, -0.353482, 1.158742, -0.235121, 0, 0, 0,
+      1.402538, 0.107672, 0.353913;
+  const StewartPlatform dietmaier = make_platform(b, p);
+  LegVector L;
+  L << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
+
+  // --- Dietmaier: solve_all vs multi-start Newton ---
+  std::vector<double> t_solve, t_newton;
+  AllSolutionsResult r;
+  for (int k = 0; k < repeats; ++k) {
+    const auto t0 = Clock::now();
+    r = solve_all(dietmaier, L);
+    t_solve.push_back(ms_since(t0));
+  }
+  int newton_real = 0;
+  for (int k = 0; k < std::max(5, repeats / 20); ++k) {
+    const auto t0 = Clock::now();
+    newton_real = multistart_newton(dietmaier, L, 2000);
+    t_newton.push_back(ms_since(t0));
+  }
+  std::printf("Dietmaier 1998: %d real, %d finite complex, complete %s\n", r.report.num_real, r.report.num_finite,
+              r.report.complete ? "yes" : "no");
+  const Stats s_solve = stats(t_solve), s_newton = stats(t_newton);
+  print("solve_all (Dietmaier)", s_solve);
+  char name[80];
+  std::snprintf(name, sizeof name, "baseline: multi-start Newton, 2000 starts (%d real)", newton_real);
+  print(name, s_newton);
+  std::printf("ratio baseline / solve_all (median): %.1f\n\n", s_newton.median / s_solve.median);
+
+  // --- random generic instances ---
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> t_random;
+  int complete = 0, retried = 0, real_total = 0;
+  std::vector<int> misses;
+  for (int s = 0; s < instances; ++s) {
+    const Anchors bb = Anchors::NullaryExpr([&] { return u(rng); });
+    const Anchors pp = Anchors::NullaryExpr([&] { return 0.6 * u(rng); });
+    const StewartPlatform platform = make_platform(bb, pp);
+    Pose T;
+    T.translation = Vector3d(0.2 * u(rng), 0.2 * u(rng), 1.0 + 0.3 * u(rng));
+    T.rotation = rotation_from_quaternion(Eigen::Vector4d(1.0, 0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)));
+    LegVector Lr;
+    platform.inverse_kinematics(T, Lr);
+    const auto t0 = Clock::now();
+    const AllSolutionsResult rr = solve_all(platform, Lr);
+    t_random.push_back(ms_since(t0));
+    complete += rr.report.complete;
+    retried += rr.report.attempts > 1;
+    real_total += rr.report.num_real;
+    if (!rr.report.complete) misses.push_back(s);
+  }
+  std::printf("random generic instances: %d / %d with 40 finite complex solutions (%d needed a retry), "
+              "mean %.2f real\n",
+              complete, instances, retried, instances ? double(real_total) / instances : 0.0);
+  for (int m : misses) std::printf("  miss: instance %d\n", m);
+  if (instances) print("solve_all (random instances)", stats(t_random));
+  std::printf("\n");
+
+  // --- special designs ---
+  const double base_deg[6] = {-15, 15, 105, 135, 225, 255}, plat_deg[6] = {-45, 45, 75, 165, 195, 285};
+  const StewartPlatform semi = make_platform(circle(0.5, base_deg), circle(0.3, plat_deg));
+  Pose home;
+  home.translation = Vector3d(0, 0, 0.5);
+  LegVector Ls;
+  semi.inverse_kinematics(home, Ls);
+  report_design("semi-regular planar, home", semi, Ls);
+  Pose tilted;
+  tilted.translation = Vector3d(0.03, -0.02, 0.45);
+  tilted.rotation = rotation_from_quaternion(Eigen::Vector4d(1.0, 0.05, -0.03, 0.08));
+  semi.inverse_kinematics(tilted, Ls);
+  report_design("semi-regular planar, tilted pose", semi, Ls);
+  const double tri_b[6] = {0, 0, 120, 120, 240, 240}, tri_p[6] = {-60, 60, 60, 180, 180, 300};
+  const StewartPlatform octa = make_platform(circle(0.5, tri_b), circle(0.3, tri_p));
+  octa.inverse_kinematics(tilted, Ls);
+  report_design("3-3 octahedral, tilted pose", octa, Ls);
+  const StewartPlatform paper = StewartPlatform::paper_type1();
+  paper.inverse_kinematics(paper.home_pose(), Ls);
+  report_design("paper type 1 (3-3), home", paper, Ls);
+  std::printf("\n");
+
+  // --- batch: 1 vs 2 threads ---
+  std::vector<LegVector> batch;
+  std::normal_distribution<double> n(0.0, 0.01);
+  for (int k = 0; k < 2 * repeats; ++k) batch.push_back(L + LegVector::NullaryExpr([&] { return n(rng); }));
+  for (int threads : {1, 2}) {
+    const auto t0 = Clock::now();
+    const auto results = solve_all_batch(dietmaier, batch, threads);
+    const double ms = ms_since(t0);
+    std::printf("solve_all_batch, %zu length sets, %d thread(s): %.1f ms total, %.3f ms per set\n", batch.size(),
+                threads, ms, ms / batch.size());
+  }
+  return 0;
+}
