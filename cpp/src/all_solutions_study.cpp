@@ -8,24 +8,22 @@ namespace hexapod::all_solutions {
 
 namespace detail {
 
+// With d = p - b and c = p + b: e p - b e = (-ev.d, e0 d + ev x c), and its adjoint applied to w,
+// b w - w p = (wv.d, -w0 d + c x wv). Half the multiplications of two quaternion products.
 void leg_terms(const Complex* e, const Complex* g, const ComplexPoint& b, const ComplexPoint& p, Quat& w) noexcept {
-  // w = g + e p - b e with p, b pure quaternions.
-  const Complex ep0 = -(e[1] * p[0] + e[2] * p[1] + e[3] * p[2]);
-  const Complex be0 = -(b[0] * e[1] + b[1] * e[2] + b[2] * e[3]);
-  w[0] = g[0] + ep0 - be0;
-  // vector part: e0 p + ev x p - (e0 b + b x ev)
-  w[1] = g[1] + e[0] * (p[0] - b[0]) + (e[2] * p[2] - e[3] * p[1]) - (b[1] * e[3] - b[2] * e[2]);
-  w[2] = g[2] + e[0] * (p[1] - b[1]) + (e[3] * p[0] - e[1] * p[2]) - (b[2] * e[1] - b[0] * e[3]);
-  w[3] = g[3] + e[0] * (p[2] - b[2]) + (e[1] * p[1] - e[2] * p[0]) - (b[0] * e[2] - b[1] * e[1]);
+  const ComplexPoint d = p - b, c = p + b;
+  w[0] = g[0] - (e[1] * d[0] + e[2] * d[1] + e[3] * d[2]);
+  w[1] = g[1] + e[0] * d[0] + (e[2] * c[2] - e[3] * c[1]);
+  w[2] = g[2] + e[0] * d[1] + (e[3] * c[0] - e[1] * c[2]);
+  w[3] = g[3] + e[0] * d[2] + (e[1] * c[1] - e[2] * c[0]);
 }
 
 void leg_gradient_e(const Quat& w, const ComplexPoint& b, const ComplexPoint& p, Quat& out) noexcept {
-  // d(w.w)/de / 2 = b w - w p (the adjoints of left/right multiplication by pure b, p).
-  // b w = (-b.wv, w0 b + b x wv);  w p = (-wv.p, w0 p + wv x p)
-  out[0] = -(b[0] * w[1] + b[1] * w[2] + b[2] * w[3]) + (w[1] * p[0] + w[2] * p[1] + w[3] * p[2]);
-  out[1] = w[0] * (b[0] - p[0]) + (b[1] * w[3] - b[2] * w[2]) - (w[2] * p[2] - w[3] * p[1]);
-  out[2] = w[0] * (b[1] - p[1]) + (b[2] * w[1] - b[0] * w[3]) - (w[3] * p[0] - w[1] * p[2]);
-  out[3] = w[0] * (b[2] - p[2]) + (b[0] * w[2] - b[1] * w[1]) - (w[1] * p[1] - w[2] * p[0]);
+  const ComplexPoint d = p - b, c = p + b;
+  out[0] = w[1] * d[0] + w[2] * d[1] + w[3] * d[2];
+  out[1] = -w[0] * d[0] + (c[1] * w[3] - c[2] * w[2]);
+  out[2] = -w[0] * d[1] + (c[2] * w[1] - c[0] * w[3]);
+  out[3] = -w[0] * d[2] + (c[0] * w[2] - c[1] * w[1]);
 }
 
 }  // namespace detail

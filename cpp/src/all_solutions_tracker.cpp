@@ -198,32 +198,41 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
     StudyVector v1;
     if (ok) {
       const StudyParameters P = H.at(s1);
-      for (int k = 0; k < 3 && ok; ++k) {
+      detail::LuFactor lu;
+      StudyVector x_factored;
+      bool converged = false;
+      for (int k = 0; k < 3 && ok && !converged; ++k) {
         StudyVector F;
         StudyMatrix J;
         evaluate_with_jacobian(P, chart, xp, F, J);
-        detail::LuFactor lu;
         if (!lu.factor(J)) {
           ok = false;
           break;
         }
+        x_factored = xp;
         StudyVector dx = -F;
         lu.solve(dx);
-        v1 = -H.dF_ds(xp, P, s1);
-        lu.solve(v1);
         xp += dx;
         const double r = relative(dx, xp);
         if (!std::isfinite(r)) ok = false;
         if (k == 0) {
           first = r;
           if (r > options.max_first_correction) ok = false;
+          converged = r <= 1e-3 * options.corrector_tolerance;
         } else if (r > 0.25 * last && r > 1e-13) {
           ok = false;  // not contracting: we are not in the basin of this path
+        } else {
+          // Quadratic convergence: the next correction would be about r (r / last)^2.
+          const double q = r / last;
+          converged = r <= options.corrector_tolerance || r * q * q <= 1e-3 * options.corrector_tolerance;
         }
         last = r;
-        if (r <= options.corrector_tolerance) break;
       }
-      ok = ok && last <= options.corrector_tolerance;
+      ok = ok && converged;
+      if (ok) {  // tangent at the new point, from the last factorisation
+        v1 = -H.dF_ds(x_factored, P, s1);
+        lu.solve(v1);
+      }
     }
     if (!ok) {
       h *= 0.5;
