@@ -134,11 +134,14 @@ bool newton(const StudyParameters& P, const StudyVector& chart, StudyVector& x, 
   return false;
 }
 
+// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
+double infinity_measure(const StudyVector& x) noexcept {
+  return std::abs(x.head<4>().cwiseProduct(x.head<4>()).sum()) / x.squaredNorm();
+}
+
 void classify_end(const StudyParameters& P, const StudyVector& chart, const TrackerOptions& options,
                   PathResult& result) noexcept {
   const StudyVector& x = result.x;
-  const Complex ee = x.head<4>().cwiseProduct(x.head<4>()).sum();
-  const double scale = x.squaredNorm();
   StudyVector F;
   StudyMatrix J;
   evaluate_with_jacobian(P, chart, x, F, J);
@@ -146,7 +149,7 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Trac
   const StudyMatrix inverse = lu.inverse();
   result.condition = J.norm() * inverse.norm();
   if (!std::isfinite(result.condition)) result.condition = HUGE_VAL;
-  if (!(std::abs(ee) > options.infinity_ratio * scale)) {
+  if (!(infinity_measure(x) > options.infinity_ratio)) {
     result.end = PathEnd::AtInfinity;
   } else if (result.condition > options.singular_condition) {
     result.end = PathEnd::Singular;
@@ -243,6 +246,13 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
     v = v1;
     s = s1;
     history.push(s, x, v);
+    // e.e -> 0 close to the target: the pose runs to infinity. (Earlier on, a complex path may pass
+    // close to the null cone e.e = 0 and come back.)
+    if (s > 0.999 && infinity_measure(x) < 1e-2 * options.infinity_ratio) {
+      result.x = x;
+      result.end = PathEnd::AtInfinity;
+      return result;
+    }
     const double factor = first > 0.0 ? 0.8 * std::pow(options.predictor_target / first, 1.0 / order) : 2.0;
     h = std::min(dh * std::clamp(factor, 0.5, 2.0), options.max_step);
   }
@@ -255,9 +265,11 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
     classify_end(P1, chart, options, result);
     return result;
   }
-  // The tracker stalled. Close to the target this is the signature of a singular end point or of
-  // a path running to infinity (e.e -> 0); earlier it is a failure.
-  if (s > 1.0 - 1e-4) {
+  // The tracker stalled. With e.e small this is a path running to infinity; close to the target it
+  // is the signature of a singular end point; otherwise a failure.
+  if (infinity_measure(x) < options.stall_infinity_ratio) {
+    result.end = PathEnd::AtInfinity;
+  } else if (s > 1.0 - 1e-4) {
     classify_end(P1, chart, options, result);
     if (result.end == PathEnd::Finite) result.end = PathEnd::Singular;
   } else {

@@ -215,3 +215,75 @@ TEST_CASE("bad input: defined results") {
     CHECK(nearby_assembly_modes(platform, dietmaier_lengths(), T).empty());
   }
 }
+
+TEST_CASE("special designs: fewer finite solutions, the same real ones as dense multi-start Newton") {
+  const int starts = samples(20) * 150;
+  SUBCASE("semi-regular planar industrial hexapod") {
+    const double base_deg[6] = {-15, 15, 105, 135, 225, 255}, plat_deg[6] = {-45, 45, 75, 165, 195, 285};
+    const StewartPlatform platform = make_platform(circle(0.5, base_deg), circle(0.3, plat_deg));
+    Pose T;
+    T.translation = Vector3d(0, 0, 0.5);
+    for (int variant = 0; variant < 2; ++variant) {
+      if (variant == 1) {
+        T.translation = Vector3d(0.03, -0.02, 0.45);
+        T.rotation = rotation_from_quaternion(Eigen::Vector4d(1.0, 0.05, -0.03, 0.08));
+      }
+      LegVector L;
+      platform.inverse_kinematics(T, L);
+      const AllSolutionsResult result = solve_all(platform, L);
+      CHECK(result.report.num_failed == 0);
+      CHECK_FALSE(result.report.complete);
+      CHECK(result.report.num_finite == 28);  // measured; the other 12 paths end at infinity
+      CHECK(result.report.num_finite + result.report.num_at_infinity + result.report.num_singular == 40);
+      for (const AssemblyMode& m : result.solutions) CHECK(max_residual(platform, m.T_base_tool, L) < 1e-10);
+      const std::vector<Pose> reference = multistart_newton(platform, L, starts, 7u + variant);
+      check_same_set(result.solutions, reference);
+      CHECK(result.solutions.size() >= reference.size());
+    }
+  }
+  SUBCASE("3-3 octahedral platforms: 16 finite solutions") {
+    const double tri_b[6] = {0, 0, 120, 120, 240, 240}, tri_p[6] = {-60, 60, 60, 180, 180, 300};
+    const StewartPlatform octa = make_platform(circle(0.5, tri_b), circle(0.3, tri_p));
+    Pose T;
+    T.translation = Vector3d(0.03, -0.02, 0.45);
+    T.rotation = rotation_from_quaternion(Eigen::Vector4d(1.0, 0.05, -0.03, 0.08));
+    const StewartPlatform paper = StewartPlatform::paper_type1();
+    for (int variant = 0; variant < 2; ++variant) {
+      const StewartPlatform& platform = variant == 0 ? octa : paper;
+      const Pose P = variant == 0 ? T : paper.home_pose();
+      LegVector L;
+      platform.inverse_kinematics(P, L);
+      const AllSolutionsResult result = solve_all(platform, L);
+      CHECK(result.report.num_finite == 16);
+      CHECK(result.report.num_failed == 0);
+      bool found = false;
+      for (const AssemblyMode& m : result.solutions) found = found || pose_error(m.T_base_tool, P).norm() < 1e-7;
+      CHECK(found);
+      check_same_set(result.solutions, multistart_newton(platform, L, starts, 11u));
+    }
+  }
+}
+
+TEST_CASE("batch and nearby assembly modes") {
+  const StewartPlatform platform = dietmaier();
+  std::vector<LegVector> lengths(5, dietmaier_lengths());
+  lengths[3][0] = std::nan("");
+  const std::vector<AllSolutionsResult> results = solve_all_batch(platform, lengths, 2);
+  REQUIRE(results.size() == 5u);
+  CHECK(results[3].status == Status::InvalidInput);
+  const AllSolutionsResult single = solve_all(platform, dietmaier_lengths());
+  for (int k : {0, 1, 2, 4}) {
+    REQUIRE(results[k].solutions.size() == single.solutions.size());
+    for (std::size_t i = 0; i < single.solutions.size(); ++i)
+      CHECK(pose_error(results[k].solutions[i].T_base_tool, single.solutions[i].T_base_tool).norm() < 1e-12);
+  }
+  // From one solution, the nearest mode is itself, then the others by increasing distance.
+  const Pose current = single.solutions[7].T_base_tool;
+  const std::vector<NearbyAssemblyMode> nearby = nearby_assembly_modes(platform, dietmaier_lengths(), current);
+  REQUIRE(nearby.size() == 40u);
+  CHECK(nearby[0].distance < 1e-9);
+  for (std::size_t i = 1; i < nearby.size(); ++i) CHECK(nearby[i].distance >= nearby[i - 1].distance);
+  const std::vector<NearbyAssemblyMode> close = nearby_assembly_modes(platform, dietmaier_lengths(), current, 0.5);
+  CHECK(close.size() < nearby.size());
+  for (const NearbyAssemblyMode& m : close) CHECK(m.distance <= 0.5);
+}

@@ -79,6 +79,7 @@ struct TrackerOptions {
   double end_tolerance = 1e-13;        ///< relative Newton step at the target
   double singular_condition = 1e10;    ///< condition number above which an end point is singular
   double infinity_ratio = 1e-7;        ///< |e.e| / |x|^2 below which a point is at infinity
+  double stall_infinity_ratio = 1e-5;  ///< the same, for a path on which the tracker stalled
 };
 
 /// Tracks solutions of F(x; P(s)) = 0 from s = 0 (start) to s = 1 (target) along
