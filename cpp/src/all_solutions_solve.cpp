@@ -109,40 +109,46 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
   Normalisation n;
   const StudyParameters target = target_parameters(platform, lengths, n);
 
-  // Track every start solution; retry with another gamma while paths fail or two paths collide.
-  std::vector<StudyVector> finite, candidates;  // distinct nonsingular / all finite end points
+  // Track every start solution. Then retry, with another gamma, the paths that did not end at a
+  // finite solution or that collided with another path (one of them jumped), until 40 distinct
+  // finite solutions are known or the attempts run out. Different gammas permute the end points,
+  // so the union of the finite end points of all attempts is what counts.
+  const std::size_t num_paths = start.solutions.size();
+  std::vector<StudyVector> finite, candidates;  // distinct nonsingular / singular end points
+  std::vector<PathEnd> ends(num_paths, PathEnd::Failed);
+  std::vector<StudyVector> end_points(num_paths, StudyVector::Zero());
+  std::vector<char> todo(num_paths, 1);
   const Complex gammas[] = {std::polar(1.0, 2.0), std::polar(1.0, -1.1), std::polar(1.0, 0.55), std::polar(1.0, -2.6)};
   const int max_attempts = std::clamp(options.max_attempts, 1, 4);
+  AllSolutionsReport& r = result.report;
+  r.num_paths = static_cast<int>(num_paths);
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
-    AllSolutionsReport& r = result.report;
     r.attempts = attempt + 1;
-    r.num_paths = static_cast<int>(start.solutions.size());
-    r.num_at_infinity = r.num_singular = r.num_failed = 0;
-    bool collided = false;
-    std::vector<StudyVector> this_attempt;
-    for (const StudyVector& x0 : start.solutions) {
-      const PathResult path = all_solutions::track_path(start.parameters, target, start.chart, gammas[attempt], x0);
-      switch (path.end) {
-        case PathEnd::Finite: {
-          const bool seen = std::any_of(this_attempt.begin(), this_attempt.end(),
-                                        [&](const StudyVector& y) { return same_point(path.x, y); });
-          collided = collided || seen;
-          this_attempt.push_back(path.x);
-          if (std::none_of(finite.begin(), finite.end(), [&](const StudyVector& y) { return same_point(path.x, y); }))
-            finite.push_back(path.x);
-          break;
-        }
-        case PathEnd::Singular:
-          ++r.num_singular;
-          candidates.push_back(path.x);  // may be a real multiple solution: let the polish decide
-          break;
-        case PathEnd::AtInfinity: ++r.num_at_infinity; break;
-        case PathEnd::Failed: ++r.num_failed; break;
+    for (std::size_t k = 0; k < num_paths; ++k) {
+      if (!todo[k]) continue;
+      const PathResult path =
+          all_solutions::track_path(start.parameters, target, start.chart, gammas[attempt], start.solutions[k]);
+      ends[k] = path.end;
+      end_points[k] = path.x;
+      if (path.end == PathEnd::Finite) {
+        if (std::none_of(finite.begin(), finite.end(), [&](const StudyVector& y) { return same_point(path.x, y); }))
+          finite.push_back(path.x);
+      } else if (path.end == PathEnd::Singular) {
+        candidates.push_back(path.x);  // may be a real multiple solution: the polish decides
       }
     }
-    r.num_finite = static_cast<int>(finite.size());
-    if (r.num_finite == all_solutions::kGenericSolutionCount || (r.num_failed == 0 && !collided)) break;
+    if (finite.size() == static_cast<std::size_t>(all_solutions::kGenericSolutionCount)) break;
+    // Next attempt: non-finite ends, and every path whose finite end another path shares.
+    for (std::size_t k = 0; k < num_paths; ++k) {
+      todo[k] = ends[k] != PathEnd::Finite;
+      for (std::size_t j = 0; j < num_paths && !todo[k]; ++j)
+        todo[k] = j != k && ends[j] == PathEnd::Finite && same_point(end_points[k], end_points[j]);
+    }
   }
+  r.num_finite = static_cast<int>(finite.size());
+  r.num_at_infinity = static_cast<int>(std::count(ends.begin(), ends.end(), PathEnd::AtInfinity));
+  r.num_singular = static_cast<int>(std::count(ends.begin(), ends.end(), PathEnd::Singular));
+  r.num_failed = static_cast<int>(std::count(ends.begin(), ends.end(), PathEnd::Failed));
   result.report.complete = result.report.num_finite == all_solutions::kGenericSolutionCount;
 
   // Real solutions: real end points, polished and merged.

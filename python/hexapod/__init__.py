@@ -6,6 +6,13 @@ experiment runners. Poses are 4x4 homogeneous matrices T_base_tool; angles are r
 """
 
 from ._core import (  # noqa: F401
+    AllSolutionsReport,
+    AllSolutionsResult,
+    AssemblyMode,
+    NearbyAssemblyMode,
+    nearby_assembly_modes,
+    solve_all,
+    solve_all_batch,
     Constraint,
     GuidewayHexapod,
     HexapodError,

@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header: everything a controller needs.
 
+#include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/constraints.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/guideway.hpp"

@@ -27,10 +27,11 @@ struct AllSolutionsReport {
   int num_paths = 0;        ///< paths tracked per attempt (40, the generic count)
   int num_finite = 0;       ///< distinct finite, nonsingular complex solutions found
   int num_real = 0;         ///< distinct real solutions (= solutions.size())
-  int num_at_infinity = 0;  ///< paths that ended at infinity (e.e = 0) in the last attempt
-  int num_singular = 0;     ///< paths that ended at a singular point in the last attempt
-  int num_failed = 0;       ///< paths the tracker gave up on in the last attempt
-  int attempts = 0;         ///< homotopies run (a retry uses a new gamma)
+  int num_at_infinity = 0;  ///< paths whose last attempt ended at infinity (e.e = 0)
+  int num_singular = 0;     ///< paths whose last attempt ended at a singular point
+  int num_failed = 0;       ///< paths the tracker gave up on in their last attempt
+  int attempts = 0;         ///< homotopies run; a retry re-tracks, with a new gamma, only the paths
+                            ///< that did not reach a finite solution or that collided
   /// True when 40 distinct nonsingular finite solutions were found: the generic count is an upper
   /// bound on the isolated nonsingular solutions, so none is missing.
   bool complete = false;
@@ -43,7 +44,7 @@ struct AllSolutionsResult {
 };
 
 struct AllSolutionsOptions {
-  int max_attempts = 3;              ///< homotopies with new gammas while paths fail or collide
+  int max_attempts = 3;              ///< homotopies (1..4) with new gammas while fewer than 40 finite
   double max_residual = 1e-9;        ///< accept a polished real pose when max |q_i - L_i| <= this
                                      ///< times max(1, geometry scale)
   double imaginary_tolerance = 1e-5; ///< relative imaginary part below which an end point is a real candidate

@@ -1,0 +1,118 @@
+// All assembly modes (hexapod/all_solutions/solve_all.hpp): solve_all, the batch form, nearby modes.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <limits>
+#include <string>
+
+#include "convert.hpp"
+#include "hexapod/all_solutions/solve_all.hpp"
+
+namespace hexapod::bindings {
+
+namespace {
+
+AllSolutionsOptions make_options(int max_attempts) {
+  if (max_attempts < 1 || max_attempts > 4)
+    throw InvalidArgument("max_attempts must be in [1, 4] (got " + std::to_string(max_attempts) + ")");
+  AllSolutionsOptions options;
+  options.max_attempts = max_attempts;
+  return options;
+}
+
+}  // namespace
+
+void bind_all_solutions(py::module_& m) {
+  py::class_<AssemblyMode>(m, "AssemblyMode", "One real forward-kinematics solution.")
+      .def_property_readonly("pose", [](const AssemblyMode& a) { return pose_to_array(a.T_base_tool); },
+                             "T_base_tool, 4x4")
+      .def_readonly("residual_norm", &AssemblyMode::residual_norm, "max_i |q_i(T) - L_i|")
+      .def_readonly("sigma_min", &AssemblyMode::sigma_min,
+                    "smallest singular value of J_q_x (rotation / characteristic length); 0 = singular")
+      .def_readonly("feasible", &AssemblyMode::feasible, "check_constraints(pose) == NONE")
+      .def("__repr__", [](const AssemblyMode& a) {
+        const Vector3d& t = a.T_base_tool.translation;
+        return "AssemblyMode(t=(" + std::to_string(t.x()) + ", " + std::to_string(t.y()) + ", " +
+               std::to_string(t.z()) + "), sigma_min=" + std::to_string(a.sigma_min) + ")";
+      });
+  py::class_<AllSolutionsReport>(m, "AllSolutionsReport", "How complete a solve_all answer is.")
+      .def_readonly("num_paths", &AllSolutionsReport::num_paths)
+      .def_readonly("num_finite", &AllSolutionsReport::num_finite, "distinct finite nonsingular complex solutions")
+      .def_readonly("num_real", &AllSolutionsReport::num_real)
+      .def_readonly("num_at_infinity", &AllSolutionsReport::num_at_infinity)
+      .def_readonly("num_singular", &AllSolutionsReport::num_singular)
+      .def_readonly("num_failed", &AllSolutionsReport::num_failed)
+      .def_readonly("attempts", &AllSolutionsReport::attempts)
+      .def_readonly("complete", &AllSolutionsReport::complete, "40 distinct nonsingular finite solutions found")
+      .def("__repr__", [](const AllSolutionsReport& r) {
+        return "AllSolutionsReport(finite=" + std::to_string(r.num_finite) + ", real=" + std::to_string(r.num_real) +
+               ", at_infinity=" + std::to_string(r.num_at_infinity) + ", singular=" +
+               std::to_string(r.num_singular) + ", failed=" + std::to_string(r.num_failed) +
+               ", complete=" + (r.complete ? "True" : "False") + ")";
+      });
+  py::class_<AllSolutionsResult>(m, "AllSolutionsResult")
+      .def_readonly("status", &AllSolutionsResult::status)
+      .def_readonly("solutions", &AllSolutionsResult::solutions, "real solutions, by descending z")
+      .def_readonly("report", &AllSolutionsResult::report)
+      .def_property_readonly("poses", [](const AllSolutionsResult& r) {
+        py::array_t<double> out({static_cast<py::ssize_t>(r.solutions.size()), py::ssize_t{4}, py::ssize_t{4}});
+        auto view = out.mutable_unchecked<3>();
+        for (std::size_t k = 0; k < r.solutions.size(); ++k) {
+          const Eigen::Matrix4d T = r.solutions[k].T_base_tool.matrix();
+          for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) view(static_cast<py::ssize_t>(k), i, j) = T(i, j);
+        }
+        return out;
+      }, "(N,4,4) poses of the real solutions")
+      .def("__len__", [](const AllSolutionsResult& r) { return r.solutions.size(); });
+  py::class_<NearbyAssemblyMode>(m, "NearbyAssemblyMode")
+      .def_readonly("mode", &NearbyAssemblyMode::mode)
+      .def_property_readonly("pose", [](const NearbyAssemblyMode& n) { return pose_to_array(n.mode.T_base_tool); })
+      .def_property_readonly("error", [](const NearbyAssemblyMode& n) {
+        py::array_t<double> out(6);
+        for (int i = 0; i < 6; ++i) out.mutable_data()[i] = n.error[i];
+        return out;
+      }, "pose_error(mode, current): (dt, rotation vector)")
+      .def_readonly("distance", &NearbyAssemblyMode::distance,
+                    "sqrt(|dt|^2 + (characteristic_length |dtheta|)^2)");
+
+  m.def("solve_all",
+        [](const StewartPlatform& platform, const py::handle& lengths, int max_attempts) {
+          const LegVector L = legs_from_object(lengths, "lengths");
+          const AllSolutionsOptions options = make_options(max_attempts);
+          py::gil_scoped_release release;
+          return solve_all(platform, L, options);
+        },
+        py::arg("platform"), py::arg("lengths"), py::arg("max_attempts") = 3,
+        "Every real forward-kinematics solution (assembly mode) for strut lengths (6,), with a\n"
+        "completeness report. Parameter homotopy in Study parameters from a stored generic start system.\n"
+        "Lengths with no real solution give an empty list; NaN/Inf/non-positive lengths give\n"
+        "status INVALID_INPUT.");
+  m.def("solve_all_batch",
+        [](const StewartPlatform& platform, const py::handle& lengths, int num_threads, int max_attempts) {
+          const Array a = as_array(lengths, "lengths");
+          if (a.ndim() != 2 || a.shape(1) != 6)
+            throw InvalidArgument("lengths must have shape (N, 6), got " + shape_string(a));
+          std::vector<LegVector> sets(static_cast<std::size_t>(a.shape(0)));
+          for (py::ssize_t k = 0; k < a.shape(0); ++k)
+            for (int i = 0; i < 6; ++i) sets[static_cast<std::size_t>(k)][i] = a.at(k, i);
+          const AllSolutionsOptions options = make_options(max_attempts);
+          py::gil_scoped_release release;
+          return solve_all_batch(platform, sets, num_threads, options);
+        },
+        py::arg("platform"), py::arg("lengths"), py::arg("num_threads") = 0, py::arg("max_attempts") = 3,
+        "solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores).");
+  m.def("nearby_assembly_modes",
+        [](const StewartPlatform& platform, const py::handle& lengths, const py::handle& current, double max_distance) {
+          const LegVector L = legs_from_object(lengths, "lengths");
+          const Pose T = pose_from_object(current, "current");
+          py::gil_scoped_release release;
+          return nearby_assembly_modes(platform, L, T, max_distance);
+        },
+        py::arg("platform"), py::arg("lengths"), py::arg("current"),
+        py::arg("max_distance") = std::numeric_limits<double>::infinity(),
+        "The assembly modes for lengths sorted by distance from the current pose (the first is normally\n"
+        "the current branch): for a tracker that flags an ambiguous branch.");
+}
+
+}  // namespace hexapod::bindings

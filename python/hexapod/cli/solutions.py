@@ -1,0 +1,89 @@
+"""``hexapod solutions``: every real forward-kinematics solution (assembly mode) for given strut lengths."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from ..presets import PRESETS, preset
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("solutions", help="all assembly modes (real FK solutions) for strut lengths")
+    p.add_argument("geometry", help=f"a preset ({', '.join(sorted(PRESETS))}) or a JSON file with base_anchors "
+                   "and platform_anchors ((6,3) lists), min_length, max_length")
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--lengths", nargs=6, type=float, metavar="L", help="the six strut lengths")
+    src.add_argument("--from-pose", nargs=6, type=float, metavar=("X", "Y", "Z", "ROLL", "PITCH", "YAW"),
+                     help="use the lengths of this pose (angles in degrees)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw a 3-D view of each assembly mode")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.set_defaults(func=run)
+
+
+def load_geometry(name: str):
+    if name in PRESETS:
+        return preset(name)
+    from .._core import HexapodError, StewartPlatform
+
+    try:
+        with open(name) as f:
+            data = json.load(f)
+    except OSError as error:
+        raise HexapodError(f"geometry {name!r} is neither a preset ({', '.join(sorted(PRESETS))}) nor a "
+                           f"readable file: {error}") from None
+    except json.JSONDecodeError as error:
+        raise HexapodError(f"geometry file {name!r} is not valid JSON: {error}") from None
+    try:
+        return StewartPlatform(np.asarray(data["base_anchors"], float), np.asarray(data["platform_anchors"], float),
+                               min_length=float(data.get("min_length", 0.0)),
+                               max_length=float(data.get("max_length", 1e9)))
+    except KeyError as error:
+        raise HexapodError(f"geometry file {name!r} has no field {error}") from None
+
+
+def run(args) -> int:
+    from .. import _core as hx
+
+    platform = load_geometry(args.geometry)
+    if not isinstance(platform, hx.StewartPlatform):
+        raise hx.HexapodError(f"{args.geometry!r} is not a Stewart platform (solutions needs extensible struts)")
+    if args.lengths is not None:
+        lengths = np.asarray(args.lengths)
+    else:
+        x = np.asarray(args.from_pose, float)
+        lengths = platform.inverse_kinematics(hx.pose_from_xyz_rpy(np.concatenate([x[:3], np.radians(x[3:])])))
+    result = hx.solve_all(platform, lengths)
+    if result.status != hx.Status.OK:
+        raise hx.HexapodError(f"lengths {lengths.tolist()} are not valid (must be finite and > 0): {result.status}")
+    r = result.report
+    rows = []
+    for k, mode in enumerate(result.solutions):
+        xyz_rpy = hx.xyz_rpy_from_pose(mode.pose)
+        rows.append({"mode": k, "xyz": xyz_rpy[:3].tolist(), "rpy_deg": np.degrees(xyz_rpy[3:]).tolist(),
+                     "residual": mode.residual_norm, "sigma_min": mode.sigma_min, "feasible": mode.feasible})
+    if args.json:
+        print(json.dumps({"lengths": lengths.tolist(), "solutions": rows,
+                          "report": {k: getattr(r, k) for k in ("num_paths", "num_finite", "num_real", "num_at_infinity",
+                                                                "num_singular", "num_failed", "attempts", "complete")}},
+                         indent=2))
+    else:
+        print("lengths: " + " ".join(f"{v:.6g}" for v in lengths))
+        print(f"{'mode':>4} {'x':>10} {'y':>10} {'z':>10} {'roll':>8} {'pitch':>8} {'yaw':>8} "
+              f"{'residual':>9} {'sigma_min':>9} feasible")
+        for row in rows:
+            x, y, z = row["xyz"]
+            a, b, c = row["rpy_deg"]
+            print(f"{row['mode']:>4} {x:>10.5f} {y:>10.5f} {z:>10.5f} {a:>8.2f} {b:>8.2f} {c:>8.2f} "
+                  f"{row['residual']:>9.1e} {row['sigma_min']:>9.3g} {'yes' if row['feasible'] else 'no'}")
+        print(f"{r.num_real} real of {r.num_finite} finite complex solutions; {r.num_at_infinity} paths at "
+              f"infinity, {r.num_singular} singular, {r.num_failed} failed; "
+              f"{'complete (40 of 40)' if r.complete else 'not certified complete (fewer than 40 finite: special design or failed paths)'}")
+    if args.plot:
+        from ..assembly_plot import draw_assembly_modes
+
+        draw_assembly_modes(platform, result.poses, args.plot,
+                            titles=[f"mode {k}: z={m.pose[2, 3]:.3g}" for k, m in enumerate(result.solutions)])
+        print(f"wrote {args.plot}")
+    return 0
