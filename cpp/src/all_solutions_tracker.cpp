@@ -149,9 +149,12 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Trac
   const StudyMatrix inverse = lu.inverse();
   result.condition = J.norm() * inverse.norm();
   if (!std::isfinite(result.condition)) result.condition = HUGE_VAL;
-  if (!(infinity_measure(x) > options.infinity_ratio)) {
+  // A point on the component at infinity (e = 0, g.g = 0) is singular: a nonsingular end point is a
+  // finite solution however large its (complex) translation.
+  const bool singular = result.condition > options.singular_condition;
+  if (!(infinity_measure(x) > options.infinity_ratio) && (singular || !(infinity_measure(x) > 1e-14))) {
     result.end = PathEnd::AtInfinity;
-  } else if (result.condition > options.singular_condition) {
+  } else if (singular) {
     result.end = PathEnd::Singular;
   } else {
     result.end = PathEnd::Finite;
@@ -248,7 +251,7 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
     history.push(s, x, v);
     // e.e -> 0 close to the target: the pose runs to infinity. (Earlier on, a complex path may pass
     // close to the null cone e.e = 0 and come back.)
-    if (s > 0.999 && infinity_measure(x) < 1e-2 * options.infinity_ratio) {
+    if (s > 0.999 && infinity_measure(x) < 1e-5 * options.infinity_ratio) {
       result.x = x;
       result.end = PathEnd::AtInfinity;
       return result;
