@@ -14,9 +14,10 @@ void leg_terms(const Complex* e, const Complex* g, const ComplexPoint& b, const 
 /// b w - w p: half the gradient of w.w with respect to e.
 void leg_gradient_e(const Quat& w, const ComplexPoint& b, const ComplexPoint& p, Quat& out) noexcept;
 
-/// LU with partial pivoting of an 8x8 complex matrix, for several right-hand sides.
+/// LU with partial pivoting of an 8x8 complex matrix, for several right-hand sides. Real and
+/// imaginary parts are stored apart (plain double arithmetic, no complex-number library calls).
 struct LuFactor {
-  StudyMatrix lu;
+  double re[8][8], im[8][8];  // L (unit diagonal, below) and U (on and above the diagonal)
   std::array<int, 8> pivot{};
   bool factor(const StudyMatrix& A) noexcept;
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b

@@ -1,6 +1,7 @@
 // The Study-parameter system of the 6-6 forward kinematics (see all_solutions/homotopy.hpp).
 
 #include <cmath>
+#include <cstring>
 
 #include "all_solutions_internal.hpp"
 
@@ -71,42 +72,81 @@ namespace detail {
 
 bool LuFactor::factor(const StudyMatrix& A) noexcept {
   constexpr int n = 8;
-  lu = A;
-  for (int c = 0; c < n; ++c) {
+  double ar[n][n], ai[n][n];  // local copies: no aliasing, so the compiler keeps rows in registers
+  for (int r = 0; r < n; ++r)
+    for (int k = 0; k < n; ++k) {
+      ar[r][k] = A(r, k).real();
+      ai[r][k] = A(r, k).imag();
+    }
+  bool ok = true;
+  for (int c = 0; c < n && ok; ++c) {
     int p = c;
-    double best = std::norm(lu(c, c));
+    double best = ar[c][c] * ar[c][c] + ai[c][c] * ai[c][c];
     for (int r = c + 1; r < n; ++r) {
-      const double v = std::norm(lu(r, c));
+      const double v = ar[r][c] * ar[r][c] + ai[r][c] * ai[r][c];
       if (v > best) {
         best = v;
         p = r;
       }
     }
     pivot[c] = p;
-    if (!(best > 0.0) || !std::isfinite(best)) return false;
-    if (p != c) lu.row(c).swap(lu.row(p));
-    const Complex inv = 1.0 / lu(c, c);
+    if (!(best > 0.0) || !std::isfinite(best)) {
+      ok = false;
+      break;
+    }
+    if (p != c) {
+      for (int k = 0; k < n; ++k) {
+        std::swap(ar[c][k], ar[p][k]);
+        std::swap(ai[c][k], ai[p][k]);
+      }
+    }
+    const double inv_r = ar[c][c] / best, inv_i = -ai[c][c] / best;
     for (int r = c + 1; r < n; ++r) {
-      const Complex f = lu(r, c) * inv;
-      lu(r, c) = f;
-      for (int k = c + 1; k < n; ++k) lu(r, k) -= f * lu(c, k);
+      const double fr = ar[r][c] * inv_r - ai[r][c] * inv_i;
+      const double fi = ar[r][c] * inv_i + ai[r][c] * inv_r;
+      ar[r][c] = fr;
+      ai[r][c] = fi;
+      for (int k = c + 1; k < n; ++k) {
+        ar[r][k] -= fr * ar[c][k] - fi * ai[c][k];
+        ai[r][k] -= fr * ai[c][k] + fi * ar[c][k];
+      }
     }
   }
-  return true;
+  std::memcpy(re, ar, sizeof ar);
+  std::memcpy(im, ai, sizeof ai);
+  return ok;
 }
 
 void LuFactor::solve(StudyVector& b) const noexcept {
   constexpr int n = 8;
+  double br[n], bi[n];
   // P A = L U (whole rows were swapped during the factorisation): permute b first, then substitute.
   for (int c = 0; c < n; ++c)
     if (pivot[c] != c) std::swap(b[c], b[pivot[c]]);
-  for (int c = 0; c < n; ++c)
-    for (int r = c + 1; r < n; ++r) b[r] -= lu(r, c) * b[c];
-  for (int c = n - 1; c >= 0; --c) {
-    Complex s = b[c];
-    for (int k = c + 1; k < n; ++k) s -= lu(c, k) * b[k];
-    b[c] = s / lu(c, c);
+  for (int k = 0; k < n; ++k) {
+    br[k] = b[k].real();
+    bi[k] = b[k].imag();
   }
+  for (int r = 1; r < n; ++r) {
+    double sr = br[r], si = bi[r];
+    for (int k = 0; k < r; ++k) {
+      sr -= re[r][k] * br[k] - im[r][k] * bi[k];
+      si -= re[r][k] * bi[k] + im[r][k] * br[k];
+    }
+    br[r] = sr;
+    bi[r] = si;
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    double sr = br[r], si = bi[r];
+    for (int k = r + 1; k < n; ++k) {
+      sr -= re[r][k] * br[k] - im[r][k] * bi[k];
+      si -= re[r][k] * bi[k] + im[r][k] * br[k];
+    }
+    const double d = re[r][r] * re[r][r] + im[r][r] * im[r][r];
+    br[r] = (sr * re[r][r] + si * im[r][r]) / d;
+    bi[r] = (si * re[r][r] - sr * im[r][r]) / d;
+  }
+  for (int k = 0; k < n; ++k) b[k] = Complex(br[k], bi[k]);
 }
 
 }  // namespace detail
