@@ -73,7 +73,7 @@ struct TrackerOptions {
   double max_step = 0.2;
   double min_step = 1e-13;
   int max_steps = 2000;
-  double predictor_target = 1e-3;      ///< relative predictor error the step size aims at
+  double predictor_target = 1e-2;      ///< relative predictor error the step size aims at
   double max_first_correction = 5e-2;  ///< larger first Newton corrections reject the step
   double corrector_tolerance = 1e-7;   ///< relative Newton step accepted during tracking
   double end_tolerance = 1e-13;        ///< relative Newton step at the target
