@@ -12,6 +12,7 @@ void bind_metrics(py::module_& m);
 void bind_stewart(py::module_& m);
 void bind_guideway(py::module_& m);
 void bind_fk(py::module_& m);
+void bind_all_solutions(py::module_& m);
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -34,4 +35,5 @@ PYBIND11_MODULE(_core, m) {
   bind_stewart(m);
   bind_guideway(m);
   bind_fk(m);
+  bind_all_solutions(m);
 }

@@ -1,0 +1,284 @@
+// Predictor-corrector path tracking for the parameter homotopy (see all_solutions/homotopy.hpp).
+// Predictor: cubic Hermite extrapolation from the last two points and their tangents
+// dx/ds = -F_x^-1 F_s (RK4 for the first step). Corrector: up to three Newton steps at the new s,
+// which must contract; the tangent comes from the same factorisations. Step size: from the size of
+// the first correction (the predictor error, O(h^4)), halved on a rejected step.
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "all_solutions_internal.hpp"
+
+namespace hexapod::all_solutions {
+namespace {
+
+struct Homotopy {
+  const StudyParameters& start;
+  StudyParameters delta;  // target - start
+  const StudyVector& chart;
+  Complex gamma;
+
+  Complex tau(double s) const noexcept { return s / (s + gamma * (1.0 - s)); }
+  Complex dtau(double s) const noexcept {
+    const Complex d = s + gamma * (1.0 - s);
+    return gamma / (d * d);
+  }
+  StudyParameters at(double s) const noexcept {
+    const Complex t = tau(s);
+    StudyParameters P;
+    for (int i = 0; i < 6; ++i) {
+      P.base[i] = start.base[i] + t * delta.base[i];
+      P.platform[i] = start.platform[i] + t * delta.platform[i];
+      P.length_sq[i] = start.length_sq[i] + t * delta.length_sq[i];
+    }
+    return P;
+  }
+  // dF/ds at (x, s).
+  StudyVector dF_ds(const StudyVector& x, const StudyParameters& P, double s) const noexcept {
+    StudyVector Fs = StudyVector::Zero();
+    const Complex* e = x.data();
+    const Complex* g = x.data() + 4;
+    const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
+    const Complex zero[4] = {0.0, 0.0, 0.0, 0.0};
+    const Complex dt = dtau(s);
+    for (int i = 0; i < 6; ++i) {
+      detail::Quat w, dw;
+      detail::leg_terms(e, g, P.base[i], P.platform[i], w);
+      detail::leg_terms(e, zero, delta.base[i], delta.platform[i], dw);
+      const Complex d = 2.0 * (w[0] * dw[0] + w[1] * dw[1] + w[2] * dw[2] + w[3] * dw[3]) - delta.length_sq[i] * ee;
+      Fs[1 + i] = dt * d;
+    }
+    return Fs;
+  }
+  // Velocity dx/ds; false when F_x is singular.
+  bool velocity(const StudyVector& x, double s, StudyVector& v) const noexcept {
+    const StudyParameters P = at(s);
+    StudyVector F;
+    StudyMatrix J;
+    evaluate_with_jacobian(P, chart, x, F, J);
+    v = -dF_ds(x, P, s);
+    return solve_linear(J, v);
+  }
+};
+
+// The last accepted points with their tangents; the predictor is the Hermite interpolation
+// polynomial through them (degree 3 from two points, 5 from three), evaluated ahead.
+struct History {
+  static constexpr int kMax = 3;
+  std::array<double, kMax> s{};
+  std::array<StudyVector, kMax> x, v;
+  int count = 0;
+
+  void push(double si, const StudyVector& xi, const StudyVector& vi) noexcept {
+    if (count == kMax) {
+      for (int k = 1; k < kMax; ++k) {
+        s[k - 1] = s[k];
+        x[k - 1] = x[k];
+        v[k - 1] = v[k];
+      }
+      --count;
+    }
+    s[count] = si;
+    x[count] = xi;
+    v[count] = vi;
+    ++count;
+  }
+
+  StudyVector extrapolate(double t) const noexcept {
+    // Newton divided differences on the doubled nodes z = (s0, s0, s1, s1, ...).
+    const int n = 2 * count;
+    std::array<double, 2 * kMax> z{};
+    std::array<StudyVector, 2 * kMax> q;  // q[i] holds the current column of the table
+    for (int i = 0; i < count; ++i) {
+      z[2 * i] = z[2 * i + 1] = s[i];
+      q[2 * i] = q[2 * i + 1] = x[i];
+    }
+    StudyVector result = q[0];
+    double w = 1.0;
+    std::array<StudyVector, 2 * kMax> next;
+    for (int j = 1; j < n; ++j) {
+      for (int i = n - 1; i >= j; --i) {
+        if (j == 1 && z[i] == z[i - 1]) {
+          next[i] = v[i / 2];
+        } else {
+          next[i] = (q[i] - q[i - 1]) / (z[i] - z[i - j]);
+        }
+      }
+      for (int i = j; i < n; ++i) q[i] = next[i];
+      w *= (t - z[j - 1]);
+      result += w * q[j];
+    }
+    return result;
+  }
+};
+
+double relative(const StudyVector& dx, const StudyVector& x) noexcept { return dx.norm() / (1.0 + x.norm()); }
+
+// Newton at fixed parameters: up to max_iterations; true when the last step is below tolerance.
+bool newton(const StudyParameters& P, const StudyVector& chart, StudyVector& x, int max_iterations, double tolerance,
+            double first_step_limit) noexcept {
+  for (int k = 0; k < max_iterations; ++k) {
+    StudyVector F;
+    StudyMatrix J;
+    evaluate_with_jacobian(P, chart, x, F, J);
+    StudyVector dx = -F;
+    if (!solve_linear(J, dx)) return false;
+    x += dx;
+    const double r = relative(dx, x);
+    if (!std::isfinite(r)) return false;
+    if (k == 0 && r > first_step_limit) return false;
+    if (r <= tolerance) return true;
+  }
+  return false;
+}
+
+// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
+double infinity_measure(const StudyVector& x) noexcept {
+  return std::abs(x.head<4>().cwiseProduct(x.head<4>()).sum()) / x.squaredNorm();
+}
+
+void classify_end(const StudyParameters& P, const StudyVector& chart, const TrackerOptions& options,
+                  PathResult& result) noexcept {
+  const StudyVector& x = result.x;
+  StudyVector F;
+  StudyMatrix J;
+  evaluate_with_jacobian(P, chart, x, F, J);
+  const Eigen::PartialPivLU<StudyMatrix> lu(J);
+  const StudyMatrix inverse = lu.inverse();
+  result.condition = J.norm() * inverse.norm();
+  if (!std::isfinite(result.condition)) result.condition = HUGE_VAL;
+  // A point on the component at infinity (e = 0, g.g = 0) is singular: a nonsingular end point is a
+  // finite solution however large its (complex) translation.
+  const bool singular = result.condition > options.singular_condition;
+  if (!(infinity_measure(x) > options.infinity_ratio) && (singular || !(infinity_measure(x) > 1e-14))) {
+    result.end = PathEnd::AtInfinity;
+  } else if (singular) {
+    result.end = PathEnd::Singular;
+  } else {
+    result.end = PathEnd::Finite;
+  }
+}
+
+}  // namespace
+
+PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
+                      Complex gamma, const StudyVector& x0, const TrackerOptions& options) noexcept {
+  Homotopy H{start, {}, chart, gamma};
+  for (int i = 0; i < 6; ++i) {
+    H.delta.base[i] = target.base[i] - start.base[i];
+    H.delta.platform[i] = target.platform[i] - start.platform[i];
+    H.delta.length_sq[i] = target.length_sq[i] - start.length_sq[i];
+  }
+  PathResult result;
+  StudyVector x = x0, v;
+  double s = 0.0;
+  History history;
+  double h = options.initial_step;
+  if (!H.velocity(x, s, v)) {
+    result.x = x;
+    return result;
+  }
+  history.push(s, x, v);
+  while (s < 1.0) {
+    if (result.steps >= options.max_steps || h < options.min_step) break;
+    ++result.steps;
+    h = std::min(h, 1.0 - s);
+    const double s1 = (s + h >= 1.0) ? 1.0 : s + h;
+    const double dh = s1 - s;
+    // Predictor: cubic Hermite extrapolation through the last two points and tangents; RK4 for
+    // the first step.
+    StudyVector xp;
+    bool ok = true;
+    if (history.count >= 2) {
+      xp = history.extrapolate(s1);
+    } else {
+      StudyVector k2, k3, k4;
+      ok = H.velocity(x + 0.5 * dh * v, s + 0.5 * dh, k2) && H.velocity(x + 0.5 * dh * k2, s + 0.5 * dh, k3) &&
+           H.velocity(x + dh * k3, s1, k4);
+      xp = x + (dh / 6.0) * (v + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    // Corrector: Newton at s1; the first correction measures the predictor error.
+    double first = 0.0, last = HUGE_VAL;
+    StudyVector v1;
+    if (ok) {
+      const StudyParameters P = H.at(s1);
+      detail::LuFactor lu;
+      StudyVector x_factored;
+      bool converged = false;
+      for (int k = 0; k < 3 && ok && !converged; ++k) {
+        StudyVector F;
+        StudyMatrix J;
+        evaluate_with_jacobian(P, chart, xp, F, J);
+        if (!lu.factor(J)) {
+          ok = false;
+          break;
+        }
+        x_factored = xp;
+        StudyVector dx = -F;
+        lu.solve(dx);
+        xp += dx;
+        const double r = relative(dx, xp);
+        if (!std::isfinite(r)) ok = false;
+        if (k == 0) {
+          first = r;
+          if (r > options.max_first_correction) ok = false;
+          converged = r <= 1e-3 * options.corrector_tolerance;
+        } else if (r > 0.25 * last && r > 1e-13) {
+          ok = false;  // not contracting: we are not in the basin of this path
+        } else {
+          // Quadratic convergence: the next correction would be about r (r / last)^2.
+          const double q = r / last;
+          converged = r <= options.corrector_tolerance || r * q * q <= 1e-3 * options.corrector_tolerance;
+        }
+        last = r;
+      }
+      ok = ok && converged;
+      if (ok) {  // tangent at the new point, from the last factorisation
+        v1 = -H.dF_ds(x_factored, P, s1);
+        lu.solve(v1);
+      }
+    }
+    if (!ok) {
+      h *= 0.5;
+      continue;
+    }
+    const double order = history.count >= 2 ? 2.0 * history.count : 4.0;
+    x = xp;
+    v = v1;
+    s = s1;
+    history.push(s, x, v);
+    // e.e -> 0 close to the target: the pose runs to infinity. (Earlier on, a complex path may pass
+    // close to the null cone e.e = 0 and come back.)
+    if (s > 0.999 && infinity_measure(x) < 1e-5 * options.infinity_ratio) {
+      result.x = x;
+      result.end = PathEnd::AtInfinity;
+      return result;
+    }
+    const double factor = first > 0.0 ? 0.8 * std::pow(options.predictor_target / first, 1.0 / order) : 2.0;
+    h = std::min(dh * std::clamp(factor, 0.5, 2.0), options.max_step);
+  }
+  result.x = x;
+  const StudyParameters P1 = H.at(1.0);
+  if (s >= 1.0) {
+    // Refine at the target; a singular end point does not converge quadratically, which is fine.
+    StudyVector xr = x;
+    if (newton(P1, chart, xr, 4, options.end_tolerance, 1e-2)) result.x = xr;
+    classify_end(P1, chart, options, result);
+    return result;
+  }
+  // The tracker stalled. With e.e small this is a path running to infinity; close to the target it
+  // is the signature of a singular end point; otherwise a failure.
+  if (infinity_measure(x) < options.stall_infinity_ratio) {
+    result.end = PathEnd::AtInfinity;
+  } else if (s > 1.0 - 1e-4) {
+    classify_end(P1, chart, options, result);
+    if (result.end == PathEnd::Finite) result.end = PathEnd::Singular;
+  } else {
+    result.end = PathEnd::Failed;
+  }
+  return result;
+}
+
+}  // namespace hexapod::all_solutions
