@@ -12,4 +12,10 @@ class InvalidGeometry : public std::invalid_argument {
   explicit InvalidGeometry(const std::string& message) : std::invalid_argument(message) {}
 };
 
+/// Thrown by set-up calls given bad evaluation options (workspace grid, sampling); names the field.
+class InvalidOptions : public std::invalid_argument {
+ public:
+  explicit InvalidOptions(const std::string& message) : std::invalid_argument(message) {}
+};
+
 }  // namespace hexapod

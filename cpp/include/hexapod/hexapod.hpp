@@ -9,3 +9,4 @@
 #include "hexapod/status.hpp"
 #include "hexapod/stewart.hpp"
 #include "hexapod/types.hpp"
+#include "hexapod/workspace.hpp"

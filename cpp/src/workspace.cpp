@@ -1,0 +1,180 @@
+#include "hexapod/workspace.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "hexapod/errors.hpp"
+#include "layout.hpp"
+#include "workspace_eval.hpp"
+
+namespace hexapod {
+
+namespace {
+
+constexpr double kMaxGridPoints = 5e7;
+constexpr double kGridSlack = 1e-9;  // in steps: a bound that is a multiple of the step is included
+
+void require(bool ok, const std::string& field, double value, const char* rule) {
+  if (!ok) throw InvalidOptions(field + " " + rule + " (got " + detail::number(value) + ")");
+}
+
+int points_along(double lower, double upper, double step) {
+  return static_cast<int>(std::floor((upper - lower) / step + kGridSlack)) + 1;
+}
+
+}  // namespace
+
+const char* to_string(PointLimit limit) noexcept {
+  switch (limit) {
+    case PointLimit::Inside: return "inside";
+    case PointLimit::Stroke: return "stroke";
+    case PointLimit::Slider: return "slider";
+    case PointLimit::BaseJoint: return "base_joint";
+    case PointLimit::PlatformJoint: return "platform_joint";
+    case PointLimit::Collision: return "collision";
+    case PointLimit::InvalidPose: return "invalid_pose";
+    case PointLimit::Singular: return "singular";
+  }
+  return "unknown";
+}
+
+void validate(const WorkspaceOptions& o) {
+  require(std::isfinite(o.step) && o.step > 0.0, "step", o.step, "must be finite and > 0");
+  require(std::isfinite(o.cone_half_angle) && o.cone_half_angle > 0.0 && o.cone_half_angle < M_PI / 2,
+          "cone_half_angle", o.cone_half_angle, "must lie in (0, pi/2) rad, i.e. (0, 90) deg");
+  require(o.tilt_levels >= 0 && o.tilt_levels <= 1000, "tilt_levels", o.tilt_levels, "must lie in [0, 1000]");
+  require(o.azimuths >= 1 && o.azimuths <= 10000, "azimuths", o.azimuths, "must lie in [1, 10000]");
+  require(std::isfinite(o.spin_range) && o.spin_range >= 0.0 && o.spin_range <= M_PI, "spin_range", o.spin_range,
+          "must lie in [0, pi]");
+  if (o.spin_search)
+    require(std::isfinite(o.spin_step) && o.spin_step > 0.0, "spin_step", o.spin_step,
+            "must be finite and > 0 when spin_search is on");
+  require(std::isfinite(o.characteristic_length), "characteristic_length", o.characteristic_length,
+          "must be finite (<= 0 = the hexapod's own)");
+  require(o.max_condition_number > 1.0, "max_condition_number", o.max_condition_number,
+          "must be > 1 (infinity = no limit)");
+  require(o.threads >= 0, "threads", o.threads, "must be >= 0 (0 = all cores)");
+  if (o.auto_bounds) return;
+  const char* axis[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    require(std::isfinite(o.lower[k]), std::string("lower.") + axis[k], o.lower[k], "must be finite");
+    require(std::isfinite(o.upper[k]), std::string("upper.") + axis[k], o.upper[k], "must be finite");
+    if (!(o.upper[k] >= o.lower[k]))
+      throw InvalidOptions(std::string("empty grid: upper.") + axis[k] + " = " + detail::number(o.upper[k]) +
+                           " is below lower." + axis[k] + " = " + detail::number(o.lower[k]));
+  }
+  double points = 1.0;
+  for (int k = 0; k < 3; ++k) points *= std::floor((o.upper[k] - o.lower[k]) / o.step + kGridSlack) + 1.0;
+  require(points <= kMaxGridPoints, "step", o.step, "gives more than 50 million grid points in the given bounds");
+}
+
+std::vector<Matrix3d> orientation_samples(const WorkspaceOptions& o) {
+  validate(o);
+  std::vector<Matrix3d> samples;
+  samples.reserve(1 + static_cast<std::size_t>(o.tilt_levels) * o.azimuths);
+  samples.push_back(Matrix3d::Identity());
+  for (int k = 1; k <= o.tilt_levels; ++k) {
+    const double tilt = o.cone_half_angle * k / o.tilt_levels;
+    for (int j = 0; j < o.azimuths; ++j) {
+      const double azimuth = 2.0 * M_PI * j / o.azimuths;
+      // Smallest rotation taking +z to the tool axis: about the horizontal axis z x a.
+      const Vector3d hinge(-std::sin(azimuth), std::cos(azimuth), 0.0);
+      samples.push_back(Eigen::AngleAxisd(tilt, hinge).toRotationMatrix());
+    }
+  }
+  return samples;
+}
+
+std::array<Vector3d, 2> default_bounds(const StewartPlatform& hexapod) {
+  const Anchors& b = hexapod.base_anchors();
+  Vector3d lo = Vector3d::Constant(-std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const double reach = hexapod.max_length() + hexapod.platform_anchors().col(i).norm();
+    lo = lo.cwiseMax(b.col(i) - Vector3d::Constant(reach));
+    hi = hi.cwiseMin(b.col(i) + Vector3d::Constant(reach));
+  }
+  lo.z() = std::max(lo.z(), b.row(2).minCoeff());
+  return {{lo, hi}};
+}
+
+std::array<Vector3d, 2> default_bounds(const GuidewayHexapod& hexapod) {
+  const GuidewayGeometry& g = hexapod.geometry();
+  Vector3d lo = Vector3d::Constant(-std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const double reach = hexapod.strut_length() + hexapod.platform_anchors().col(i).norm();
+    lo = lo.cwiseMax(g.guide_start.col(i).cwiseMin(g.guide_end.col(i)) - Vector3d::Constant(reach));
+    hi = hi.cwiseMin(g.guide_start.col(i).cwiseMax(g.guide_end.col(i)) + Vector3d::Constant(reach));
+  }
+  lo.z() = std::max(lo.z(), std::min(g.guide_start.row(2).minCoeff(), g.guide_end.row(2).minCoeff()));
+  return {{lo, hi}};
+}
+
+WorkspaceResult evaluate_workspace(const StewartPlatform& hexapod, const WorkspaceOptions& options,
+                                   WorkspaceProgress* progress) {
+  return detail::evaluate_workspace_impl(hexapod, options, progress);
+}
+
+WorkspaceResult evaluate_workspace(const GuidewayHexapod& hexapod, const WorkspaceOptions& options,
+                                   WorkspaceProgress* progress) {
+  return detail::evaluate_workspace_impl(hexapod, options, progress);
+}
+
+namespace detail {
+
+GridLayout grid_layout(const Vector3d& lower, const Vector3d& upper, double step) {
+  GridLayout layout;
+  layout.origin = lower;
+  double points = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    layout.shape[k] = points_along(lower[k], upper[k], step);
+    points *= layout.shape[k];
+  }
+  if (!(points <= kMaxGridPoints))
+    throw InvalidOptions("step " + number(step) + " gives more than 50 million grid points in the bounds");
+  return layout;
+}
+
+std::array<Vector3d, 2> snap_bounds(const std::array<Vector3d, 2>& bounds, double step) {
+  std::array<Vector3d, 2> snapped;
+  for (int k = 0; k < 3; ++k) {
+    snapped[0][k] = step * std::floor(bounds[0][k] / step + kGridSlack);
+    snapped[1][k] = step * std::ceil(bounds[1][k] / step - kGridSlack);
+  }
+  return snapped;
+}
+
+std::vector<double> spin_sequence(const WorkspaceOptions& o) {
+  std::vector<double> spins{0.0};
+  if (!o.spin_search) return spins;
+  for (int k = 1; k * o.spin_step <= o.spin_range * (1.0 + 1e-12); ++k) {
+    spins.push_back(k * o.spin_step);
+    spins.push_back(-k * o.spin_step);
+  }
+  return spins;
+}
+
+void summarise(WorkspaceResult& r) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto summary = [&](const std::vector<double>& values) {
+    MetricSummary s{0.0, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (r.limit[i] != 0) continue;
+      s.mean += values[i];
+      s.min = std::min(s.min, values[i]);
+      s.max = std::max(s.max, values[i]);
+    }
+    if (r.inside_count == 0) return MetricSummary{nan, nan, nan};
+    s.mean /= static_cast<double>(r.inside_count);
+    return s;
+  };
+  r.inside_count = 0;
+  for (std::uint8_t limit : r.limit) r.inside_count += limit == 0;
+  r.volume = static_cast<double>(r.inside_count) * r.step * r.step * r.step;
+  r.condition_number_summary = summary(r.condition_number);
+  r.sigma_min_summary = summary(r.sigma_min);
+  r.manipulability_summary = summary(r.manipulability);
+}
+
+}  // namespace detail
+}  // namespace hexapod
