@@ -12,10 +12,11 @@
 #include <memory>
 #include <thread>
 
-#include <hexapod/workspace.hpp>
+#include "hexapod/workspace.hpp"
+
+namespace hexapod::bindings {
 
 namespace py = pybind11;
-using namespace hexapod;
 
 namespace {
 
@@ -151,3 +152,5 @@ void bind_workspace(py::module_& m) {
   m.def("evaluate_workspace", &evaluate<GuidewayHexapod>, py::arg("hexapod"), py::arg("options"),
         py::arg("progress") = py::none());
 }
+
+}  // namespace hexapod::bindings

@@ -11,6 +11,7 @@ void bind_pose(py::module_& m);
 void bind_metrics(py::module_& m);
 void bind_stewart(py::module_& m);
 void bind_guideway(py::module_& m);
+void bind_workspace(py::module_& m);
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -32,4 +33,5 @@ PYBIND11_MODULE(_core, m) {
   bind_metrics(m);
   bind_stewart(m);
   bind_guideway(m);
+  bind_workspace(m);
 }

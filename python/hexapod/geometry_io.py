@@ -297,42 +297,28 @@ def _build(spec: GeometryFile):
     rad = math.radians
     if spec.form == "parameters":
         if spec.type == "stewart":
-            p = _core.StewartParameters()
-            p.base_radius, p.platform_radius = v["base_radius"], v["platform_radius"]
-            p.alpha, p.beta = rad(v["alpha_deg"]), rad(v["beta_deg"])
-            p.min_length, p.max_length, p.tool_length = v["min_length"], v["max_length"], v["tool_length"]
-            p.joint_half_angle, p.strut_diameter = rad(v["joint_half_angle_deg"]), v["strut_diameter"]
-            return _core.StewartPlatform.from_parameters(p)
-        p = _core.GuidewayParameters()
-        for key in ("strut_length", "outer_radius", "inner_radius", "height", "rail_distance", "platform_radius",
-                    "tool_length", "strut_diameter"):
-            setattr(p, key, v[key])
-        p.beta, p.joint_half_angle = rad(v["beta_deg"]), rad(v["joint_half_angle_deg"])
-        return _core.GuidewayHexapod.from_parameters(p)
+            return _core.StewartPlatform.from_parameters(
+                base_radius=v["base_radius"], platform_radius=v["platform_radius"], alpha=rad(v["alpha_deg"]),
+                beta=rad(v["beta_deg"]), min_length=v["min_length"], max_length=v["max_length"],
+                joint_half_angle=rad(v["joint_half_angle_deg"]), tool_length=v["tool_length"],
+                strut_diameter=v["strut_diameter"])
+        return _core.GuidewayHexapod.from_parameters(
+            strut_length=v["strut_length"], outer_radius=v["outer_radius"], inner_radius=v["inner_radius"],
+            height=v["height"], rail_distance=v["rail_distance"], platform_radius=v["platform_radius"],
+            beta=rad(v["beta_deg"]), tool_length=v["tool_length"], joint_half_angle=rad(v["joint_half_angle_deg"]),
+            strut_diameter=v["strut_diameter"])
 
-    limits = _core.JointLimits()
     lim = spec.joint_limits
-    limits.base_half_angle = rad(lim["base_half_angle_deg"])
-    limits.platform_half_angle = rad(lim["platform_half_angle_deg"])
-    limits.strut_diameter = lim["strut_diameter"]
-    if lim.get("base_axes") is not None:
-        limits.base_axes = np.array(lim["base_axes"]).T
-    if lim.get("platform_axes") is not None:
-        limits.platform_axes = np.array(lim["platform_axes"]).T
+    limits = _core.JointLimits(
+        base_half_angle=rad(lim["base_half_angle_deg"]), platform_half_angle=rad(lim["platform_half_angle_deg"]),
+        base_axes=None if lim.get("base_axes") is None else np.array(lim["base_axes"]),
+        platform_axes=None if lim.get("platform_axes") is None else np.array(lim["platform_axes"]),
+        strut_diameter=lim["strut_diameter"])
     if spec.type == "stewart":
-        g = _core.StewartGeometry()
-        g.base_anchors = np.array(v["base_anchors"]).T
-        g.platform_anchors = np.array(v["platform_anchors"]).T
-        g.min_length, g.max_length = v["min_length"], v["max_length"]
-        g.tool_offset = np.array(v["tool_offset"])
-        g.joint_limits = limits
-        return _core.StewartPlatform(g)
-    g = _core.GuidewayGeometry()
-    g.guide_start = np.array(v["guide_start"]).T
-    g.guide_end = np.array(v["guide_end"]).T
-    g.platform_anchors = np.array(v["platform_anchors"]).T
-    g.strut_length = v["strut_length"]
-    g.tool_offset = np.array(v["tool_offset"])
-    g.branch = _core.SliderBranch.NearStart if v["branch"] == "near_start" else _core.SliderBranch.NearEnd
-    g.joint_limits = limits
-    return _core.GuidewayHexapod(g)
+        return _core.StewartPlatform(np.array(v["base_anchors"]), np.array(v["platform_anchors"]),
+                                     min_length=v["min_length"], max_length=v["max_length"],
+                                     tool_offset=np.array(v["tool_offset"]), joint_limits=limits)
+    branch = _core.SliderBranch.NEAR_START if v["branch"] == "near_start" else _core.SliderBranch.NEAR_END
+    return _core.GuidewayHexapod(np.array(v["guide_start"]), np.array(v["guide_end"]), np.array(v["platform_anchors"]),
+                                 strut_length=v["strut_length"], tool_offset=np.array(v["tool_offset"]),
+                                 branch=branch, joint_limits=limits)
