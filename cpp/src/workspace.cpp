@@ -1,5 +1,6 @@
 #include "hexapod/workspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -152,6 +153,35 @@ std::vector<double> spin_sequence(const WorkspaceOptions& o) {
     spins.push_back(-k * o.spin_step);
   }
   return spins;
+}
+
+bool may_reach(const StewartPlatform& hexapod, const Vector3d& t, PointLimit& limit) noexcept {
+  // |t + R p_i - b_i| in [l_min, l_max] for some R needs |t - b_i| in [l_min - |p_i|, l_max + |p_i|].
+  for (int i = 0; i < kNumLegs; ++i) {
+    const double d = (t - hexapod.base_anchors().col(i)).norm(), p = hexapod.platform_anchors().col(i).norm();
+    if (d > hexapod.max_length() + p || d < hexapod.min_length() - p) {
+      limit = PointLimit::Stroke;
+      return false;
+    }
+  }
+  return true;
+}
+
+bool may_reach(const GuidewayHexapod& hexapod, const Vector3d& t, PointLimit& limit) noexcept {
+  // |t + R p_i - B_i(s)| = l for some R and s in [0, 1] needs a point of the guideway segment at a
+  // distance in [l - |p_i|, l + |p_i|] from t: nearest <= l + |p_i| and farthest (an end) >= l - |p_i|.
+  const GuidewayGeometry& g = hexapod.geometry();
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d a = g.guide_start.col(i), b = g.guide_end.col(i), ab = b - a;
+    const double s = std::clamp((t - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    const double nearest = (t - (a + s * ab)).norm(), farthest = std::max((t - a).norm(), (t - b).norm());
+    const double l = hexapod.strut_length(), p = hexapod.platform_anchors().col(i).norm();
+    if (nearest > l + p || farthest < l - p) {
+      limit = PointLimit::Slider;
+      return false;
+    }
+  }
+  return true;
 }
 
 void summarise(WorkspaceResult& r) {

@@ -27,6 +27,11 @@ std::array<Vector3d, 2> snap_bounds(const std::array<Vector3d, 2>& bounds, doubl
 /// The spins tried for every tool axis, in order: 0, +d, -d, +2d, -2d, ... (|spin| <= range).
 std::vector<double> spin_sequence(const WorkspaceOptions& options);
 
+/// A necessary condition for any orientation to be feasible at tool point t (the leg reach alone);
+/// false -> the point is outside, with the limit it returns through `limit`.
+bool may_reach(const StewartPlatform& hexapod, const Vector3d& t, PointLimit& limit) noexcept;
+bool may_reach(const GuidewayHexapod& hexapod, const Vector3d& t, PointLimit& limit) noexcept;
+
 /// Fills the per-point summaries and the volume from the per-point arrays (serial, fixed order).
 void summarise(WorkspaceResult& result);
 
@@ -50,6 +55,11 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
     T.translation = result.point(ix, iy, iz);
     // Pass 1, constraints only: the point is rejected at its first infeasible axis.
     PointLimit limit = PointLimit::Inside;
+    if (!may_reach(hexapod, T.translation, limit)) {
+      result.limit[index] = static_cast<std::uint8_t>(limit);
+      result.condition_number[index] = result.sigma_min[index] = result.manipulability[index] = nan;
+      continue;
+    }
     for (int a : axis_order) {
       chosen[a] = -1;
       Constraint first = Constraint::None;
