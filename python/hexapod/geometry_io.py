@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["GeometryFile", "GeometryFileError", "load_geometry", "save_geometry", "parse_geometry",
-           "to_toml", "preset_names", "preset", "resolve_geometry"]
+           "to_toml", "preset_names", "preset", "resolve_geometry", "spec_from_model"]
 
 
 class GeometryFileError(ValueError):
@@ -165,9 +165,7 @@ def _fill(table: Any, schema: dict[str, tuple[str, Any]], where: str) -> dict[st
     for key, (kind, default) in schema.items():
         if key in table:
             values[key] = _check(table[key], kind, f"{where}.{key}")
-        elif default is None and kind != "points":
-            raise GeometryFileError(f"{where}.{key} is missing")
-        elif default is None and schema is not _LIMITS_SCHEMA:
+        elif default is None and schema is not _LIMITS_SCHEMA:  # limits' axes may be left out
             raise GeometryFileError(f"{where}.{key} is missing")
         else:
             values[key] = default
@@ -259,26 +257,54 @@ def save_geometry(spec: GeometryFile, path: str | Path) -> None:
 _PRESETS: dict[str, dict[str, Any]] = {
     # TABLE I plus the evaluation's assumptions: no joint-cone limit (gamma is not given) and a
     # strut diameter of 1 (it must stay below the type-2 rail distance d = 3.5). See docs/evaluation.
-    "paper_type1": {"type": "stewart", "name": "paper_type1",
+    "paper-type1": {"type": "stewart", "name": "paper-type1",
                     "parameters": {"joint_half_angle_deg": 180.0, "strut_diameter": 1.0}},
-    "paper_type2": {"type": "guideway", "name": "paper_type2",
+    "paper-type2": {"type": "guideway", "name": "paper-type2",
                     "parameters": {"joint_half_angle_deg": 180.0, "strut_diameter": 1.0}},
 }
 
 
 def preset_names() -> list[str]:
-    return sorted(_PRESETS)
+    from .presets import PRESETS
+
+    return sorted(set(_PRESETS) | set(PRESETS))
 
 
 def preset(name: str) -> GeometryFile:
-    if name not in _PRESETS:
+    """A named geometry as a file description: the paper presets in parameter form (with the
+    evaluation's assumptions), the other ``hexapod.PRESETS`` in the general form."""
+    if name in _PRESETS:
+        return parse_geometry(_PRESETS[name], source=f"preset {name}")
+    from .presets import PRESETS
+
+    if name not in PRESETS:
         raise GeometryFileError(f"unknown preset {name!r} (known: {', '.join(preset_names())})")
-    return parse_geometry(_PRESETS[name], source=f"preset {name}")
+    return spec_from_model(PRESETS[name](), name)
+
+
+def spec_from_model(model, name: str = "") -> GeometryFile:
+    """The general-form description of a built model (platform anchors in the tool frame, so the
+    tool offset is zero; joint limits are not recoverable from the model and are left at none)."""
+    rows = lambda a: [[float(x) for x in row] for row in a]  # noqa: E731
+    if hasattr(model, "base_anchors"):
+        raw = {"type": "stewart", "geometry": {
+            "base_anchors": rows(model.base_anchors), "platform_anchors": rows(model.platform_anchors),
+            "min_length": float(model.min_length), "max_length": float(model.max_length)}}
+    else:
+        from . import _core
+
+        raw = {"type": "guideway", "geometry": {
+            "guide_start": rows(model.guide_start), "guide_end": rows(model.guide_end),
+            "platform_anchors": rows(model.platform_anchors), "strut_length": float(model.strut_length),
+            "branch": "near_start" if model.branch == _core.SliderBranch.NEAR_START else "near_end"}}
+    if name:
+        raw["name"] = name
+    return parse_geometry(raw, source=f"model {name}")
 
 
 def resolve_geometry(name_or_path: str | Path) -> GeometryFile:
-    """A preset name (``paper_type1``) or the path of a TOML file."""
-    if str(name_or_path) in _PRESETS:
+    """A preset name (``paper-type1``) or the path of a TOML file."""
+    if str(name_or_path) in preset_names():
         return preset(str(name_or_path))
     path = Path(name_or_path)
     if not path.exists():
