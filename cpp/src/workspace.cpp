@@ -184,6 +184,51 @@ bool may_reach(const GuidewayHexapod& hexapod, const Vector3d& t, PointLimit& li
   return true;
 }
 
+namespace {
+
+/// Distances from point x to the circle (centre c, unit normal n, radius rho): [nearest, farthest].
+std::array<double, 2> circle_distances(const Vector3d& x, const Vector3d& c, const Vector3d& n, double rho) noexcept {
+  const Vector3d d = x - c;
+  const double h = d.dot(n), r = (d - h * n).norm();
+  return {{std::hypot(h, r - rho), std::hypot(h, r + rho)}};
+}
+
+}  // namespace
+
+bool axis_may_work(const StewartPlatform& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept {
+  // With R = R_axis Rz(spin), joint i runs on the circle centre t + R_axis (0, 0, p_iz), normal
+  // R_axis z, radius |p_i,xy|: some strut length on it must lie in the stroke.
+  const Vector3d n = R_axis.col(2);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d p = hexapod.platform_anchors().col(i);
+    const auto d = circle_distances(hexapod.base_anchors().col(i), t + p.z() * n, n, p.head<2>().norm());
+    if (d[1] < hexapod.min_length() || d[0] > hexapod.max_length()) return false;
+  }
+  return true;
+}
+
+bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept {
+  // Some joint position on the circle (as above) and some slider position on the guideway segment
+  // must be exactly l apart: l must lie between a lower bound of their nearest distance and their
+  // farthest distance (reached at a guideway end).
+  const GuidewayGeometry& g = hexapod.geometry();
+  const Vector3d n = R_axis.col(2);
+  const double l = hexapod.strut_length();
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d p = hexapod.platform_anchors().col(i);
+    const Vector3d c = t + p.z() * n;
+    const double rho = p.head<2>().norm();
+    const Vector3d a = g.guide_start.col(i), b = g.guide_end.col(i), ab = b - a;
+    const double farthest = std::max(circle_distances(a, c, n, rho)[1], circle_distances(b, c, n, rho)[1]);
+    const double s = std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    const double ha = (a - c).dot(n), hb = (b - c).dot(n);
+    const double off_plane = ha * hb <= 0.0 ? 0.0 : std::min(std::abs(ha), std::abs(hb));
+    const double nearest_bound = std::max((c - (a + s * ab)).norm() - rho, off_plane);
+    if (l > farthest || l < nearest_bound) return false;
+  }
+  return true;
+}
+
 void summarise(WorkspaceResult& r) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto summary = [&](const std::vector<double>& values) {

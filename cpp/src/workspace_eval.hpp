@@ -32,6 +32,11 @@ std::vector<double> spin_sequence(const WorkspaceOptions& options);
 bool may_reach(const StewartPlatform& hexapod, const Vector3d& t, PointLimit& limit) noexcept;
 bool may_reach(const GuidewayHexapod& hexapod, const Vector3d& t, PointLimit& limit) noexcept;
 
+/// A necessary condition for tool axis R_axis * z at point t to be feasible with SOME spin: every
+/// platform joint then lies on a known circle, and each leg's reach must meet that circle.
+bool axis_may_work(const StewartPlatform& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept;
+bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept;
+
 /// Fills the per-point summaries and the volume from the per-point arrays (serial, fixed order).
 void summarise(WorkspaceResult& result);
 
@@ -63,6 +68,12 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
     for (int a : axis_order) {
       chosen[a] = -1;
       Constraint first = Constraint::None;
+      if (spins > 1 && !axis_may_work(hexapod, T.translation, rotations[static_cast<std::size_t>(a) * spins])) {
+        T.rotation = rotations[static_cast<std::size_t>(a) * spins];  // report spin 0's reason
+        limit = static_cast<PointLimit>(hexapod.check_constraints(T));
+        if (limit == PointLimit::Inside) limit = PointLimit::Stroke;  // unreachable: the filter is exact-safe
+        break;
+      }
       for (int k = 0; k < spins; ++k) {
         T.rotation = rotations[static_cast<std::size_t>(a) * spins + k];
         const Constraint c = hexapod.check_constraints(T);

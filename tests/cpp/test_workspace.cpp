@@ -137,6 +137,51 @@ TEST_CASE("upright working area of the paper's type 1 equals a brute-force shell
   CHECK(r.volume == doctest::Approx(count * 8.0));
 }
 
+/// Inside test written out directly: every axis has a spin in the sequence 0, +d, -d, ... with no
+/// violated constraint and a usable Jacobian (the evaluation adds fast necessary-condition filters).
+template <class Hexapod>
+bool inside_by_direct_search(const Hexapod& hexapod, const WorkspaceOptions& o, const Vector3d& t) {
+  for (const Matrix3d& axis : orientation_samples(o)) {
+    bool found = false;
+    for (int k = 0; !found && k * o.spin_step <= o.spin_range + 1e-12; ++k) {
+      for (double sign : {1.0, -1.0}) {
+        if (k == 0 && sign < 0) continue;
+        Pose T;
+        T.translation = t;
+        T.rotation = axis * rot_z(sign * k * o.spin_step);
+        Matrix6d J;
+        if (hexapod.check_constraints(T) != Constraint::None || hexapod.jacobian(T, J) != Status::Ok) continue;
+        if (kinematic_metrics(J, hexapod.characteristic_length()).condition_number <= o.max_condition_number) {
+          found = true;
+          break;
+        }
+      }
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
+TEST_CASE("working area equals a direct search over axes and spins (both types)") {
+  const WorkspaceOptions o = coarse(4.0);
+  auto check = [&](const auto& hexapod) {
+    const WorkspaceResult r = evaluate_workspace(hexapod, o);
+    std::size_t mismatches = 0, inside = 0;
+    for (int ix = 0; ix < r.shape[0]; ++ix)
+      for (int iy = 0; iy < r.shape[1]; ++iy)
+        for (int iz = 0; iz < r.shape[2]; ++iz) {
+          const std::size_t index = (static_cast<std::size_t>(ix) * r.shape[1] + iy) * r.shape[2] + iz;
+          const bool direct = inside_by_direct_search(hexapod, o, r.point(ix, iy, iz));
+          mismatches += direct != (r.limit[index] == 0);
+          inside += direct;
+        }
+    CHECK(inside > 50);
+    CHECK(mismatches == 0);
+  };
+  check(StewartPlatform::paper_type1());
+  check(GuidewayHexapod::paper_type2());
+}
+
 TEST_CASE("averages are invariant under rotating the whole hexapod about z") {
   const WorkspaceOptions o = coarse(3.0);  // 8 azimuths: the sample set maps to itself under 90 deg
   const StewartPlatform type1 = StewartPlatform::paper_type1();

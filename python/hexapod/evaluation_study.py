@@ -1,0 +1,256 @@
+"""The reproduction of the paper's TABLE I / TABLE II and Fig. 5, and the sensitivity study.
+
+Regenerate everything in docs/evaluation/ (README.md, results.json, the maps) with::
+
+    PYTHONPATH=python python3 -m hexapod.evaluation_study docs/evaluation
+
+``--quick`` uses step 2 everywhere (a smoke run, not the committed numbers).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import platform
+import sys
+import time
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+import numpy as np
+
+from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
+from .geometry_io import preset
+
+PRESETS = ("paper-type1", "paper-type2")
+MEASURES = (("volume", "volume"), ("kappa", "κ"), ("sigma_min", "σ_min"), ("det_j", "|det J|"))
+
+
+def _variants(step: float) -> list[tuple[str, str, Callable[[EvaluationSettings, Any], EvaluationSettings], dict]]:
+    """(group, label, settings change, geometry change): each changes ONE assumption of the default."""
+    same = lambda s, m: s  # noqa: E731
+    v: list = [("default", "defaults (this project's choices)", same, {})]
+    for h in (2 * step, step / 2):
+        v.append(("grid step", f"step {h:g}", lambda s, m, h=h: s.replace(step=h), {}))
+    for rings, az in ((0, 1), (1, 4), (1, 8), (1, 16), (3, 8), (6, 32)):
+        label = "vertical axis only (1 axis)" if rings == 0 else f"{rings} ring(s) x {az} azimuths ({1 + rings * az} axes)"
+        v.append(("orientation sampling", label, lambda s, m, r=rings, a=az: s.replace(tilt_levels=r, azimuths=a), {}))
+    v.append(("spin rule", "no spin search (spin 0 only)", lambda s, m: s.replace(spin_search=False), {}))
+    v.append(("spin rule", "spin search up to ±30°", lambda s, m: s.replace(spin_range_deg=30.0), {}))
+    v.append(("spin rule", "spin search up to ±180° (10° steps)",
+              lambda s, m: s.replace(spin_range_deg=180.0, spin_step_deg=10.0), {}))
+    v.append(("Jacobian normalisation", "raw Jacobian (L = 1)", lambda s, m: s.replace(characteristic_length=1.0), {}))
+    v.append(("Jacobian normalisation", "L = platform radius / 2",
+              lambda s, m: s.replace(characteristic_length=m.characteristic_length / 2), {}))
+    v.append(("Jacobian normalisation", "L = 2 x platform radius",
+              lambda s, m: s.replace(characteristic_length=m.characteristic_length * 2), {}))
+    v.append(("singularity cut", "max κ 100", lambda s, m: s.replace(max_condition_number=100.0), {}))
+    v.append(("singularity cut", "no κ limit", lambda s, m: s.replace(max_condition_number=math.inf), {}))
+    v.append(("strut diameter", "strut diameter 0 (no collision check)", same, {"strut_diameter": 0.0}))
+    v.append(("strut diameter", "strut diameter 3", same, {"strut_diameter": 3.0}))
+    v.append(("joint cones", "joint cones γ = 80° (axes ±z)", same, {"joint_half_angle_deg": 80.0}))
+    v.append(("joint cones", "joint cones γ = 60° (axes ±z)", same, {"joint_half_angle_deg": 60.0}))
+    return v
+
+
+def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = None, log=sys.stderr) -> dict:
+    base = EvaluationSettings(step=step)
+    results: dict[str, Any] = {"settings": vars(base).copy(), "presets": {}, "machine": _machine()}
+    for name in PRESETS:
+        spec = preset(name)
+        model = spec.build()
+        rows = []
+        for group, label, change, geometry in _variants(step):
+            variant_model = spec.with_values(**geometry).build() if geometry else model
+            settings = change(base, model)
+            start = time.perf_counter()
+            summary = evaluate(variant_model, settings).summary()
+            seconds = time.perf_counter() - start
+            rows.append({"group": group, "label": label, "seconds": seconds, "summary": summary})
+            print(f"{name:12s} {label:42s} V={summary['volume']:9.1f} κ={summary['kappa']['mean']:.3f} "
+                  f"({seconds:.1f} s)", file=log, flush=True)
+        default = rows[0]["summary"]
+        results["presets"][name] = {"geometry": spec.values, "rows": rows, "default": default,
+                                    "characteristic_length": model.characteristic_length}
+        if out is not None:
+            z = evaluate(model, base).centroid_z()
+            section = cross_section(model, base.replace(step=map_step), "z", z)
+            path = out / f"fig5_{name}.png"
+            plot_section(section, path, f"{name}: κ and σ_min over z = {z:g} (step {map_step:g}, "
+                                        f"{base.orientations} tool axes, cone {base.cone_deg:g}°)")
+            results["presets"][name]["map"] = {"file": path.name, "z": z, "area": section.area,
+                                               "kappa_mean": float(np.nanmean(section.kappa)),
+                                               "sigma_min_mean": float(np.nanmean(section.sigma_min))}
+    return results
+
+
+def _machine() -> dict:
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    import os
+
+    return {"cpu": model, "cores": os.cpu_count()}
+
+
+def _value(summary: dict, key: str) -> float:
+    return summary["volume"] if key == "volume" else summary[key]["mean"]
+
+
+def _fmt(x: float) -> str:
+    if x is None or not math.isfinite(x):
+        return "–"
+    return f"{x:.0f}" if abs(x) >= 1000 else f"{x:.3f}"
+
+
+def _pct(ours: float, ref: float) -> str:
+    if not (math.isfinite(ours) and ref):
+        return "–"
+    return f"{100.0 * (ours - ref) / ref:+.1f}%"
+
+
+def render_markdown(results: dict) -> str:
+    s = results["settings"]
+    p1, p2 = (results["presets"][n] for n in PRESETS)
+    L1, L2 = p1["characteristic_length"], p2["characteristic_length"]
+    lines = [
+        "# Kinematic evaluation: reproduction of TABLE I / TABLE II and Fig. 5",
+        "",
+        "Generated by `PYTHONPATH=python python3 -m hexapod.evaluation_study docs/evaluation` "
+        f"(machine: {results['machine']['cpu']}, {results['machine']['cores']} cores). Do not edit by hand.",
+        "",
+        "## Reproduction (defaults)",
+        "",
+        "| measure | paper type 1 | ours type 1 | diff | paper type 2 | ours type 2 | diff |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for key, label in MEASURES:
+        a, b = PAPER_TABLE["paper-type1"][key], PAPER_TABLE["paper-type2"][key]
+        x, y = _value(p1["default"], key), _value(p2["default"], key)
+        lines.append(f"| {label} | {_fmt(a)} | {_fmt(x)} | {_pct(x, a)} | {_fmt(b)} | {_fmt(y)} | {_pct(y, b)} |")
+    for key, label in MEASURES[1:]:
+        lines.append(f"| {label} min / max | | {_fmt(p1['default'][key]['min'])} / {_fmt(p1['default'][key]['max'])} | "
+                     f"| | {_fmt(p2['default'][key]['min'])} / {_fmt(p2['default'][key]['max'])} | |")
+    lines += [
+        "",
+        f"Working-area points: type 1 {p1['default']['points']}, type 2 {p2['default']['points']} "
+        f"(volume = points × step³).",
+        "",
+        "## Assumptions (the paper leaves these open; each is a parameter)",
+        "",
+        "| assumption | default | where |",
+        "|---|---|---|",
+        "| units | the paper's length unit (TABLE I numbers as given); angles in degrees at the CLI | geometry files |",
+        f"| grid step | {s['step']:g}; volume = number of working-area points × step³; grid points on multiples "
+        "of the step inside an automatic box (every leg's reach, tool at or above the lowest base joint: the "
+        "mirror-image working area below the base is excluded) | `--step` |",
+        f"| orientation sampling | the vertical axis plus {s['tilt_levels']} rings at φ_max·k/{s['tilt_levels']} × "
+        f"{s['azimuths']} azimuths = {1 + s['tilt_levels'] * s['azimuths']} tool axes, φ_max = {s['cone_deg']:g}° "
+        "(the rim itself is sampled) | `--orientations`, `--cone-deg` |",
+        "| tool orientation for an axis | the smallest rotation taking +z to the axis (no twist) | C++ |",
+        f"| spin rule (6th DOF) | spin 0 if feasible, otherwise 0, ±{s['spin_step_deg']:g}°, ±{2 * s['spin_step_deg']:g}°, "
+        f"… up to ±{s['spin_range_deg']:g}°, the first feasible one (smallest \\|spin\\|) | `--no-spin`, "
+        "`--spin-range-deg`, `--spin-step-deg` |",
+        f"| Jacobian normalisation | rotational columns divided by the mean platform joint radius: L = {L1:g} "
+        f"(type 1), {L2:g} (type 2); type 2 uses J = L⁻¹K in slider travel (length units) | "
+        "`--characteristic-length` |",
+        f"| singular poses | a pose with κ > {s['max_condition_number']:g} counts as infeasible (spin search goes "
+        "on; otherwise the point is outside) | `--max-kappa` |",
+        "| joint limits γ | none (γ is not in TABLE I; cones around ±z with the platform tilted 45° leave nothing, "
+        "see below) | geometry file |",
+        "| strut diameter | 1 (collisions: segment distance < diameter; the type-2 rails of a pair are only "
+        "d = 3.5 apart) | geometry file, `--strut-diameter` |",
+        "| guideway branch | the slider root nearer the guideway start (outer end) | geometry file |",
+        "| averages | κ, σ_min, \\|det J\\| averaged over the axes at each point, then over the working area; "
+        "min / max over the per-point averages | C++ |",
+        "",
+        "## Sensitivity: one assumption changed at a time",
+        "",
+        "Each row changes one assumption from the defaults; the diff columns are relative to the paper. "
+        "Time = wall time of the run on the machine above (both cores).",
+        "",
+    ]
+    for name in PRESETS:
+        paper = PAPER_TABLE[name]
+        lines += [f"### {name}", "",
+                  "| group | variant | volume | κ | σ_min | \\|det J\\| | V vs paper | κ vs paper | σ_min vs paper "
+                  "| \\|det J\\| vs paper | time [s] |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for row in results["presets"][name]["rows"]:
+            sm = row["summary"]
+            vals = [_value(sm, k) for k, _ in MEASURES]
+            diffs = [_pct(v, paper[k]) for v, (k, _) in zip(vals, MEASURES)]
+            lines.append(f"| {row['group']} | {row['label']} | " + " | ".join(_fmt(v) for v in vals) + " | "
+                         + " | ".join(diffs) + f" | {row['seconds']:.1f} |")
+        lines.append("")
+    lines += ["## Fig. 5: cross-section maps", ""]
+    for name in PRESETS:
+        m = results["presets"][name].get("map")
+        if m:
+            lines += [f"![{name}]({m['file']})", "",
+                      f"{name}: horizontal plane z = {m['z']:g} (the working area's centroid height), area "
+                      f"{m['area']:g}, mean κ {m['kappa_mean']:.3f}, mean σ_min {m['sigma_min_mean']:.3f} over the "
+                      "section. Black line: the working-area boundary.", ""]
+    lines += _discussion(results)
+    return "\n".join(lines) + "\n"
+
+
+def _row(results: dict, name: str, label_start: str) -> Optional[dict]:
+    for row in results["presets"][name]["rows"]:
+        if row["label"].startswith(label_start):
+            return row["summary"]
+    return None
+
+
+def _discussion(results: dict) -> list[str]:
+    out = ["## Reading the tables", ""]
+    d1, d2 = (results["presets"][n]["default"] for n in PRESETS)
+    v1 = _row(results, "paper-type1", "vertical axis only")
+    raw1 = _row(results, "paper-type1", "raw Jacobian")
+    ns1, ns2 = (_row(results, n, "no spin search") for n in PRESETS)
+    out += [
+        f"- **Volume.** With the defaults the type-1 volume is {d1['volume']:.0f} "
+        f"({_pct(d1['volume'], 16919)} vs 16919) and the type-2 volume {d2['volume']:.0f} "
+        f"({_pct(d2['volume'], 16677)} vs 16677). The orientation sampling and the spin rule dominate: without "
+        f"the spin search the volumes drop to {ns1['volume']:.0f} / {ns2['volume']:.0f}; the rim-only samplings "
+        "move them by tens of per cent. We found no single reading of the paper that gives both volumes: "
+        "the paper's type 2 is smaller than its type 1, ours is larger under every sampling tried.",
+        f"- **Normalisation.** The raw Jacobian gives type-1 κ = {raw1['kappa']['mean']:.1f} (the PAPER.md "
+        "observation of κ ≈ 40 is at single poses); dividing the rotational columns by the platform radius "
+        f"brings κ to {d1['kappa']['mean']:.2f}, the paper's order.",
+        f"- **Averages.** With the upright tool only, type 1 gives κ {v1['kappa']['mean']:.3f}, σ_min "
+        f"{v1['sigma_min']['mean']:.3f}, |det J| {v1['det_j']['mean']:.3f}, close to the paper's 1.835 / 1.022 / "
+        "5.842: tilted orientations raise κ. The paper's type-1 averages are therefore consistent with an "
+        "orientation set weighted towards small tilts, or with a different normalisation length; the type-2 "
+        "numbers are matched by none of the single changes.",
+        "- **Joint cones** with axes along the platform normal (the library default) and γ ≤ 80° leave no point "
+        "where all 45° tilts are feasible, so γ is left open (no limit) by default; joint axes along the home "
+        "strut directions would be the natural next assumption to test.",
+        "- Nothing here was tuned to a single paper number: the defaults were fixed before the comparison, and "
+        "every alternative is in the sensitivity tables.",
+        "",
+    ]
+    return out
+
+
+def main(argv: Optional[list[str]] = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("out", type=Path, help="output directory (docs/evaluation)")
+    parser.add_argument("--quick", action="store_true", help="step 2 everywhere (smoke run)")
+    args = parser.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    step, map_step = (2.0, 2.0) if args.quick else (1.0, 0.5)
+    results = run_study(step=step, map_step=map_step, out=args.out)
+    (args.out / "results.json").write_text(json.dumps(results, indent=1, default=float) + "\n", encoding="utf-8")
+    (args.out / "README.md").write_text(render_markdown(results), encoding="utf-8")
+    print(f"wrote {args.out / 'README.md'}, results.json and the maps")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
