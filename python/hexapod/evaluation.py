@@ -164,8 +164,8 @@ def parse_map(text: str) -> tuple[str, float]:
 
 
 def parse_orientations(text: str) -> tuple[int, int]:
-    """``"3x16"`` -> (3, 16) rings x azimuths; ``"N"`` -> 3 rings with enough azimuths for >= N axes
-    (``"1"`` -> the vertical axis only)."""
+    """``"3x16"`` -> (3, 16) rings x azimuths; ``"N"`` -> at least N axes: 3 rings (2 when that gives
+    exactly N) with enough azimuths; ``"1"`` -> the vertical axis only."""
     text = str(text).strip().lower()
     match = re.fullmatch(r"(\d+)\s*x\s*(\d+)", text)
     if match:
@@ -175,7 +175,7 @@ def parse_orientations(text: str) -> tuple[int, int]:
     n = int(text)
     if n == 1:
         return 0, 1
-    rings = min(3, n - 1)
+    rings = 2 if (n - 1) % 3 and (n - 1) % 2 == 0 else min(3, n - 1)
     return rings, math.ceil((n - 1) / rings)
 
 

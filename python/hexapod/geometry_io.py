@@ -25,7 +25,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
+try:
+    import tomllib
+except ImportError:  # Python < 3.11
+    import tomli as tomllib  # type: ignore[no-redef]
 from pathlib import Path
 from typing import Any
 
@@ -33,8 +36,11 @@ __all__ = ["GeometryFile", "GeometryFileError", "load_geometry", "save_geometry"
            "to_toml", "preset_names", "preset", "resolve_geometry", "spec_from_model"]
 
 
-class GeometryFileError(ValueError):
-    """A geometry file is malformed; the message names the file and the field."""
+from ._core import HexapodError
+
+
+class GeometryFileError(HexapodError):
+    """A geometry file is malformed; the message names the file and the field (a ValueError)."""
 
 
 # Field kinds: "length" (finite float), "positive" (> 0), "nonneg" (>= 0), "angle" (degrees),
