@@ -32,6 +32,15 @@ from ._core import (  # noqa: F401
     so3_log,
     xyz_rpy_from_pose,
 )
+from ._core import (  # noqa: F401  (kinematic evaluation, docs/evaluation)
+    MetricSummary,
+    PointLimit,
+    WorkspaceOptions,
+    WorkspaceResult,
+    default_bounds,
+    evaluate_workspace,
+    orientation_samples,
+)
 from .poses import pose_from_scipy, scipy_rotation  # noqa: F401
 from .presets import PRESETS, preset  # noqa: F401
 
