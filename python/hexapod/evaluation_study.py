@@ -50,7 +50,24 @@ def _variants(step: float) -> list[tuple[str, str, Callable[[EvaluationSettings,
     v.append(("strut diameter", "strut diameter 3", same, {"strut_diameter": 3.0}))
     v.append(("joint cones", "joint cones γ = 80° (axes ±z)", same, {"joint_half_angle_deg": 80.0}))
     v.append(("joint cones", "joint cones γ = 60° (axes ±z)", same, {"joint_half_angle_deg": 60.0}))
+    for gamma in (60.0, 75.0):
+        v.append(("joint cones", f"joint cones γ = {gamma:g}° about the home strut directions", same,
+                  lambda spec, model, g=gamma: home_axis_cones(spec, model, g)))
     return v
+
+
+def home_axis_cones(spec, model, gamma_deg: float):
+    """The geometry in the general form with every joint cone (half-angle gamma) centred on the
+    strut direction at the home pose, keeping the strut diameter."""
+    from .geometry_io import spec_from_model
+
+    T = model.home_pose()
+    lower = model.base_anchors if hasattr(model, "base_anchors") else model.slider_points(model.inverse_kinematics(T))
+    w = model.platform_anchors @ T[:3, :3].T + T[:3, 3] - lower
+    w /= np.linalg.norm(w, axis=1)[:, None]
+    return spec_from_model(model, spec.name).with_values(
+        base_axes=w.tolist(), platform_axes=(-w).tolist(), base_half_angle_deg=gamma_deg,
+        platform_half_angle_deg=gamma_deg, strut_diameter=spec.values["strut_diameter"])
 
 
 def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = None, log=sys.stderr) -> dict:
@@ -61,7 +78,10 @@ def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = No
         model = spec.build()
         rows = []
         for group, label, change, geometry in _variants(step):
-            variant_model = spec.with_values(**geometry).build() if geometry else model
+            if callable(geometry):
+                variant_model = geometry(spec, model).build()
+            else:
+                variant_model = spec.with_values(**geometry).build() if geometry else model
             settings = change(base, model)
             start = time.perf_counter()
             summary = evaluate(variant_model, settings).summary()
@@ -161,8 +181,8 @@ def render_markdown(results: dict) -> str:
         "`--characteristic-length` |",
         f"| singular poses | a pose with κ > {s['max_condition_number']:g} counts as infeasible (spin search goes "
         "on; otherwise the point is outside) | `--max-kappa` |",
-        "| joint limits γ | none (γ is not in TABLE I; cones around ±z with the platform tilted 45° leave nothing, "
-        "see below) | geometry file |",
+        "| joint limits γ | none (γ is not in TABLE I; cones around ±z with the platform tilted 45° leave nothing; "
+        "cones about the home strut directions are in the sensitivity table) | geometry file |",
         "| strut diameter | 1 (collisions: segment distance < diameter; the type-2 rails of a pair are only "
         "d = 3.5 apart) | geometry file, `--strut-diameter` |",
         "| guideway branch | the slider root nearer the guideway start (outer end) | geometry file |",
@@ -229,8 +249,9 @@ def _discussion(results: dict) -> list[str]:
         "orientation set weighted towards small tilts, or with a different normalisation length; the type-2 "
         "numbers are matched by none of the single changes.",
         "- **Joint cones** with axes along the platform normal (the library default) and γ ≤ 80° leave no point "
-        "where all 45° tilts are feasible, so γ is left open (no limit) by default; joint axes along the home "
-        "strut directions would be the natural next assumption to test.",
+        "where all 45° tilts are feasible: a 45° platform tilt adds directly to the platform-joint angle. Cones "
+        "about the home strut directions need γ of about 60° or more before a working area appears (rows "
+        "above), so γ is left open (no limit) by default.",
         "- Nothing here was tuned to a single paper number: the defaults were fixed before the comparison, and "
         "every alternative is in the sensitivity tables.",
         "",
