@@ -60,9 +60,11 @@ struct WorkspaceOptions {
   int threads = 0;
 };
 
-/// Why a grid point is outside the working area: the first failing orientation's constraint
-/// (values of Constraint), or Singular when the constraints hold for some spin but no such spin
-/// has condition number <= max_condition_number.
+/// Why a grid point is outside the working area: the constraint (values of Constraint) violated at
+/// spin 0 by the first infeasible tool axis, axes taken outer ring first; or Singular when the
+/// constraints hold for some spin but no such spin has condition number <= max_condition_number.
+/// Points no orientation can reach (a leg's reach misses its base joint or guideway) are rejected
+/// before the orientation search, as Stroke (type 1) or Slider (type 2).
 enum class PointLimit : std::uint8_t {
   Inside = 0,
   Stroke = 1,
