@@ -11,6 +11,7 @@ void bind_pose(py::module_& m);
 void bind_metrics(py::module_& m);
 void bind_stewart(py::module_& m);
 void bind_guideway(py::module_& m);
+void bind_workspace(py::module_& m);
 void bind_fk(py::module_& m);
 void bind_all_solutions(py::module_& m);
 }  // namespace hexapod::bindings
@@ -34,6 +35,7 @@ PYBIND11_MODULE(_core, m) {
   bind_metrics(m);
   bind_stewart(m);
   bind_guideway(m);
+  bind_workspace(m);
   bind_fk(m);
   bind_all_solutions(m);
 }

@@ -45,6 +45,15 @@ from ._core import (  # noqa: F401
     so3_log,
     xyz_rpy_from_pose,
 )
+from ._core import (  # noqa: F401  (kinematic evaluation, docs/evaluation)
+    MetricSummary,
+    PointLimit,
+    WorkspaceOptions,
+    WorkspaceResult,
+    default_bounds,
+    evaluate_workspace,
+    orientation_samples,
+)
 try:  # the NLopt comparators are optional (built with HEXAPOD_BUILD_NLOPT)
     from ._core import NloptAlgorithm, solve_nlopt_batch  # noqa: F401
 except ImportError:  # pragma: no cover
