@@ -14,6 +14,7 @@ void bind_guideway(py::module_& m);
 void bind_workspace(py::module_& m);
 void bind_fk(py::module_& m);
 void bind_all_solutions(py::module_& m);
+void bind_tracking(py::module_& m);
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -38,4 +39,5 @@ PYBIND11_MODULE(_core, m) {
   bind_workspace(m);
   bind_fk(m);
   bind_all_solutions(m);
+  bind_tracking(m);
 }

@@ -14,3 +14,8 @@
 #include "hexapod/stewart.hpp"
 #include "hexapod/types.hpp"
 #include "hexapod/workspace.hpp"
+#include "hexapod/tracking/predictor.hpp"
+#include "hexapod/tracking/presets.hpp"
+#include "hexapod/tracking/tracker.hpp"
+#include "hexapod/tracking/trajectory.hpp"
+#include "hexapod/tracking/simulation.hpp"
