@@ -11,7 +11,10 @@ void bind_pose(py::module_& m);
 void bind_metrics(py::module_& m);
 void bind_stewart(py::module_& m);
 void bind_guideway(py::module_& m);
+void bind_workspace(py::module_& m);
 void bind_fk(py::module_& m);
+void bind_all_solutions(py::module_& m);
+void bind_tracking(py::module_& m);
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -33,5 +36,8 @@ PYBIND11_MODULE(_core, m) {
   bind_metrics(m);
   bind_stewart(m);
   bind_guideway(m);
+  bind_workspace(m);
   bind_fk(m);
+  bind_all_solutions(m);
+  bind_tracking(m);
 }

@@ -12,6 +12,13 @@ from ._core import (  # noqa: F401
     Formulation,
     ForwardKinematics,
     GuidewayForwardKinematics,
+    AllSolutionsReport,
+    AllSolutionsResult,
+    AssemblyMode,
+    NearbyAssemblyMode,
+    nearby_assembly_modes,
+    solve_all,
+    solve_all_batch,
     Constraint,
     GuidewayHexapod,
     HexapodError,
@@ -37,6 +44,15 @@ from ._core import (  # noqa: F401
     so3_exp,
     so3_log,
     xyz_rpy_from_pose,
+)
+from ._core import (  # noqa: F401  (kinematic evaluation, docs/evaluation)
+    MetricSummary,
+    PointLimit,
+    WorkspaceOptions,
+    WorkspaceResult,
+    default_bounds,
+    evaluate_workspace,
+    orientation_samples,
 )
 try:  # the NLopt comparators are optional (built with HEXAPOD_BUILD_NLOPT)
     from ._core import NloptAlgorithm, solve_nlopt_batch  # noqa: F401
