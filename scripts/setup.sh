@@ -8,8 +8,5 @@ echo "== installing hexapod into $VENV"
 python -m pip install -q --no-build-isolation "$ROOT"
 echo "== main job"
 cd "$ROOT"
-if hexapod --help | grep -q " reproduce "; then
-  hexapod reproduce --quick --out "$ROOT/reports/quick"
-else
-  hexapod info
-fi
+hexapod reproduce --quick --out "$ROOT/reports/quick"
+echo "== report: $ROOT/reports/quick/report.html (Markdown: report.md); full study: hexapod reproduce"

@@ -33,6 +33,15 @@ class ProgressBar:
                 self.stream.write(f"{self.label}: {100 * fraction:3.0f}% {self._elapsed()}\n")
                 self.stream.flush()
 
+    def callback(self):
+        """A ``(done, total)`` function for the C++ progress hooks; it adopts their total."""
+
+        def report(done: int, total: int) -> None:
+            self.total = max(int(total), 1)
+            self.update(done)
+
+        return report
+
     def advance(self, step: int = 1) -> None:
         self.update(self.done + step)
 

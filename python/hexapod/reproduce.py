@@ -1,0 +1,230 @@
+"""``hexapod reproduce``: the paper's whole study as one report (Markdown + PNG + one HTML page).
+
+Every number in the report comes from the library in this run: the stages call the same study
+functions as ``hexapod evaluate``, ``hexapod fk-study``, ``hexapod track`` and ``hexapod solutions``.
+Seeds are fixed, so the same command gives the same numbers (the measured speeds aside).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Dict, List
+
+import numpy as np
+
+from . import _core, fk_study, tracking
+from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
+from .machine import machine_line
+from .presets import DIETMAIER_LENGTHS, dietmaier_platform, preset
+from .progress import ProgressBar
+from .report import Report
+
+
+@dataclass(frozen=True)
+class Plan:
+    """How much of each stage to run: the default, or --quick."""
+
+    evaluation_step: float
+    map_step: float
+    fk_poses: int
+    tracking_plots: str  # "key" (two variants per movement) or "all"
+    all_solutions_repeats: int
+
+    @staticmethod
+    def make(quick: bool) -> "Plan":
+        if quick:
+            return Plan(evaluation_step=4.0, map_step=2.0, fk_poses=20, tracking_plots="key", all_solutions_repeats=3)
+        return Plan(evaluation_step=1.0, map_step=0.5, fk_poses=200, tracking_plots="all", all_solutions_repeats=20)
+
+
+def _pct(ours: float, paper: float) -> str:
+    return f"{100.0 * (ours - paper) / paper:+.1f}%" if math.isfinite(ours) else "-"
+
+
+def stage_evaluation(report: Report, plan: Plan) -> Dict:
+    """TABLE I / II and the Fig. 5 maps for both paper presets."""
+    report.heading("1. Kinematic evaluation (paper §III, TABLE I/II, Fig. 5)")
+    settings = EvaluationSettings(step=plan.evaluation_step)
+    summaries, timings = {}, {}
+    for name in ("paper-type1", "paper-type2"):
+        model = preset(name)
+        with ProgressBar(1, f"evaluate {name}") as bar:
+            start = time.perf_counter()
+            evaluation = evaluate(model, settings, bar.callback())
+            timings[name] = time.perf_counter() - start
+        summaries[name] = evaluation.summary()
+        z = evaluation.centroid_z()
+        if math.isfinite(z):
+            with ProgressBar(1, f"map {name} z={z:g}") as bar:
+                section = cross_section(model, settings.replace(step=plan.map_step), "z", z, bar.callback())
+            path = report.figure_path(f"fig5_{name}.png")
+            plot_section(section, path, f"{name}: κ and σ_min over z = {z:g}")
+            report.figure(path, f"Fig. 5 analogue, {name}: κ and σ_min over the plane z = {z:g} "
+                                f"(grid step {plan.map_step:g}); black line: working-area boundary")
+    rows = []
+    for key, label in (("volume", "working-area volume"), ("kappa", "mean κ"), ("sigma_min", "mean σ_min"),
+                       ("det_j", "mean |det J|")):
+        row = [label]
+        for name in ("paper-type1", "paper-type2"):
+            s = summaries[name]
+            ours = s["volume"] if key == "volume" else s[key]["mean"]
+            paper = PAPER_TABLE[name][key]
+            row += [paper, ours, _pct(ours, paper)]
+        rows.append(row)
+    report.table(["quantity", "paper type 1", "ours type 1", "Δ", "paper type 2", "ours type 2", "Δ"], rows,
+                 "TABLE I/II side by side (ours: this run)")
+    report.paragraph(
+        f"Assumptions (the paper leaves them open; each is a parameter of EvaluationSettings): grid step "
+        f"{settings.step:g} length units (volume = points × step³); tool axes: the vertical plus "
+        f"{settings.tilt_levels} rings × {settings.azimuths} azimuths inside the {settings.cone_deg:g}° cone "
+        f"({settings.orientations} orientations, every one required); spin about the tool axis 0 when feasible, "
+        f"else searched in ±{settings.spin_range_deg:g}° by {settings.spin_step_deg:g}°; rotational Jacobian "
+        f"columns divided by the platform's mean joint radius (type 1: "
+        f"{summaries['paper-type1']['characteristic_length']:g}, type 2: "
+        f"{summaries['paper-type2']['characteristic_length']:g}); poses with κ > {settings.max_condition_number:g} "
+        f"count as singular; no joint-cone limit and zero strut diameter (TABLE I gives neither). "
+        f"How each assumption moves each number: docs/evaluation/README.md (sensitivity table).")
+    return {"summaries": summaries, "seconds": timings}
+
+
+def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
+    """The static comparison of formulations × algorithms (paper §V)."""
+    report.heading("2. Forward kinematics: formulations × algorithms (paper §V)")
+    expected = 4 * len(fk_study.solvers()) * len(fk_study.DISTANCES)
+    with ProgressBar(expected, "fk study") as bar:
+        rows = fk_study.run_study("industrial", poses=plan.fk_poses, progress=lambda row: bar.advance())
+    ranking = fk_study.summary(rows)
+    report.table(["formulation", "algorithm", "real-time", "success rate", "median µs / solve",
+                  "median evaluations", "max pose error"],
+                 [[r["formulation"], r["algorithm"], "yes" if r["real_time"] else "no (NLopt)", r["success_rate"],
+                   r["median_time_us"], r["median_evaluations"], r["max_error"]] for r in ranking],
+                 f"Ranking over initial guesses near … very far ({plan.fk_poses} seeded poses of the industrial "
+                 f"hexapod each; success = status ok and pose error ≤ {fk_study.SUCCESS_ERROR:g})")
+    path = report.figure_path("fk_study.png")
+    fk_study.plot_study(rows, ranking, path, "FK static study: success rate and time per solve")
+    report.figure(path, "Success rate and median time per solve, by initial-guess distance")
+
+    def place(formulation: str, algorithm: str) -> str:
+        for k, r in enumerate(ranking, 1):
+            if r["formulation"] == formulation and r["algorithm"] == algorithm:
+                return f"#{k} ({r['success_rate']:.0%} success, {r['median_time_us']:.3g} µs)"
+        return "not run"
+
+    best = ranking[0]
+    report.paragraph(
+        f"Paper: NR on F2 best; Hooke–Jeeves and Fletcher–Powell on F1 next. Here: the winner is "
+        f"{best['algorithm']} on {best['formulation']} ({best['success_rate']:.0%} success, "
+        f"{best['median_time_us']:.3g} µs median); NR on F2 (canonical) ranks "
+        f"{place('canonical', 'newton_raphson')}; Hooke–Jeeves on F1 {place('squared_rpy', 'hooke_jeeves')}; "
+        f"Fletcher–Powell on F1 {place('squared_rpy', 'fletcher_powell')}. Full tables: docs/fk_study/.")
+    return {"ranking": ranking}
+
+
+def _plot_selection(results: List[Dict], plan: Plan) -> List[Dict]:
+    if plan.tracking_plots == "all":
+        return results
+    names = {"previous, monitor only, no latch", "quadratic (ours), guarded"}
+    return [r for r in results if r["variant"].name in names] or results[:2]
+
+
+def stage_tracking(report: Report, plan: Plan) -> Dict:
+    """Trajectories A and B at 1 kHz with every predictor (paper Figs. 7-10)."""
+    report.heading("3. Dynamic tracking of trajectories A and B at 1 kHz (paper §IV, Figs. 7–10)")
+    report.paragraph("Geometry: the `division-point` preset (docs/tracking/README.md says how it was chosen: "
+                     "movement B crosses the singular surface, movement A does not).")
+    out: Dict[str, List[Dict]] = {}
+    for name in ("A", "B"):
+        with ProgressBar(1, f"track movement {name}") as bar:
+            results = tracking.run_study(name)
+        out[name] = results
+        report.table(["variant", "stayed on true branch", "max error", "cycles error > 1e-6",
+                      "silent wrong (error > 1e-6, status ok)", "flagged cycles", "worst iterations / cycle"],
+                     [[r["variant"].name, "yes" if r["stayed_on_branch"] else "NO", r["max_error"], r["wrong"],
+                       r["silent_wrong"], r["flagged"], r["max_iterations"]] for r in results],
+                     f"Movement {name}: 4000 cycles, T = 1 ms")
+        for r in _plot_selection(results, plan):
+            path = report.figure_path(f"track_{name}_{tracking.slug(r['variant'].name)}.png")
+            tracking.plot_errors(r, path, f"movement {name}: {r['variant'].name}")
+            report.figure(path, f"Movement {name}, {r['variant'].name}: worst absolute error per 100-ms window "
+                                f"(ticks at the bottom: flagged cycles)")
+    return out
+
+
+def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, List[Dict]]) -> Dict:
+    """Every assembly mode: Dietmaier's 40-real platform and the B geometry at its division point."""
+    report.heading("4. All assembly modes (beyond the paper)")
+    platform = dietmaier_platform()
+    times = []
+    with ProgressBar(plan.all_solutions_repeats, "solve_all dietmaier") as bar:
+        for _ in range(plan.all_solutions_repeats):
+            start = time.perf_counter()
+            result = _core.solve_all(platform, DIETMAIER_LENGTHS)
+            times.append(time.perf_counter() - start)
+            bar.advance()
+    residual = float(np.abs(platform.inverse_kinematics(result.poses) - DIETMAIER_LENGTHS).max()) if len(result) else math.nan
+    r = result.report
+    report.table(["platform", "real solutions", "finite complex", "complete", "worst leg residual",
+                  "median time (Python call)"],
+                 [["Dietmaier 1998", len(result), r.num_finite, "yes" if r.complete else "no", residual,
+                   f"{1e3 * float(np.median(times)):.2f} ms"]],
+                 "Dietmaier's platform: expected 40 real solutions")
+
+    geometry = _core.division_point_hexapod()
+    naive = tracking_results["B"][0]
+    k = int(np.nanargmin(naive["sigma_min"]))
+    truth = tracking.trajectory_poses("B")[k]
+    lengths = geometry.inverse_kinematics(truth)
+    modes = _core.nearby_assembly_modes(geometry, lengths, truth)
+    report.table(["mode", "z", "roll°", "pitch°", "yaw°", "distance to the true pose", "σ_min"],
+                 [[i + 1, m.pose[2, 3], *np.degrees(_core.rpy_from_pose(m.pose)[1]), m.distance, m.mode.sigma_min]
+                  for i, m in enumerate(modes)],
+                 f"Trajectory B at t = {naive['time'][k]:.3f} s (smallest σ_min along B, "
+                 f"{naive['sigma_min'][k]:.3g}): the real assembly modes for the same six lengths")
+    report.paragraph("At a division point two of these modes merge with the true pose: that is the "
+                     "'equivalent trajectory' a tracker can jump to with a residual of 1e-30.")
+    return {"dietmaier_real": len(result), "dietmaier_ms": 1e3 * float(np.median(times)),
+            "division_modes": len(modes), "division_time": float(naive["time"][k])}
+
+
+STAGES: List[Callable] = [stage_evaluation, stage_forward_kinematics, stage_tracking, stage_all_solutions]
+
+
+def reproduce(out_dir: Path, quick: bool = False) -> Dict:
+    """Runs every stage into `out_dir`; returns what each stage measured plus the report paths."""
+    plan = Plan.make(quick)
+    report = Report(Path(out_dir), "hexapod: the paper's study, reproduced")
+    report.paragraph(f"Machine: {machine_line()}. Mode: {'--quick' if quick else 'default'}. "
+                     f"Command: hexapod reproduce{' --quick' if quick else ''} --out {out_dir}")
+    start = time.perf_counter()
+    results: Dict = {"evaluation": stage_evaluation(report, plan)}
+    results["forward_kinematics"] = stage_forward_kinematics(report, plan)
+    results["tracking"] = stage_tracking(report, plan)
+    results["all_solutions"] = stage_all_solutions(report, plan, results["tracking"])
+    results["seconds"] = time.perf_counter() - start
+    report.heading("Run")
+    report.paragraph(f"Total run time {results['seconds']:.1f} s on {machine_line()}.")
+    results["markdown"], results["html"] = report.write()
+    return results
+
+
+def summary_lines(results: Dict) -> List[str]:
+    ev = results["evaluation"]["summaries"]
+    best = results["forward_kinematics"]["ranking"][0]
+    b = results["tracking"]["B"]
+    guarded = [r for r in b if r["variant"].guard]
+    lines = [
+        f"evaluation: volume type 1 {ev['paper-type1']['volume']:.0f} (paper 16919), type 2 "
+        f"{ev['paper-type2']['volume']:.0f} (paper 16677); mean κ {ev['paper-type1']['kappa']['mean']:.3f} / "
+        f"{ev['paper-type2']['kappa']['mean']:.3f} (paper 1.835 / 2.655)",
+        f"forward kinematics: best {best['algorithm']} on {best['formulation']}, "
+        f"{best['success_rate']:.0%} success, {best['median_time_us']:.3g} µs median",
+        f"tracking B: silent wrong-branch cycles, naive {b[0]['silent_wrong']}, guarded predictors "
+        f"{[r['silent_wrong'] for r in guarded]}",
+        f"all assembly modes: Dietmaier {results['all_solutions']['dietmaier_real']} real in "
+        f"{results['all_solutions']['dietmaier_ms']:.2f} ms",
+        f"report: {results['markdown']} and {results['html']} ({results['seconds']:.1f} s)",
+    ]
+    return lines
