@@ -57,3 +57,10 @@ def test_cli_track_tables(tmp_path, capsys):
     assert "Movement A" in out and "quadratic (ours), guarded" in out
     assert (tmp_path / "results.md").exists()
     assert main(["track", "C", "--no-plots", "--out", str(tmp_path)]) == 2
+
+
+def test_cli_track_user_poses(tmp_path, capsys):
+    poses = _core.sample_paper_trajectory("A", 1e-3, 0.2)
+    np.save(tmp_path / "p.npy", poses)
+    assert main(["track", "--poses", str(tmp_path / "p.npy"), "--no-plots", "--out", str(tmp_path)]) == 0
+    assert "User trajectory" in capsys.readouterr().out

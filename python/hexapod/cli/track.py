@@ -12,6 +12,9 @@ def register(subparsers) -> None:
     p.add_argument("--period-ms", type=float, default=1.0, help="sampling period T in ms (paper: 1)")
     p.add_argument("--duration", type=float, default=4.0, help="run length in s (paper: 4)")
     p.add_argument("--no-plots", action="store_true", help="tables only")
+    p.add_argument("--poses", help="a user trajectory instead: .npy file of (N, 4, 4) poses sampled at --period-ms, "
+                   "run on --preset")
+    p.add_argument("--preset", default="division-point", help="geometry for --poses (see 'hexapod info')")
     p.set_defaults(func=run)
 
 
@@ -19,6 +22,8 @@ def run(args) -> int:
     from .._core import HexapodError
     from ..tracking import write_report
 
+    if args.poses:
+        return run_user(args)
     bad = [t for t in args.trajectories if t not in ("A", "B")]
     if bad:
         raise HexapodError(f"unknown movement {bad[0]!r}; choose A and/or B")
@@ -27,4 +32,24 @@ def run(args) -> int:
                         period=args.period_ms * 1e-3, duration=args.duration)
     print(text)
     print(f"written: {Path(args.out) / 'results.md'}" + ("" if args.no_plots else " and PNGs"))
+    return 0
+
+
+def run_user(args) -> int:
+    import numpy as np
+
+    from ..presets import preset
+    from ..tracking import flagged_table, plot_errors, run_study, table
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    poses = np.load(args.poses)
+    results = run_study(poses, preset(args.preset), period=args.period_ms * 1e-3)
+    text = table(results, f"User trajectory {args.poses} on {args.preset}") + "\n" + flagged_table(results, "Flagged cycles")
+    if not args.no_plots:
+        for r in results:
+            from ..tracking import slug
+
+            plot_errors(r, out / f"user_{slug(r['variant'].name)}.png", f"{args.poses}: {r['variant'].name}")
+    print(text)
     return 0
