@@ -28,15 +28,18 @@ TEST_CASE("tracker cycles do not allocate (movement B, bad input, guard)") {
   GuidewayTracker guide(g, guide_home);
   TrackResult r;
   LegVector nan_lengths = LegVector::Constant(std::nan(""));
+  const LegVector long_lengths = LegVector::Constant(s.max_length() + 1.0);
   LegVector sliders;
-  int answers = 0, cycles = 0;
+  int answers = 0, cycles = 0, injected = 0;
   constexpr int kCycles = 100000;
   hexapod::test::CountAllocations counter;
   for (int k = 0; k < kCycles; ++k) {
     const int i = 1 + k % 4000;
     if (i == 1) tracker.reset(paper_trajectory_pose(PaperTrajectory::B, 0.0));
-    const LegVector& q = (k % 997 == 500) ? nan_lengths : lengths[i];
+    const LegVector& q = (k % 997 == 500) ? nan_lengths : (k % 1013 == 200) ? long_lengths : lengths[i];
+    injected += (k % 997 == 500) || (k % 1013 == 200);
     answers += has_answer(tracker.update(q, r));
+    if (k % 1009 == 300) tracker.update(q, r);  // a stalled sensor: the same lengths again
     ++cycles;
     if (k % 10 == 0) {
       Vector6d v;
@@ -47,5 +50,5 @@ TEST_CASE("tracker cycles do not allocate (movement B, bad input, guard)") {
     }
   }
   CHECK(counter.count() == 0);
-  CHECK(answers > cycles - 200);
+  CHECK(answers == cycles - injected);  // every good measurement answered, every bad one rejected
 }

@@ -8,9 +8,11 @@
 //   if (r.status == TrackStatus::Ok) use(r.T_base_platform);
 //
 // Each cycle: (1) check the measurement (NaN, stroke, jump, stalled sensor); (2) predict the pose
-// from the last three answers (predictor.hpp); (3) solve FK from the prediction (Newton on SO(3),
-// fk/forward_kinematics.hpp); (4) monitor: residual, sigma_min of J (the warning light for a
-// division point) and whether the step taken agrees with the predicted motion.
+// from the last three answers (predictor.hpp); (3) solve FK from the prediction: Newton on SO(3)
+// with the FK's length formulation (detail::LengthSO3Problem, the residuals, Jacobian and update of
+// fk/forward_kinematics.hpp Formulation::LengthSO3), always at least one step, in a loop that keeps
+// the step's LU factors for the monitor; (4) monitor: residual, sigma_min of J (the warning light
+// for a division point) and whether the step taken agrees with the predicted motion.
 //
 // Branch keeping (our design; the paper's "empirical algorithm" is lost), see docs/tracking/README.md:
 // a division point is a fold of the length map, where the true branch and its mirror image merge.
@@ -19,7 +21,8 @@
 // So the monitor predicts the pose independently of the seed (monitor_predictor) and measures the
 // disagreement d = |answer - prediction| (rotations scaled by the characteristic length) against
 // the predicted step s = |prediction - previous answer|: a jump is suspected when
-// d > agreement_ratio * s + agreement_floor. When guard_branch is on and a jump is suspected or
+// d > agreement_ratio * s + agreement_floor * L. The first three cycles after a reset are not
+// judged (no motion history). When guard_branch is on and a jump is suspected or
 // sigma_min is below near_singular_sigma, the tracker re-solves from alternative seeds (the
 // monitor's prediction; that prediction reflected away from the rejected answer; the prediction
 // moved both ways along the singular direction) and keeps the candidate closest to the prediction.
@@ -121,7 +124,8 @@ class StewartTracker {
 
   /// One control cycle. Writes `out` completely and returns out.status.
   /// Real-time safe: no allocation, no exceptions. Work bound: max_solves * max_iterations Newton
-  /// iterations (default 24), plus a constant.
+  /// iterations (default 4 * 6 = 24), at most two 6x6 SVDs (only when sigma_min is near the
+  /// threshold), plus a constant. Measured: 2 on the industrial benchmark, 19 on movement B.
   TrackStatus update(const LegVector& lengths, TrackResult& out) noexcept;
   /// Restarts from a known pose (clears the history, the gap and a latched jump).
   /// Real-time safe: no allocation, no exceptions.
