@@ -4,12 +4,11 @@ of 01_controller_loop.cpp; each update() is one real-time C++ cycle)."""
 import numpy as np
 
 import hexapod as hx
-from hexapod import _core
 
-platform = _core.semi_regular_hexapod()
+platform = hx.semi_regular_hexapod()
 home = np.eye(4)
 home[2, 3] = 0.5
-tracker = _core.StewartTracker(platform, home, _core.TrackerOptions())  # quadratic prediction, guard on
+tracker = hx.StewartTracker(platform, home, hx.TrackerOptions())  # quadratic prediction, guard on
 
 ok = flagged = 0
 worst = 0.0
@@ -22,7 +21,7 @@ for k in range(1, 2001):  # 2 s at 1 kHz
     if k == 1000:
         lengths[3] = np.nan  # a sensor glitch
     result = tracker.update(lengths)
-    if result.status != _core.TrackStatus.ok:  # near_singular / branch_jump / stalled / rejected
+    if result.status != hx.TrackStatus.ok:  # near_singular / branch_jump / stalled / rejected
         flagged += 1
         continue
     ok += 1

@@ -54,6 +54,21 @@ from ._core import (  # noqa: F401  (kinematic evaluation, docs/evaluation)
     evaluate_workspace,
     orientation_samples,
 )
+from ._core import (  # noqa: F401  (real-time tracking, docs/tracking)
+    GuidewayTracker,
+    PaperTrajectory,
+    Predictor,
+    StewartTracker,
+    TrackerOptions,
+    TrackResult,
+    TrackStatus,
+    division_point_hexapod,
+    paper_trajectory,
+    paper_trajectory_xyz_rpy_deg,
+    sample_paper_trajectory,
+    semi_regular_hexapod,
+    simulate_tracking,
+)
 try:  # the NLopt comparators are optional (built with HEXAPOD_BUILD_NLOPT)
     from ._core import NloptAlgorithm, solve_nlopt_batch  # noqa: F401
 except ImportError:  # pragma: no cover
