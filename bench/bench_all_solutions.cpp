@@ -108,12 +108,18 @@ int main(int argc, char** argv) {
   L << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
 
   // --- Dietmaier: solve_all vs multi-start Newton ---
-  std::vector<double> t_solve, t_newton;
+  std::vector<double> t_solve, t_solve2, t_newton;
   AllSolutionsResult r;
-  for (int k = 0; k < repeats; ++k) {
-    const auto t0 = Clock::now();
+  AllSolutionsOptions two;
+  two.num_threads = 2;
+  for (int k = 0; k < repeats; ++k) {  // interleaved, so that both see the same machine load
+    auto t0 = Clock::now();
     r = solve_all(dietmaier, L);
     t_solve.push_back(ms_since(t0));
+    t0 = Clock::now();
+    const AllSolutionsResult r2 = solve_all(dietmaier, L, two);
+    t_solve2.push_back(ms_since(t0));
+    if (r2.solutions.size() != r.solutions.size()) std::printf("2-thread result differs!\n");
   }
   int newton_real = 0;
   for (int k = 0; k < std::max(5, repeats / 20); ++k) {
@@ -125,6 +131,7 @@ int main(int argc, char** argv) {
               r.report.complete ? "yes" : "no");
   const Stats s_solve = stats(t_solve), s_newton = stats(t_newton);
   print("solve_all (Dietmaier)", s_solve);
+  print("solve_all (Dietmaier), num_threads = 2", stats(t_solve2));
   char name[80];
   std::snprintf(name, sizeof name, "baseline: multi-start Newton, 2000 starts (%d real)", newton_real);
   print(name, s_newton);

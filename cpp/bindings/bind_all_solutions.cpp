@@ -12,11 +12,14 @@ namespace hexapod::bindings {
 
 namespace {
 
-AllSolutionsOptions make_options(int max_attempts) {
+AllSolutionsOptions make_options(int max_attempts, int num_threads = 1) {
   if (max_attempts < 1 || max_attempts > 4)
     throw InvalidArgument("max_attempts must be in [1, 4] (got " + std::to_string(max_attempts) + ")");
+  if (num_threads < 1 || num_threads > 64)
+    throw InvalidArgument("num_threads must be in [1, 64] (got " + std::to_string(num_threads) + ")");
   AllSolutionsOptions options;
   options.max_attempts = max_attempts;
+  options.num_threads = num_threads;
   return options;
 }
 
@@ -77,17 +80,17 @@ void bind_all_solutions(py::module_& m) {
                     "sqrt(|dt|^2 + (characteristic_length |dtheta|)^2)");
 
   m.def("solve_all",
-        [](const StewartPlatform& platform, const py::handle& lengths, int max_attempts) {
+        [](const StewartPlatform& platform, const py::handle& lengths, int max_attempts, int num_threads) {
           const LegVector L = legs_from_object(lengths, "lengths");
-          const AllSolutionsOptions options = make_options(max_attempts);
+          const AllSolutionsOptions options = make_options(max_attempts, num_threads);
           py::gil_scoped_release release;
           return solve_all(platform, L, options);
         },
-        py::arg("platform"), py::arg("lengths"), py::arg("max_attempts") = 3,
+        py::arg("platform"), py::arg("lengths"), py::arg("max_attempts") = 3, py::arg("num_threads") = 1,
         "Every real forward-kinematics solution (assembly mode) for strut lengths (6,), with a\n"
         "completeness report. Parameter homotopy in Study parameters from a stored generic start system.\n"
         "Lengths with no real solution give an empty list; NaN/Inf/non-positive lengths give\n"
-        "status INVALID_INPUT.");
+        "status INVALID_INPUT. num_threads threads share the 40 paths (same result).");
   m.def("solve_all_batch",
         [](const StewartPlatform& platform, const py::handle& lengths, int num_threads, int max_attempts) {
           const Array a = as_array(lengths, "lengths");

@@ -124,10 +124,21 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
   r.num_paths = static_cast<int>(num_paths);
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
     r.attempts = attempt + 1;
+    // The paths are independent: spread them over threads; merge in path order (deterministic).
+    std::vector<PathResult> paths(num_paths);
+    auto track = [&](std::size_t first, std::size_t stride) {
+      for (std::size_t k = first; k < num_paths; k += stride)
+        if (todo[k])
+          paths[k] = all_solutions::track_path(start.parameters, target, start.chart, gammas[attempt], start.solutions[k]);
+    };
+    const std::size_t threads = static_cast<std::size_t>(std::max(1, options.num_threads));
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(track, t, threads);
+    track(0, threads);
+    for (std::thread& thread : pool) thread.join();
     for (std::size_t k = 0; k < num_paths; ++k) {
       if (!todo[k]) continue;
-      const PathResult path =
-          all_solutions::track_path(start.parameters, target, start.chart, gammas[attempt], start.solutions[k]);
+      const PathResult& path = paths[k];
       ends[k] = path.end;
       end_points[k] = path.x;
       if (path.end == PathEnd::Finite) {
@@ -184,11 +195,13 @@ std::vector<AllSolutionsResult> solve_all_batch(const StewartPlatform& platform,
                                                 int num_threads, const AllSolutionsOptions& options) {
   std::vector<AllSolutionsResult> results(lengths.size());
   all_solutions::stored_start_system();  // build the static start system before the threads start
+  AllSolutionsOptions one_thread = options;  // the batch is spread over threads, not each solve
+  one_thread.num_threads = 1;
   int threads = num_threads > 0 ? num_threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min<int>(threads, static_cast<int>(lengths.size()));
   auto work = [&](int first) {
     for (std::size_t i = static_cast<std::size_t>(first); i < lengths.size(); i += static_cast<std::size_t>(threads))
-      results[i] = solve_all(platform, lengths[i], options);
+      results[i] = solve_all(platform, lengths[i], one_thread);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);

@@ -272,6 +272,12 @@ TEST_CASE("batch and nearby assembly modes") {
   REQUIRE(results.size() == 5u);
   CHECK(results[3].status == Status::InvalidInput);
   const AllSolutionsResult single = solve_all(platform, dietmaier_lengths());
+  AllSolutionsOptions two;
+  two.num_threads = 2;
+  const AllSolutionsResult threaded = solve_all(platform, dietmaier_lengths(), two);
+  REQUIRE(threaded.solutions.size() == single.solutions.size());
+  for (std::size_t i = 0; i < single.solutions.size(); ++i)
+    CHECK(pose_error(threaded.solutions[i].T_base_tool, single.solutions[i].T_base_tool).norm() == 0.0);
   for (int k : {0, 1, 2, 4}) {
     REQUIRE(results[k].solutions.size() == single.solutions.size());
     for (std::size_t i = 0; i < single.solutions.size(); ++i)

@@ -48,6 +48,8 @@ struct AllSolutionsOptions {
   double max_residual = 1e-9;        ///< accept a polished real pose when max |q_i - L_i| <= this
                                      ///< times max(1, geometry scale)
   double imaginary_tolerance = 1e-5; ///< relative imaginary part below which an end point is a real candidate
+  int num_threads = 1;               ///< threads that share the 40 paths of one solve (the result does
+                                     ///< not depend on it); solve_all_batch uses 1 per solve
 };
 
 /// Every real solution for `lengths`. Lengths with no real solution give an empty list and
