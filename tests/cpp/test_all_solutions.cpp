@@ -277,7 +277,7 @@ TEST_CASE("batch and nearby assembly modes") {
   const AllSolutionsResult threaded = solve_all(platform, dietmaier_lengths(), two);
   REQUIRE(threaded.solutions.size() == single.solutions.size());
   for (std::size_t i = 0; i < single.solutions.size(); ++i)
-    CHECK(pose_error(threaded.solutions[i].T_base_tool, single.solutions[i].T_base_tool).norm() == 0.0);
+    CHECK(threaded.solutions[i].T_base_tool.matrix() == single.solutions[i].T_base_tool.matrix());  // bit-identical
   for (int k : {0, 1, 2, 4}) {
     REQUIRE(results[k].solutions.size() == single.solutions.size());
     for (std::size_t i = 0; i < single.solutions.size(); ++i)
