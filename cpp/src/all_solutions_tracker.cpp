@@ -224,7 +224,7 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
         if (k == 0) {
           first = r;
           if (r > options.max_first_correction) ok = false;
-          converged = r <= 1e-3 * options.corrector_tolerance;
+          converged = r <= options.single_newton_tolerance;
         } else if (r > 0.25 * last && r > 1e-13) {
           ok = false;  // not contracting: we are not in the basin of this path
         } else {

@@ -76,6 +76,8 @@ struct TrackerOptions {
   double predictor_target = 1e-2;      ///< relative predictor error the step size aims at
   double max_first_correction = 5e-2;  ///< larger first Newton corrections reject the step
   double corrector_tolerance = 1e-7;   ///< relative Newton step accepted during tracking
+  /// A first Newton step this small is enough (what is left is of its square's order).
+  double single_newton_tolerance = 1e-10;
   double end_tolerance = 1e-13;        ///< relative Newton step at the target
   double singular_condition = 1e10;    ///< condition number above which an end point is singular
   double infinity_ratio = 1e-7;        ///< |e.e| / |x|^2 below which a point is at infinity
