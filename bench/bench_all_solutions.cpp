@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <time.h>
 #include <vector>
 
 #include <Eigen/LU>
@@ -32,6 +33,14 @@ Stats stats(std::vector<double> v) {
 
 void print(const char* name, const Stats& s) {
   std::printf("%-44s min %8.3f  median %8.3f  p99 %8.3f  max %8.3f ms\n", name, s.min, s.median, s.p99, s.max);
+}
+
+// CPU time of this thread: what a solve costs on a core of its own. The machine is shared (load
+// averages of 8-10 on 2 cores during our runs), so wall-clock medians mostly measure the queue.
+double thread_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -108,13 +117,15 @@ int main(int argc, char** argv) {
   L << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
 
   // --- Dietmaier: solve_all vs multi-start Newton ---
-  std::vector<double> t_solve, t_solve2, t_newton;
+  std::vector<double> t_solve, t_solve2, t_newton, cpu_solve, cpu_newton;
   AllSolutionsResult r;
   AllSolutionsOptions two;
   two.num_threads = 2;
   for (int k = 0; k < repeats; ++k) {  // interleaved, so that both see the same machine load
     auto t0 = Clock::now();
+    const double c0 = thread_cpu_ms();
     r = solve_all(dietmaier, L);
+    cpu_solve.push_back(thread_cpu_ms() - c0);
     t_solve.push_back(ms_since(t0));
     t0 = Clock::now();
     const AllSolutionsResult r2 = solve_all(dietmaier, L, two);
@@ -124,7 +135,9 @@ int main(int argc, char** argv) {
   int newton_real = 0;
   for (int k = 0; k < std::max(5, repeats / 20); ++k) {
     const auto t0 = Clock::now();
+    const double c0 = thread_cpu_ms();
     newton_real = multistart_newton(dietmaier, L, 2000);
+    cpu_newton.push_back(thread_cpu_ms() - c0);
     t_newton.push_back(ms_since(t0));
   }
   std::printf("Dietmaier 1998: %d real, %d finite complex, complete %s\n", r.report.num_real, r.report.num_finite,
@@ -135,12 +148,16 @@ int main(int argc, char** argv) {
   char name[80];
   std::snprintf(name, sizeof name, "baseline: multi-start Newton, 2000 starts (%d real)", newton_real);
   print(name, s_newton);
-  std::printf("ratio baseline / solve_all (median): %.1f\n\n", s_newton.median / s_solve.median);
+  std::printf("ratio baseline / solve_all (median): %.1f\n", s_newton.median / s_solve.median);
+  const Stats c_solve = stats(cpu_solve), c_newton = stats(cpu_newton);
+  print("thread CPU time: solve_all (Dietmaier)", c_solve);
+  print("thread CPU time: baseline", c_newton);
+  std::printf("ratio baseline / solve_all (median CPU time): %.1f\n\n", c_newton.median / c_solve.median);
 
   // --- random generic instances ---
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<double> t_random;
+  std::vector<double> t_random, cpu_random;
   int complete = 0, retried = 0, real_total = 0;
   std::vector<int> misses;
   for (int s = 0; s < instances; ++s) {
@@ -153,7 +170,9 @@ int main(int argc, char** argv) {
     LegVector Lr;
     platform.inverse_kinematics(T, Lr);
     const auto t0 = Clock::now();
+    const double c0 = thread_cpu_ms();
     const AllSolutionsResult rr = solve_all(platform, Lr);
+    cpu_random.push_back(thread_cpu_ms() - c0);
     t_random.push_back(ms_since(t0));
     complete += rr.report.complete;
     retried += rr.report.attempts > 1;
@@ -164,7 +183,10 @@ int main(int argc, char** argv) {
               "mean %.2f real\n",
               complete, instances, retried, instances ? double(real_total) / instances : 0.0);
   for (int m : misses) std::printf("  miss: instance %d\n", m);
-  if (instances) print("solve_all (random instances)", stats(t_random));
+  if (instances) {
+    print("solve_all (random instances)", stats(t_random));
+    print("thread CPU time: solve_all (random instances)", stats(cpu_random));
+  }
   std::printf("\n");
 
   // --- special designs ---

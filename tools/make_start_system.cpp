@@ -1,5 +1,7 @@
 // Generates the stored start system of the all-solutions solver by monodromy:
-//   make_start_system OUTPUT.cpp [seed]
+//   make_start_system OUTPUT.cpp [seed [real_spread imag_spread]]
+// (the spreads, when given, draw anchors as real_spread N(0,1) + i imag_spread N(0,1) instead of
+// standard complex normals; we measured no speed difference, the shipped file uses the default).
 // 1. Random complex anchors, a random complex pose x0 and lengths chosen so that x0 solves the
 //    system: one solution of a generic instance P0.
 // 2. Monodromy loops P0 -> P1 -> P2 -> P0 through random complex instances, tracking every known
@@ -26,14 +28,23 @@ Complex random_complex() {
   return Complex(n(rng), n(rng)) / std::sqrt(2.0);
 }
 
+double real_spread = -1.0, imag_spread = 0.3;  // < 0: plain complex normal parameters
+
 StudyParameters random_parameters() {
   StudyParameters P;
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.2, 1.0);
   for (int i = 0; i < 6; ++i) {
     for (int k = 0; k < 3; ++k) {
-      P.base[i][k] = random_complex();
-      P.platform[i][k] = random_complex();
+      if (real_spread < 0) {
+        P.base[i][k] = random_complex();
+        P.platform[i][k] = random_complex();
+      } else {
+        P.base[i][k] = Complex(real_spread * n(rng), imag_spread * n(rng));
+        P.platform[i][k] = Complex(real_spread * n(rng), imag_spread * n(rng));
+      }
     }
-    P.length_sq[i] = 1.0 + random_complex();
+    P.length_sq[i] = real_spread < 0 ? 1.0 + random_complex() : Complex(u(rng), imag_spread * n(rng));
   }
   return P;
 }
@@ -62,6 +73,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   rng.seed(argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 20261213ULL);
+  if (argc > 4) {
+    real_spread = std::atof(argv[3]);
+    imag_spread = std::atof(argv[4]);
+  }
   StartSystem S;
   S.parameters = random_parameters();
   for (int k = 0; k < 8; ++k) S.chart[k] = random_complex();
