@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "residual of the seed solution: %.3g\n", evaluate(S.parameters, S.chart, x0).norm());
   S.solutions.push_back(x0);
 
-  TrackerOptions options;
+  PathTrackerOptions options;
   options.initial_step = 0.02;
   int quiet_loops = 0;
   for (int loop = 0; loop < 200 && quiet_loops < 5; ++loop) {

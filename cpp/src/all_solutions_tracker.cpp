@@ -139,7 +139,7 @@ double infinity_measure(const StudyVector& x) noexcept {
   return std::abs(x.head<4>().cwiseProduct(x.head<4>()).sum()) / x.squaredNorm();
 }
 
-void classify_end(const StudyParameters& P, const StudyVector& chart, const TrackerOptions& options,
+void classify_end(const StudyParameters& P, const StudyVector& chart, const PathTrackerOptions& options,
                   PathResult& result) noexcept {
   const StudyVector& x = result.x;
   StudyVector F;
@@ -164,7 +164,7 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Trac
 }  // namespace
 
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
-                      Complex gamma, const StudyVector& x0, const TrackerOptions& options) noexcept {
+                      Complex gamma, const StudyVector& x0, const PathTrackerOptions& options) noexcept {
   Homotopy H{start, {}, chart, gamma};
   for (int i = 0; i < 6; ++i) {
     H.delta.base[i] = target.base[i] - start.base[i];

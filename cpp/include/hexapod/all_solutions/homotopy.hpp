@@ -68,7 +68,7 @@ struct PathResult {
   double condition = 0.0;  ///< 2-norm condition number of dF/dx at the end (Finite only)
 };
 
-struct TrackerOptions {
+struct PathTrackerOptions {
   double initial_step = 0.05;
   double max_step = 0.2;
   double min_step = 1e-13;
@@ -88,6 +88,6 @@ struct TrackerOptions {
 /// P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)) (the gamma trick: the path in
 /// parameter space is a complex arc that misses the discriminant with probability one).
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
-                      Complex gamma, const StudyVector& x0, const TrackerOptions& options = {}) noexcept;
+                      Complex gamma, const StudyVector& x0, const PathTrackerOptions& options = {}) noexcept;
 
 }  // namespace hexapod::all_solutions
