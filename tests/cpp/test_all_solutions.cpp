@@ -209,6 +209,17 @@ TEST_CASE("bad input: defined results") {
     b.col(2) = b.col(0);
     CHECK_THROWS_AS(make_platform(b, platform.platform_anchors()), InvalidGeometry);
   }
+  SUBCASE("extreme length / anchor ratios: a defined result, no spurious solution") {
+    const StewartPlatform paper = StewartPlatform::paper_type1();  // anchors at radius 25..50
+    for (double length : {1e-6, 1e6, 1e12}) {
+      const LegVector Lx = LegVector::Constant(length);
+      const AllSolutionsResult result = solve_all(paper, Lx);
+      CHECK(result.status == Status::Ok);
+      CHECK_FALSE(result.report.complete);
+      for (const AssemblyMode& m : result.solutions) CHECK(max_residual(paper, m.T_base_tool, Lx) <= 1e-9 * length);
+    }
+    CHECK(solve_all(paper, LegVector::Constant(1e-6)).solutions.empty());  // too short to reach
+  }
   SUBCASE("nearby modes from a non-finite pose: empty") {
     Pose T;
     T.translation[0] = std::nan("");
