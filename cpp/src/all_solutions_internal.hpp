@@ -9,10 +9,32 @@ namespace hexapod::all_solutions::detail {
 
 using Quat = std::array<Complex, 4>;
 
-/// w = g + e p - b e (quaternion products, p and b pure).
-void leg_terms(const Complex* e, const Complex* g, const ComplexPoint& b, const ComplexPoint& p, Quat& w) noexcept;
+// With d = p - b and c = p + b: e p - b e = (-ev.d, e0 d + ev x c), and its adjoint applied to w,
+// b w - w p = (wv.d, -w0 d + c x wv). Half the multiplications of two quaternion products.
+// Inline: they are the inner loop of the tracker.
+
+/// w = g + e p - b e (quaternion products, p and b pure), given d = p - b, c = p + b.
+inline void leg_terms(const Complex* e, const Complex* g, const ComplexPoint& d, const ComplexPoint& c,
+                      Quat& w) noexcept {
+  w[0] = g[0] - (e[1] * d[0] + e[2] * d[1] + e[3] * d[2]);
+  w[1] = g[1] + e[0] * d[0] + (e[2] * c[2] - e[3] * c[1]);
+  w[2] = g[2] + e[0] * d[1] + (e[3] * c[0] - e[1] * c[2]);
+  w[3] = g[3] + e[0] * d[2] + (e[1] * c[1] - e[2] * c[0]);
+}
+/// e p - b e (leg_terms with g = 0).
+inline void leg_map(const Complex* e, const ComplexPoint& d, const ComplexPoint& c, Quat& w) noexcept {
+  w[0] = -(e[1] * d[0] + e[2] * d[1] + e[3] * d[2]);
+  w[1] = e[0] * d[0] + (e[2] * c[2] - e[3] * c[1]);
+  w[2] = e[0] * d[1] + (e[3] * c[0] - e[1] * c[2]);
+  w[3] = e[0] * d[2] + (e[1] * c[1] - e[2] * c[0]);
+}
 /// b w - w p: half the gradient of w.w with respect to e.
-void leg_gradient_e(const Quat& w, const ComplexPoint& b, const ComplexPoint& p, Quat& out) noexcept;
+inline void leg_gradient_e(const Quat& w, const ComplexPoint& d, const ComplexPoint& c, Quat& out) noexcept {
+  out[0] = w[1] * d[0] + w[2] * d[1] + w[3] * d[2];
+  out[1] = -w[0] * d[0] + (c[1] * w[3] - c[2] * w[2]);
+  out[2] = -w[0] * d[1] + (c[2] * w[1] - c[0] * w[3]);
+  out[3] = -w[0] * d[2] + (c[0] * w[2] - c[1] * w[1]);
+}
 
 /// LU with partial pivoting of an 8x8 complex matrix, for several right-hand sides. Real and
 /// imaginary parts are stored apart (plain double arithmetic, no complex-number library calls).

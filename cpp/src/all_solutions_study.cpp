@@ -9,24 +9,6 @@ namespace hexapod::all_solutions {
 
 namespace detail {
 
-// With d = p - b and c = p + b: e p - b e = (-ev.d, e0 d + ev x c), and its adjoint applied to w,
-// b w - w p = (wv.d, -w0 d + c x wv). Half the multiplications of two quaternion products.
-void leg_terms(const Complex* e, const Complex* g, const ComplexPoint& b, const ComplexPoint& p, Quat& w) noexcept {
-  const ComplexPoint d = p - b, c = p + b;
-  w[0] = g[0] - (e[1] * d[0] + e[2] * d[1] + e[3] * d[2]);
-  w[1] = g[1] + e[0] * d[0] + (e[2] * c[2] - e[3] * c[1]);
-  w[2] = g[2] + e[0] * d[1] + (e[3] * c[0] - e[1] * c[2]);
-  w[3] = g[3] + e[0] * d[2] + (e[1] * c[1] - e[2] * c[0]);
-}
-
-void leg_gradient_e(const Quat& w, const ComplexPoint& b, const ComplexPoint& p, Quat& out) noexcept {
-  const ComplexPoint d = p - b, c = p + b;
-  out[0] = w[1] * d[0] + w[2] * d[1] + w[3] * d[2];
-  out[1] = -w[0] * d[0] + (c[1] * w[3] - c[2] * w[2]);
-  out[2] = -w[0] * d[1] + (c[2] * w[1] - c[0] * w[3]);
-  out[3] = -w[0] * d[2] + (c[0] * w[2] - c[1] * w[1]);
-}
-
 }  // namespace detail
 
 StudyVector evaluate(const StudyParameters& P, const StudyVector& chart, const StudyVector& x) noexcept {
@@ -37,7 +19,7 @@ StudyVector evaluate(const StudyParameters& P, const StudyVector& chart, const S
   F[0] = e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3];
   for (int i = 0; i < 6; ++i) {
     detail::Quat w;
-    detail::leg_terms(e, g, P.base[i], P.platform[i], w);
+    detail::leg_terms(e, g, P.platform[i] - P.base[i], P.platform[i] + P.base[i], w);
     F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
   }
   F[7] = chart.cwiseProduct(x).sum() - Complex(1.0);
@@ -56,8 +38,9 @@ void evaluate_with_jacobian(const StudyParameters& P, const StudyVector& chart, 
   }
   for (int i = 0; i < 6; ++i) {
     detail::Quat w, ge;
-    detail::leg_terms(e, g, P.base[i], P.platform[i], w);
-    detail::leg_gradient_e(w, P.base[i], P.platform[i], ge);
+    const ComplexPoint d = P.platform[i] - P.base[i], c = P.platform[i] + P.base[i];
+    detail::leg_terms(e, g, d, c, w);
+    detail::leg_gradient_e(w, d, c, ge);
     F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
     for (int k = 0; k < 4; ++k) {
       J(1 + i, k) = 2.0 * (ge[k] - P.length_sq[i] * e[k]);

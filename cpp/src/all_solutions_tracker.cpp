@@ -41,12 +41,11 @@ struct Homotopy {
     const Complex* e = x.data();
     const Complex* g = x.data() + 4;
     const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
-    const Complex zero[4] = {0.0, 0.0, 0.0, 0.0};
     const Complex dt = dtau(s);
     for (int i = 0; i < 6; ++i) {
       detail::Quat w, dw;
-      detail::leg_terms(e, g, P.base[i], P.platform[i], w);
-      detail::leg_terms(e, zero, delta.base[i], delta.platform[i], dw);
+      detail::leg_terms(e, g, P.platform[i] - P.base[i], P.platform[i] + P.base[i], w);
+      detail::leg_map(e, delta.platform[i] - delta.base[i], delta.platform[i] + delta.base[i], dw);
       const Complex d = 2.0 * (w[0] * dw[0] + w[1] * dw[1] + w[2] * dw[2] + w[3] * dw[3]) - delta.length_sq[i] * ee;
       Fs[1 + i] = dt * d;
     }
