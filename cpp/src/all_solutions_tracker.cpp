@@ -1,8 +1,9 @@
 // Predictor-corrector path tracking for the parameter homotopy (see all_solutions/homotopy.hpp).
-// Predictor: cubic Hermite extrapolation from the last two points and their tangents
-// dx/ds = -F_x^-1 F_s (RK4 for the first step). Corrector: up to three Newton steps at the new s,
-// which must contract; the tangent comes from the same factorisations. Step size: from the size of
-// the first correction (the predictor error, O(h^4)), halved on a rejected step.
+// Predictor: Hermite extrapolation through the last three accepted points and their tangents
+// dx/ds = -F_x^-1 F_s (degree 5; degree 3 with two points; RK4 for the first step). Corrector: up to
+// three Newton steps at the new s, which must contract; the tangent reuses the last factorisation.
+// Step size: from the first correction (the predictor error, O(h^(2m)) with m points), halved on a
+// rejected step. Allocation-free: fixed-size types only.
 
 #include <algorithm>
 #include <cmath>

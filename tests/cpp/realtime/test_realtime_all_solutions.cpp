@@ -1,0 +1,27 @@
+// The path tracker of all_solutions allocates nothing (solve_all as a whole may: it returns vectors).
+#include <doctest/doctest.h>
+
+#include <hexapod/all_solutions/homotopy.hpp>
+
+#include "alloc_counter.hpp"
+
+using namespace hexapod::all_solutions;
+
+TEST_CASE("track_path does not allocate") {
+  const StartSystem& start = stored_start_system();  // built once, outside the count
+  // A real target: a slightly moved copy of the start anchors' real parts, lengths from them.
+  StudyParameters target;
+  for (int i = 0; i < 6; ++i) {
+    target.base[i] = start.parameters.base[i].real().cast<Complex>();
+    target.platform[i] = (0.5 * start.parameters.platform[i].real()).cast<Complex>();
+    target.length_sq[i] = 1.0 + 0.1 * i;
+  }
+  int finite = 0;
+  hexapod::test::CountAllocations counter;
+  for (const StudyVector& x0 : start.solutions) {
+    const PathResult r = track_path(start.parameters, target, start.chart, std::polar(1.0, 2.0), x0);
+    finite += r.end == PathEnd::Finite;
+  }
+  CHECK(counter.count() == 0);
+  CHECK(finite > 0);
+}
