@@ -225,3 +225,19 @@ TEST_CASE("the result reports residual and sigma_min at the answer") {
   CHECK(same.status == Status::Ok);
   CHECK(pose_error(same.T_base_platform, result.T_base_platform).norm() < 1e-15);
 }
+
+TEST_CASE("NearSingular is reported from sigma_min; compute_sigma_min = false skips it") {
+  const StewartPlatform platform = industrial_hexapod();
+  const ForwardKinematics fk(platform);
+  LegVector q;
+  platform.inverse_kinematics(industrial_home(), q);
+  FkOptions options;
+  options.near_singular_sigma = 1e6;  // every answer is "near singular" against this threshold
+  FkResult result;
+  CHECK(fk.solve(q, industrial_home(), options, result) == Status::NearSingular);
+  CHECK(has_answer(result.status));
+  CHECK(pose_error(result.T_base_platform, industrial_home()).norm() < 1e-12);
+  options.compute_sigma_min = false;
+  CHECK(fk.solve(q, industrial_home(), options, result) == Status::Ok);
+  CHECK(std::isnan(result.sigma_min));
+}
