@@ -199,7 +199,8 @@ TEST_CASE("bad input gives a defined status") {
   SUBCASE("non-convergence is a status: one iteration is not enough from far away") {
     FkOptions options;
     options.max_iterations = 1;
-    Pose truth = random_pose(*new std::mt19937_64(9), home, 0.1, 0.2);
+    std::mt19937_64 rng(9);
+    const Pose truth = random_pose(rng, home, 0.1, 0.2);
     LegVector qt;
     platform.inverse_kinematics(truth, qt);
     CHECK(fk.solve(qt, home, options, result) == Status::MaxIterations);
