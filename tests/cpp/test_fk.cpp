@@ -17,6 +17,7 @@ namespace {
 
 struct RoundTrip {
   int failures = 0;
+  int solved = 0;
   double worst_error = 0.0;
   int worst_iterations = 0;
 };
@@ -32,6 +33,7 @@ RoundTrip round_trips(const StewartPlatform& platform, const Pose& home, double 
     if (platform.inverse_kinematics(truth, q) != Status::Ok) continue;
     FkResult result;
     fk.solve(q, home, result);
+    ++out.solved;
     const double error = pose_error(result.T_base_platform, truth).cwiseAbs().maxCoeff();
     if (result.status != Status::Ok || !(error <= tolerance)) ++out.failures;
     if (result.status == Status::Ok) out.worst_error = std::max(out.worst_error, error);
@@ -48,7 +50,7 @@ TEST_CASE("Newton on SO(3) recovers random poses of the industrial hexapod to 1e
   CHECK(r.failures == 0);
   CHECK(r.worst_error <= 1e-12);
   CHECK(r.worst_iterations <= 10);
-  MESSAGE("industrial, length_so3 + NR: worst pose error " << r.worst_error << ", worst iterations "
+  MESSAGE("industrial, length_so3 + NR: " << r.solved << " round trips, worst pose error " << r.worst_error << ", worst iterations "
                                                             << r.worst_iterations);
 }
 
@@ -57,7 +59,7 @@ TEST_CASE("Newton on SO(3) recovers random poses of paper type 1") {
   const RoundTrip r =
       round_trips(platform, platform.home_pose(), 8.0, fk_test::deg(12), FkOptions{}, fk_test::samples(2000), 2, 1e-11);
   CHECK(r.failures == 0);
-  MESSAGE("paper type 1, length_so3 + NR: worst pose error " << r.worst_error);
+  MESSAGE("paper type 1, length_so3 + NR: " << r.solved << " round trips, worst pose error " << r.worst_error);
 }
 
 TEST_CASE("every formulation with Newton-Raphson recovers nearby poses") {
@@ -197,7 +199,8 @@ TEST_CASE("bad input gives a defined status") {
   SUBCASE("non-convergence is a status: one iteration is not enough from far away") {
     FkOptions options;
     options.max_iterations = 1;
-    Pose truth = random_pose(*new std::mt19937_64(9), home, 0.1, 0.2);
+    std::mt19937_64 rng(9);
+    const Pose truth = random_pose(rng, home, 0.1, 0.2);
     LegVector qt;
     platform.inverse_kinematics(truth, qt);
     CHECK(fk.solve(qt, home, options, result) == Status::MaxIterations);
@@ -222,4 +225,20 @@ TEST_CASE("the result reports residual and sigma_min at the answer") {
   const FkResult same = solve_forward_kinematics(platform, q, industrial_home());
   CHECK(same.status == Status::Ok);
   CHECK(pose_error(same.T_base_platform, result.T_base_platform).norm() < 1e-15);
+}
+
+TEST_CASE("NearSingular is reported from sigma_min; compute_sigma_min = false skips it") {
+  const StewartPlatform platform = industrial_hexapod();
+  const ForwardKinematics fk(platform);
+  LegVector q;
+  platform.inverse_kinematics(industrial_home(), q);
+  FkOptions options;
+  options.near_singular_sigma = 1e6;  // every answer is "near singular" against this threshold
+  FkResult result;
+  CHECK(fk.solve(q, industrial_home(), options, result) == Status::NearSingular);
+  CHECK(has_answer(result.status));
+  CHECK(pose_error(result.T_base_platform, industrial_home()).norm() < 1e-12);
+  options.compute_sigma_min = false;
+  CHECK(fk.solve(q, industrial_home(), options, result) == Status::Ok);
+  CHECK(std::isnan(result.sigma_min));
 }
