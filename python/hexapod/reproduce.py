@@ -30,14 +30,15 @@ class Plan:
     evaluation_step: float
     map_step: float
     fk_poses: int
+    fk_repeats: int  # timing passes of the FK grid (each case keeps its fastest)
     tracking_plots: str  # "key" (two variants per movement) or "all"
     all_solutions_repeats: int
 
     @staticmethod
     def make(quick: bool) -> "Plan":
         if quick:
-            return Plan(evaluation_step=4.0, map_step=2.0, fk_poses=20, tracking_plots="key", all_solutions_repeats=3)
-        return Plan(evaluation_step=1.0, map_step=0.5, fk_poses=200, tracking_plots="all", all_solutions_repeats=20)
+            return Plan(evaluation_step=4.0, map_step=2.0, fk_poses=20, fk_repeats=1, tracking_plots="key", all_solutions_repeats=3)
+        return Plan(evaluation_step=1.0, map_step=0.5, fk_poses=200, fk_repeats=3, tracking_plots="all", all_solutions_repeats=20)
 
 
 def _pct(ours: float, paper: float) -> str:
@@ -93,9 +94,10 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
 def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
     """The static comparison of formulations × algorithms (paper §V)."""
     report.heading("2. Forward kinematics: formulations × algorithms (paper §V)")
-    expected = 4 * len(fk_study.solvers()) * len(fk_study.DISTANCES)
-    with ProgressBar(expected, "fk study") as bar:
-        rows = fk_study.run_study("industrial", poses=plan.fk_poses, progress=lambda row: bar.advance())
+    fk = _core.ForwardKinematics(preset("industrial"))
+    cases = sum(fk.supports(s.formulation) for s in fk_study.solvers()) * len(fk_study.DISTANCES)
+    with ProgressBar(cases * plan.fk_repeats, "fk study") as bar:
+        rows = fk_study.run_study("industrial", poses=plan.fk_poses, progress=bar.advance, repeats=plan.fk_repeats)
     ranking = fk_study.summary(rows)
     report.table(["formulation", "algorithm", "real-time", "success rate", "median µs / solve",
                   "median evaluations", "max pose error"],
