@@ -23,7 +23,7 @@ from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate
 from .geometry_io import preset
 
 PRESETS = ("paper-type1", "paper-type2")
-MEASURES = (("volume", "volume"), ("kappa", "κ"), ("sigma_min", "σ_min"), ("det_j", "|det J|"))
+MEASURES = (("volume", "volume"), ("kappa", "κ"), ("sigma_min", "σ_min"), ("det_j", "\\|det J\\|"))
 
 
 def _variants(step: float) -> list[tuple[str, str, Callable[[EvaluationSettings, Any], EvaluationSettings], dict]]:
@@ -122,15 +122,19 @@ def _value(summary: dict, key: str) -> float:
     return summary["volume"] if key == "volume" else summary[key]["mean"]
 
 
-def _fmt(x: float) -> str:
+def _fmt(x: float, key: str = "") -> str:
     if x is None or not math.isfinite(x):
         return "–"
-    return f"{x:.0f}" if abs(x) >= 1000 else f"{x:.3f}"
+    if abs(x) >= 1e6:
+        return f"{x:.3g}"
+    return f"{x:.0f}" if key == "volume" or abs(x) >= 1000 else f"{x:.3f}"
 
 
 def _pct(ours: float, ref: float) -> str:
     if not (math.isfinite(ours) and ref):
         return "–"
+    if abs(ours / ref) >= 100:
+        return f"×{ours / ref:.3g}"
     return f"{100.0 * (ours - ref) / ref:+.1f}%"
 
 
@@ -152,7 +156,8 @@ def render_markdown(results: dict) -> str:
     for key, label in MEASURES:
         a, b = PAPER_TABLE["paper-type1"][key], PAPER_TABLE["paper-type2"][key]
         x, y = _value(p1["default"], key), _value(p2["default"], key)
-        lines.append(f"| {label} | {_fmt(a)} | {_fmt(x)} | {_pct(x, a)} | {_fmt(b)} | {_fmt(y)} | {_pct(y, b)} |")
+        lines.append(f"| {label} | {_fmt(a, key)} | {_fmt(x, key)} | {_pct(x, a)} | {_fmt(b, key)} | {_fmt(y, key)} "
+                     f"| {_pct(y, b)} |")
     for key, label in MEASURES[1:]:
         lines.append(f"| {label} min / max | | {_fmt(p1['default'][key]['min'])} / {_fmt(p1['default'][key]['max'])} | "
                      f"| | {_fmt(p2['default'][key]['min'])} / {_fmt(p2['default'][key]['max'])} | |")
@@ -205,7 +210,8 @@ def render_markdown(results: dict) -> str:
             sm = row["summary"]
             vals = [_value(sm, k) for k, _ in MEASURES]
             diffs = [_pct(v, paper[k]) for v, (k, _) in zip(vals, MEASURES)]
-            lines.append(f"| {row['group']} | {row['label']} | " + " | ".join(_fmt(v) for v in vals) + " | "
+            lines.append(f"| {row['group']} | {row['label']} | "
+                         + " | ".join(_fmt(v, k) for v, (k, _) in zip(vals, MEASURES)) + " | "
                          + " | ".join(diffs) + f" | {row['seconds']:.1f} |")
         lines.append("")
     lines += ["## Fig. 5: cross-section maps", ""]
@@ -233,13 +239,16 @@ def _discussion(results: dict) -> list[str]:
     v1 = _row(results, "paper-type1", "vertical axis only")
     raw1 = _row(results, "paper-type1", "raw Jacobian")
     ns1, ns2 = (_row(results, n, "no spin search") for n in PRESETS)
+    rows1, rows2 = (results["presets"][n]["rows"] for n in PRESETS)
+    smaller = [a["label"] for a, b in zip(rows1, rows2) if 0 < b["summary"]["volume"] < a["summary"]["volume"]]
     out += [
         f"- **Volume.** With the defaults the type-1 volume is {d1['volume']:.0f} "
         f"({_pct(d1['volume'], 16919)} vs 16919) and the type-2 volume {d2['volume']:.0f} "
         f"({_pct(d2['volume'], 16677)} vs 16677). The orientation sampling and the spin rule dominate: without "
         f"the spin search the volumes drop to {ns1['volume']:.0f} / {ns2['volume']:.0f}; the rim-only samplings "
-        "move them by tens of per cent. We found no single reading of the paper that gives both volumes: "
-        "the paper's type 2 is smaller than its type 1, ours is larger under every sampling tried.",
+        "move them by tens of per cent. We found no single reading of the paper that gives both volumes. "
+        "The paper's type-2 volume is below its type-1 volume; ours is below only in these rows: "
+        + ("; ".join(smaller) if smaller else "none") + ".",
         f"- **Normalisation.** The raw Jacobian gives type-1 κ = {raw1['kappa']['mean']:.1f} (the PAPER.md "
         "observation of κ ≈ 40 is at single poses); dividing the rotational columns by the platform radius "
         f"brings κ to {d1['kappa']['mean']:.2f}, the paper's order.",
@@ -263,8 +272,13 @@ def main(argv: Optional[list[str]] = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("out", type=Path, help="output directory (docs/evaluation)")
     parser.add_argument("--quick", action="store_true", help="step 2 everywhere (smoke run)")
+    parser.add_argument("--render-only", action="store_true", help="rewrite README.md from OUT/results.json")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.render_only:
+        results = json.loads((args.out / "results.json").read_text(encoding="utf-8"))
+        (args.out / "README.md").write_text(render_markdown(results), encoding="utf-8")
+        return 0
     step, map_step = (2.0, 2.0) if args.quick else (1.0, 0.5)
     results = run_study(step=step, map_step=map_step, out=args.out)
     (args.out / "results.json").write_text(json.dumps(results, indent=1, default=float) + "\n", encoding="utf-8")

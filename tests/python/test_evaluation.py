@@ -133,3 +133,9 @@ def test_study_renders_the_tables(tmp_path):
     assert "no spin search" in text and "raw Jacobian" in text
     assert (tmp_path / "fig5_paper-type1.png").exists()
     assert math.isfinite(results["presets"]["paper-type2"]["default"]["volume"])
+
+
+def test_cli_progress_goes_to_stderr(capsys):
+    assert main(["evaluate", "paper-type1", "--step", "6", "--orientations", "5"]) == 0
+    err = capsys.readouterr().err
+    assert "working area" in err and "100%" in err

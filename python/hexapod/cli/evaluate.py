@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
-import time
 
 from .._core import HexapodError
 
@@ -47,28 +45,25 @@ def register(subparsers) -> None:
 
 
 class ProgressBar:
-    """A one-line text bar on stderr, redrawn at most every 0.1 s."""
+    """Adapts the evaluation's progress(done, total) callback to the shared bar (hexapod.progress)."""
 
-    def __init__(self, label: str, enabled: bool = True, stream=sys.stderr, width: int = 30):
-        self.label, self.enabled, self.stream, self.width = label, enabled, stream, width
-        self.start = time.monotonic()
-        self.last = -1.0
+    def __init__(self, label: str, enabled: bool = True, stream=None):
+        self.label, self.enabled, self.stream = label, enabled, stream
+        self.bar = None
+        self.closed = False
 
     def __call__(self, done: int, total: int) -> None:
-        if not self.enabled or total <= 0 or self.last == math.inf:
+        if not self.enabled or total <= 0 or self.closed:
             return
-        now = time.monotonic()
-        if done < total and now - self.last < 0.1:
-            return
-        self.last = now
-        fraction = done / total
-        filled = int(round(self.width * fraction))
-        self.stream.write(f"\r{self.label} [{'#' * filled}{'.' * (self.width - filled)}] "
-                          f"{100 * fraction:5.1f}% {now - self.start:6.1f} s")
+        if self.bar is None:
+            from ..progress import ProgressBar as Bar
+
+            self.bar = Bar(total, self.label, stream=self.stream)
         if done >= total:
-            self.stream.write("\n")
-            self.last = math.inf  # finished: later calls draw nothing
-        self.stream.flush()
+            self.bar.close()
+            self.closed = True
+        else:
+            self.bar.update(done)
 
 
 def _apply_overrides(spec, args):
