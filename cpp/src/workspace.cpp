@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include <Eigen/Eigenvalues>
+
 #include "hexapod/errors.hpp"
 #include "layout.hpp"
 #include "workspace_eval.hpp"
@@ -227,6 +229,23 @@ bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matr
     if (l > farthest || l < nearest_bound) return false;
   }
   return true;
+}
+
+KinematicMetrics pose_measures(const Matrix6d& J, double length) noexcept {
+  Matrix6d scaled = J;
+  scaled.rightCols<3>() /= length;
+  const Matrix6d gram = scaled.transpose() * scaled;
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> solver(gram, Eigen::EigenvaluesOnly);
+  const Vector6d lambda = solver.eigenvalues();  // ascending
+  if (solver.info() != Eigen::Success || !(lambda[0] > 0.0) || !(lambda[5] <= 1e8 * lambda[0]))
+    return kinematic_metrics(J, length);
+  KinematicMetrics m;
+  for (int i = 0; i < kNumLegs; ++i) m.singular_values[i] = std::sqrt(lambda[kNumLegs - 1 - i]);
+  m.sigma_max = m.singular_values[0];
+  m.sigma_min = m.singular_values[kNumLegs - 1];
+  m.condition_number = m.sigma_max / m.sigma_min;
+  m.manipulability = m.singular_values.prod();
+  return m;
 }
 
 void summarise(WorkspaceResult& r) {

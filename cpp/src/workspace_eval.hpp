@@ -37,6 +37,12 @@ bool may_reach(const GuidewayHexapod& hexapod, const Vector3d& t, PointLimit& li
 bool axis_may_work(const StewartPlatform& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept;
 bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept;
 
+/// The three measures of one pose (J's rotational columns divided by `length`), from the
+/// eigenvalues of J^T J: about 3x faster than the SVD of kinematic_metrics(), with a relative error
+/// near 1e-16 kappa^2; poses with kappa > 1e4 (or a non-positive eigenvalue) fall back to
+/// kinematic_metrics(), so near-singular poses are judged exactly as there.
+KinematicMetrics pose_measures(const Matrix6d& J, double length) noexcept;
+
 /// Fills the per-point summaries and the volume from the per-point arrays (serial, fixed order).
 void summarise(WorkspaceResult& result);
 
@@ -99,7 +105,7 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
         if (k != chosen[a] && hexapod.check_constraints(T) != Constraint::None) continue;
         Matrix6d J;
         if (hexapod.jacobian(T, J) != Status::Ok) continue;
-        const KinematicMetrics m = kinematic_metrics(J, settings.characteristic_length);
+        const KinematicMetrics m = pose_measures(J, settings.characteristic_length);
         if (!(m.condition_number <= settings.max_condition_number) || !(m.sigma_min > 0.0)) continue;
         usable = true;
         sum_kappa += m.condition_number;

@@ -162,6 +162,36 @@ bool inside_by_direct_search(const Hexapod& hexapod, const WorkspaceOptions& o, 
   return true;
 }
 
+TEST_CASE("per-point averages equal kinematic_metrics() averaged by hand") {
+  const StewartPlatform type1 = StewartPlatform::paper_type1();
+  WorkspaceOptions o = coarse(4.0);
+  o.spin_search = false;  // every axis at spin 0: the poses are known
+  const WorkspaceResult r = evaluate_workspace(type1, o);
+  const std::vector<Matrix3d> axes = orientation_samples(o);
+  int checked = 0;
+  for (std::size_t i = 0; i < r.size() && checked < 20; ++i) {
+    if (r.limit[i] != 0) continue;
+    const int ix = static_cast<int>(i / (r.shape[1] * r.shape[2])), iy = static_cast<int>(i / r.shape[2] % r.shape[1]);
+    Pose T;
+    T.translation = r.point(ix, iy, static_cast<int>(i % r.shape[2]));
+    double kappa = 0.0, sigma = 0.0, det = 0.0;
+    for (const Matrix3d& R : axes) {
+      T.rotation = R;
+      Matrix6d J;
+      REQUIRE(type1.jacobian(T, J) == Status::Ok);
+      const KinematicMetrics m = kinematic_metrics(J, type1.characteristic_length());
+      kappa += m.condition_number / axes.size();
+      sigma += m.sigma_min / axes.size();
+      det += m.manipulability / axes.size();
+    }
+    CHECK(r.condition_number[i] == doctest::Approx(kappa).epsilon(1e-9));
+    CHECK(r.sigma_min[i] == doctest::Approx(sigma).epsilon(1e-9));
+    CHECK(r.manipulability[i] == doctest::Approx(det).epsilon(1e-9));
+    ++checked;
+  }
+  CHECK(checked == 20);
+}
+
 TEST_CASE("working area equals a direct search over axes and spins (both types)") {
   const WorkspaceOptions o = coarse(4.0);
   auto check = [&](const auto& hexapod) {
