@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <thread>
 #include <vector>
@@ -15,19 +16,24 @@ namespace {
 
 struct Timing {
   double min, median, max;
+  double cpu_median;  ///< process CPU time (all threads) of the median run: the work, free of load
   WorkspaceResult last;
 };
 
 template <class Hexapod>
 Timing time_runs(const Hexapod& hexapod, const WorkspaceOptions& options, int repeats) {
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu;
   Timing t{};
   for (int r = 0; r < repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     t.last = evaluate_workspace(hexapod, options);
+    cpu.push_back(static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(seconds.begin(), seconds.end());
+  std::sort(cpu.begin(), cpu.end());
+  t.cpu_median = cpu[cpu.size() / 2];
   t.min = seconds.front();
   t.median = seconds[seconds.size() / 2];
   t.max = seconds.back();
@@ -36,8 +42,9 @@ Timing time_runs(const Hexapod& hexapod, const WorkspaceOptions& options, int re
 
 void print(const char* label, const Timing& t) {
   const WorkspaceResult& r = t.last;
-  std::printf("%-44s min %7.3f s  median %7.3f s  max %7.3f s | %zu grid pts, %d orient, V = %.0f, kappa %.3f\n",
-              label, t.min, t.median, t.max, r.size(), r.orientations, r.volume, r.condition_number_summary.mean);
+  std::printf("%-30s wall min %6.3f median %6.3f max %6.3f s, cpu %6.3f s | %zu pts, %d axes, V = %.0f, kappa %.3f\n",
+              label, t.min, t.median, t.max, t.cpu_median, r.size(), r.orientations, r.volume,
+              r.condition_number_summary.mean);
 }
 
 }  // namespace
@@ -58,7 +65,8 @@ int main(int argc, char** argv) {
   two.threads = 2;
   const Timing parallel = time_runs(type1, two, repeats);
   print("type 1, 2 threads", parallel);
-  std::printf("speed-up (median) %.2fx\n", serial.median / parallel.median);
+  std::printf("speed-up (median wall) %.2fx; cpu/wall of the 2-thread run %.2f (2.0 = both cores busy)\n",
+              serial.median / parallel.median, parallel.cpu_median / parallel.median);
   print("type 2, 2 threads", time_runs(type2, two, repeats));
 
   std::printf("\n-- cost vs 1/step (type 1, 49 orientations, 2 threads) --\n");
