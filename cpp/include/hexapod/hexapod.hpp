@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header: everything a controller needs.
 
+#include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/constraints.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
@@ -13,3 +14,8 @@
 #include "hexapod/stewart.hpp"
 #include "hexapod/types.hpp"
 #include "hexapod/workspace.hpp"
+#include "hexapod/tracking/predictor.hpp"
+#include "hexapod/tracking/presets.hpp"
+#include "hexapod/tracking/tracker.hpp"
+#include "hexapod/tracking/trajectory.hpp"
+#include "hexapod/tracking/simulation.hpp"
