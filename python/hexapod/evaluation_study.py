@@ -197,7 +197,8 @@ def render_markdown(results: dict) -> str:
         "## Sensitivity: one assumption changed at a time",
         "",
         "Each row changes one assumption from the defaults; the diff columns are relative to the paper. "
-        "Time = wall time of the run on the machine above (both cores).",
+        "Time = wall time of the run on the machine above (2 threads; the machine was shared with other jobs, "
+        "load average about 10, so times are several times what an idle machine gives).",
         "",
     ]
     for name in PRESETS:
