@@ -15,6 +15,7 @@
 #include <Eigen/LU>
 
 #include "hexapod/all_solutions/solve_all.hpp"
+#include "hexapod/presets.hpp"
 
 using namespace hexapod;
 using Clock = std::chrono::steady_clock;
@@ -107,14 +108,8 @@ int main(int argc, char** argv) {
   const int instances = argc > 1 ? std::atoi(argv[1]) : 1000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 200;
 
-  Anchors b, p;
-  b << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473, 0, 0, 0.756063, -0.223935, -0.526063, 0.094733, 0, 0, 0,
-      0.525991, -0.368418, -0.205018;
-  p << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087, 0, 0, -0.528915, -0.353482, 1.158742, -0.235121, 0, 0, 0,
-      1.402538, 0.107672, 0.353913;
-  const StewartPlatform dietmaier = make_platform(b, p);
-  LegVector L;
-  L << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
+  const StewartPlatform dietmaier = dietmaier_platform();
+  const LegVector L = dietmaier_lengths();
 
   // --- Dietmaier: solve_all vs multi-start Newton ---
   std::vector<double> t_solve, t_solve2, t_newton, cpu_solve, cpu_newton;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <hexapod/hexapod.hpp>
+#include <hexapod/presets.hpp>
 
 using namespace hexapod;
 using Clock = std::chrono::steady_clock;
@@ -20,18 +21,6 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double deg(double d) { return d * 3.14159265358979323846 / 180.0; }
-
-StewartPlatform industrial_hexapod() {
-  StewartGeometry g;
-  const double base[6] = {-15, 15, 105, 135, 225, 255}, plat[6] = {-45, 45, 75, 165, 195, 285};
-  for (int i = 0; i < 6; ++i) {
-    g.base_anchors.col(i) << 0.5 * std::cos(deg(base[i])), 0.5 * std::sin(deg(base[i])), 0.0;
-    g.platform_anchors.col(i) << 0.3 * std::cos(deg(plat[i])), 0.3 * std::sin(deg(plat[i])), 0.0;
-  }
-  g.min_length = 0.3;
-  g.max_length = 0.9;
-  return StewartPlatform(g);
-}
 
 /// The baseline: Newton with the exact Jacobian and the exponential-map update, nothing else.
 int plain_newton(const Anchors& b, const Anchors& p, const LegVector& q, Pose& T) {

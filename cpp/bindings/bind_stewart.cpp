@@ -1,6 +1,7 @@
 #include <pybind11/pybind11.h>
 
 #include "convert.hpp"
+#include "hexapod/presets.hpp"
 #include "hexapod/stewart.hpp"
 #include "model_methods.hpp"
 
@@ -46,6 +47,9 @@ void bind_stewart(py::module_& m) {
         return "StewartPlatform(min_length=" + std::to_string(s.min_length()) + ", max_length=" +
                std::to_string(s.max_length()) + ")";
       });
+  m.def("industrial_hexapod", &industrial_hexapod, "The semi-regular planar industrial hexapod (home z = 0.5).");
+  m.def("dietmaier_platform", &dietmaier_platform, "Dietmaier's 1998 platform: 40 real assembly modes.");
+  m.def("dietmaier_lengths", [] { return legs_to_array(dietmaier_lengths()); }, "The lengths that give 40 real modes.");
   add_pose_methods<StewartPlatform>(cls,
       "Strut lengths (6,) at one pose, (N,6) for N poses. Poses are 4x4 matrices ((N,4,4)) or\n"
       "(x, y, z, roll, pitch, yaw) rows ((N,6)). Out-of-stroke lengths are returned as computed; reachable() tells.");

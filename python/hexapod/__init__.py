@@ -5,29 +5,8 @@ ergonomics: pose helpers (4x4 numpy matrices, scipy rotations), presets, file I/
 experiment runners. Poses are 4x4 homogeneous matrices T_base_tool; angles are radians.
 """
 
+# poses and rotations (pose.hpp)
 from ._core import (  # noqa: F401
-    Algorithm,
-    FkOptions,
-    FkResult,
-    Formulation,
-    ForwardKinematics,
-    GuidewayForwardKinematics,
-    AllSolutionsReport,
-    AllSolutionsResult,
-    AssemblyMode,
-    NearbyAssemblyMode,
-    nearby_assembly_modes,
-    solve_all,
-    solve_all_batch,
-    Constraint,
-    GuidewayHexapod,
-    HexapodError,
-    JointLimits,
-    KinematicMetrics,
-    SliderBranch,
-    Status,
-    StewartPlatform,
-    kinematic_metrics,
     pose_error,
     pose_from_quaternion,
     pose_from_rotation_vector,
@@ -45,7 +24,35 @@ from ._core import (  # noqa: F401
     so3_log,
     xyz_rpy_from_pose,
 )
-from ._core import (  # noqa: F401  (kinematic evaluation, docs/evaluation)
+# the two hexapod types, constraints, metrics, reference geometries
+from ._core import (  # noqa: F401
+    Constraint,
+    GuidewayHexapod,
+    HexapodError,
+    JointLimits,
+    KinematicMetrics,
+    SliderBranch,
+    Status,
+    StewartPlatform,
+    dietmaier_lengths,
+    dietmaier_platform,
+    industrial_hexapod,
+    kinematic_metrics,
+)
+# forward kinematics (docs/fk.md)
+from ._core import Algorithm, FkOptions, FkResult, Formulation, ForwardKinematics, GuidewayForwardKinematics  # noqa: F401
+# all assembly modes (docs/all_solutions.md)
+from ._core import (  # noqa: F401
+    AllSolutionsReport,
+    AllSolutionsResult,
+    AssemblyMode,
+    NearbyAssemblyMode,
+    nearby_assembly_modes,
+    solve_all,
+    solve_all_batch,
+)
+# kinematic evaluation (docs/evaluation)
+from ._core import (  # noqa: F401
     MetricSummary,
     PointLimit,
     WorkspaceOptions,
@@ -60,7 +67,6 @@ except ImportError:  # pragma: no cover
     pass
 from .poses import pose_from_scipy, scipy_rotation  # noqa: F401
 from .presets import PRESETS, preset  # noqa: F401
-
 
 
 def forward_kinematics(model, lengths, initial_guess, options=None):

@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import platform
 import sys
 import time
 from pathlib import Path
@@ -21,6 +20,7 @@ import numpy as np
 
 from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
 from .geometry_io import preset
+from .machine import machine_description
 
 PRESETS = ("paper-type1", "paper-type2")
 MEASURES = (("volume", "volume"), ("kappa", "κ"), ("sigma_min", "σ_min"), ("det_j", "\\|det J\\|"))
@@ -72,7 +72,7 @@ def home_axis_cones(spec, model, gamma_deg: float):
 
 def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = None, log=sys.stderr) -> dict:
     base = EvaluationSettings(step=step)
-    results: dict[str, Any] = {"settings": vars(base).copy(), "presets": {}, "machine": _machine()}
+    results: dict[str, Any] = {"settings": vars(base).copy(), "presets": {}, "machine": machine_description()}
     for name in PRESETS:
         spec = preset(name)
         model = spec.build()
@@ -102,20 +102,6 @@ def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = No
                                                "kappa_mean": float(np.nanmean(section.kappa)),
                                                "sigma_min_mean": float(np.nanmean(section.sigma_min))}
     return results
-
-
-def _machine() -> dict:
-    model = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    import os
-
-    return {"cpu": model, "cores": os.cpu_count()}
 
 
 def _value(summary: dict, key: str) -> float:

@@ -1,4 +1,5 @@
 #pragma once
+
 // Shared by the forward-kinematics tests: the semi-regular industrial hexapod, seeded random poses,
 // and the sample-count knob.
 #include <cmath>
@@ -6,6 +7,7 @@
 #include <random>
 
 #include <hexapod/hexapod.hpp>
+#include <hexapod/presets.hpp>
 
 namespace fk_test {
 
@@ -16,25 +18,8 @@ inline int samples(int default_count) {
 
 inline double deg(double d) { return d * 3.14159265358979323846 / 180.0; }
 
-/// Base joints at radius 0.5 at -15, 15, 105, 135, 225, 255 deg; platform joints at radius 0.3 at
-/// -45, 45, 75, 165, 195, 285 deg; planar; home z = 0.5. Stroke [0.3, 0.9].
-inline hexapod::StewartPlatform industrial_hexapod() {
-  hexapod::StewartGeometry g;
-  const double base[6] = {-15, 15, 105, 135, 225, 255}, plat[6] = {-45, 45, 75, 165, 195, 285};
-  for (int i = 0; i < 6; ++i) {
-    g.base_anchors.col(i) << 0.5 * std::cos(deg(base[i])), 0.5 * std::sin(deg(base[i])), 0.0;
-    g.platform_anchors.col(i) << 0.3 * std::cos(deg(plat[i])), 0.3 * std::sin(deg(plat[i])), 0.0;
-  }
-  g.min_length = 0.3;
-  g.max_length = 0.9;
-  return hexapod::StewartPlatform(g);
-}
-
-inline hexapod::Pose industrial_home() {
-  hexapod::Pose T;
-  T.translation.z() = 0.5;
-  return T;
-}
+using hexapod::industrial_hexapod;
+using hexapod::industrial_home;
 
 /// A pose around `centre`: each translation within +-dt, each roll/pitch/yaw within +-da.
 inline hexapod::Pose random_pose(std::mt19937_64& rng, const hexapod::Pose& centre, double dt, double da) {

@@ -12,6 +12,7 @@
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/errors.hpp"
+#include "hexapod/presets.hpp"
 
 using namespace hexapod;
 using all_solutions::Complex;
@@ -32,23 +33,6 @@ StewartPlatform make_platform(const Anchors& base, const Anchors& platform) {
   g.min_length = 0.0;
   g.max_length = 1e3;
   return StewartPlatform(g);
-}
-
-StewartPlatform dietmaier() {
-  Anchors b, p;
-  b << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473,  //
-      0, 0, 0.756063, -0.223935, -0.526063, 0.094733,         //
-      0, 0, 0, 0.525991, -0.368418, -0.205018;
-  p << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087,  //
-      0, 0, -0.528915, -0.353482, 1.158742, -0.235121,         //
-      0, 0, 0, 1.402538, 0.107672, 0.353913;
-  return make_platform(b, p);
-}
-
-LegVector dietmaier_lengths() {
-  LegVector L;
-  L << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
-  return L;
 }
 
 double max_residual(const StewartPlatform& platform, const Pose& T, const LegVector& L) {
@@ -137,7 +121,7 @@ TEST_CASE("stored start system: 40 distinct solutions of a complex instance") {
 }
 
 TEST_CASE("Dietmaier's platform: 40 distinct real assembly modes") {
-  const StewartPlatform platform = dietmaier();
+  const StewartPlatform platform = dietmaier_platform();
   const LegVector L = dietmaier_lengths();
   const AllSolutionsResult result = solve_all(platform, L);
   CHECK(result.status == Status::Ok);
@@ -181,7 +165,7 @@ TEST_CASE("random generic geometries: 40 finite complex solutions, every real on
 }
 
 TEST_CASE("bad input: defined results") {
-  const StewartPlatform platform = dietmaier();
+  const StewartPlatform platform = dietmaier_platform();
   LegVector L = dietmaier_lengths();
   SUBCASE("NaN and Inf lengths") {
     L[2] = std::nan("");
@@ -276,7 +260,7 @@ TEST_CASE("special designs: fewer finite solutions, the same real ones as dense 
 }
 
 TEST_CASE("batch and nearby assembly modes") {
-  const StewartPlatform platform = dietmaier();
+  const StewartPlatform platform = dietmaier_platform();
   std::vector<LegVector> lengths(5, dietmaier_lengths());
   lengths[3][0] = std::nan("");
   const std::vector<AllSolutionsResult> results = solve_all_batch(platform, lengths, 2);

@@ -8,16 +8,12 @@ import pytest
 import hexapod as hx
 from hexapod.cli import main
 
-DIETMAIER_BASE = [[0, 0, 0], [1.107915, 0, 0], [0.549094, 0.756063, 0], [0.735077, -0.223935, 0.525991],
-                  [0.514188, -0.526063, -0.368418], [0.590473, 0.094733, -0.205018]]
-DIETMAIER_PLATFORM = [[0, 0, 0], [0.542805, 0, 0], [0.956919, -0.528915, 0], [0.665885, -0.353482, 1.402538],
-                      [0.478359, 1.158742, 0.107672], [-0.137087, -0.235121, 0.353913]]
-DIETMAIER_LENGTHS = [1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071]
+from hexapod.presets import DIETMAIER_LENGTHS
 
 
 @pytest.fixture
 def dietmaier():
-    return hx.StewartPlatform(np.array(DIETMAIER_BASE), np.array(DIETMAIER_PLATFORM), min_length=0.0, max_length=10.0)
+    return hx.dietmaier_platform()
 
 
 def test_dietmaier_forty_real(dietmaier):
@@ -60,8 +56,10 @@ def test_nearby_modes(dietmaier):
 
 
 def test_cli_table_json_and_plot(tmp_path, capsys, dietmaier):
-    geometry = tmp_path / "dietmaier.json"
-    geometry.write_text(json.dumps({"base_anchors": DIETMAIER_BASE, "platform_anchors": DIETMAIER_PLATFORM}))
+    from hexapod.geometry_io import save_geometry, spec_from_model
+
+    geometry = tmp_path / "dietmaier.toml"
+    save_geometry(spec_from_model(dietmaier, "dietmaier"), geometry)
     png = tmp_path / "modes.png"
     assert main(["solutions", str(geometry), "--lengths", *map(str, DIETMAIER_LENGTHS), "--plot", str(png)]) == 0
     out = capsys.readouterr().out

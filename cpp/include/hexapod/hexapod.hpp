@@ -10,6 +10,7 @@
 #include "hexapod/guideway.hpp"
 #include "hexapod/metrics.hpp"
 #include "hexapod/pose.hpp"
+#include "hexapod/presets.hpp"
 #include "hexapod/status.hpp"
 #include "hexapod/stewart.hpp"
 #include "hexapod/types.hpp"

@@ -6,13 +6,13 @@ import json
 
 import numpy as np
 
-from ..presets import PRESETS, preset
+from ..presets import PRESETS
 
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("solutions", help="all assembly modes (real FK solutions) for strut lengths")
-    p.add_argument("geometry", help=f"a preset ({', '.join(sorted(PRESETS))}) or a JSON file with base_anchors "
-                   "and platform_anchors ((6,3) lists), min_length, max_length")
+    p.add_argument("geometry", help=f"a preset ({', '.join(sorted(PRESETS))}) or a geometry TOML file "
+                   "(docs/geometry_files.md)")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--lengths", nargs=6, type=float, metavar="L", help="the six strut lengths")
     src.add_argument("--from-pose", nargs=6, type=float, metavar=("X", "Y", "Z", "ROLL", "PITCH", "YAW"),
@@ -22,31 +22,12 @@ def register(subparsers) -> None:
     p.set_defaults(func=run)
 
 
-def load_geometry(name: str):
-    if name in PRESETS:
-        return preset(name)
-    from .._core import HexapodError, StewartPlatform
-
-    try:
-        with open(name) as f:
-            data = json.load(f)
-    except OSError as error:
-        raise HexapodError(f"geometry {name!r} is neither a preset ({', '.join(sorted(PRESETS))}) nor a "
-                           f"readable file: {error}") from None
-    except json.JSONDecodeError as error:
-        raise HexapodError(f"geometry file {name!r} is not valid JSON: {error}") from None
-    try:
-        return StewartPlatform(np.asarray(data["base_anchors"], float), np.asarray(data["platform_anchors"], float),
-                               min_length=float(data.get("min_length", 0.0)),
-                               max_length=float(data.get("max_length", 1e9)))
-    except KeyError as error:
-        raise HexapodError(f"geometry file {name!r} has no field {error}") from None
-
-
 def run(args) -> int:
     from .. import _core as hx
 
-    platform = load_geometry(args.geometry)
+    from ..geometry_io import resolve_geometry
+
+    platform = resolve_geometry(args.geometry).build()
     if not isinstance(platform, hx.StewartPlatform):
         raise hx.HexapodError(f"{args.geometry!r} is not a Stewart platform (solutions needs extensible struts)")
     if args.lengths is not None:
