@@ -17,6 +17,7 @@ import numpy as np
 
 from . import _core, fk_study, tracking
 from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
+from .geometry_io import resolve_geometry
 from .machine import machine_line
 from .presets import DIETMAIER_LENGTHS, dietmaier_platform, preset
 from .progress import ProgressBar
@@ -49,9 +50,11 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
     """TABLE I / II and the Fig. 5 maps for both paper presets."""
     report.heading("1. Kinematic evaluation (paper §III, TABLE I/II, Fig. 5)")
     settings = EvaluationSettings(step=plan.evaluation_step)
-    summaries, timings = {}, {}
+    summaries, timings, diameters = {}, {}, {}
     for name in ("paper-type1", "paper-type2"):
-        model = preset(name)
+        spec = resolve_geometry(name)  # the same geometry as `hexapod evaluate paper-type1`
+        model = spec.build()
+        diameters[name] = spec.values["strut_diameter"]
         with ProgressBar(1, f"evaluate {name}") as bar:
             start = time.perf_counter()
             evaluation = evaluate(model, settings, bar.callback())
@@ -86,7 +89,8 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
         f"columns divided by the platform's mean joint radius (type 1: "
         f"{summaries['paper-type1']['characteristic_length']:g}, type 2: "
         f"{summaries['paper-type2']['characteristic_length']:g}); poses with κ > {settings.max_condition_number:g} "
-        f"count as singular; no joint-cone limit and zero strut diameter (TABLE I gives neither). "
+        f"count as singular; no joint-cone limit and strut diameter {diameters['paper-type1']:g} / "
+        f"{diameters['paper-type2']:g} (TABLE I gives neither). "
         f"How each assumption moves each number: docs/evaluation/README.md (sensitivity table).")
     return {"summaries": summaries, "seconds": timings}
 

@@ -6,6 +6,7 @@ import hexapod as hx
 from hexapod import tracking
 from hexapod.cli import main
 from hexapod.evaluation import EvaluationSettings, evaluate
+from hexapod.geometry_io import resolve_geometry
 from hexapod.presets import DIETMAIER_LENGTHS, dietmaier_platform
 from hexapod.reproduce import Plan, reproduce
 
@@ -23,7 +24,8 @@ def test_reproduce_quick_report_matches_the_api(tmp_path):
 
     # the same numbers, recomputed through the public API
     plan = Plan.make(quick=True)
-    volume = evaluate(hx.preset("paper-type1"), EvaluationSettings(step=plan.evaluation_step)).summary()["volume"]
+    model = resolve_geometry("paper-type1").build()
+    volume = evaluate(model, EvaluationSettings(step=plan.evaluation_step)).summary()["volume"]
     assert results["evaluation"]["summaries"]["paper-type1"]["volume"] == volume
     assert f"| working-area volume | 16919 | {volume:.6g} |" in text
     dietmaier = hx.solve_all(dietmaier_platform(), DIETMAIER_LENGTHS)
