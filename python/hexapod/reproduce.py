@@ -17,6 +17,7 @@ import numpy as np
 
 from . import _core, fk_study, tracking
 from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
+from .geometry_io import resolve_geometry
 from .machine import machine_line
 from .presets import DIETMAIER_LENGTHS, dietmaier_platform, preset
 from .progress import ProgressBar
@@ -30,14 +31,15 @@ class Plan:
     evaluation_step: float
     map_step: float
     fk_poses: int
+    fk_repeats: int  # timing passes of the FK grid (each case keeps its fastest)
     tracking_plots: str  # "key" (two variants per movement) or "all"
     all_solutions_repeats: int
 
     @staticmethod
     def make(quick: bool) -> "Plan":
         if quick:
-            return Plan(evaluation_step=4.0, map_step=2.0, fk_poses=20, tracking_plots="key", all_solutions_repeats=3)
-        return Plan(evaluation_step=1.0, map_step=0.5, fk_poses=200, tracking_plots="all", all_solutions_repeats=20)
+            return Plan(evaluation_step=4.0, map_step=2.0, fk_poses=20, fk_repeats=1, tracking_plots="key", all_solutions_repeats=3)
+        return Plan(evaluation_step=1.0, map_step=0.5, fk_poses=200, fk_repeats=3, tracking_plots="all", all_solutions_repeats=20)
 
 
 def _pct(ours: float, paper: float) -> str:
@@ -48,9 +50,11 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
     """TABLE I / II and the Fig. 5 maps for both paper presets."""
     report.heading("1. Kinematic evaluation (paper §III, TABLE I/II, Fig. 5)")
     settings = EvaluationSettings(step=plan.evaluation_step)
-    summaries, timings = {}, {}
+    summaries, timings, diameters = {}, {}, {}
     for name in ("paper-type1", "paper-type2"):
-        model = preset(name)
+        spec = resolve_geometry(name)  # the same geometry as `hexapod evaluate paper-type1`
+        model = spec.build()
+        diameters[name] = spec.values["strut_diameter"]
         with ProgressBar(1, f"evaluate {name}") as bar:
             start = time.perf_counter()
             evaluation = evaluate(model, settings, bar.callback())
@@ -85,7 +89,8 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
         f"columns divided by the platform's mean joint radius (type 1: "
         f"{summaries['paper-type1']['characteristic_length']:g}, type 2: "
         f"{summaries['paper-type2']['characteristic_length']:g}); poses with κ > {settings.max_condition_number:g} "
-        f"count as singular; no joint-cone limit and zero strut diameter (TABLE I gives neither). "
+        f"count as singular; no joint-cone limit and strut diameter {diameters['paper-type1']:g} / "
+        f"{diameters['paper-type2']:g} (TABLE I gives neither). "
         f"How each assumption moves each number: docs/evaluation/README.md (sensitivity table).")
     return {"summaries": summaries, "seconds": timings}
 
@@ -93,9 +98,10 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
 def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
     """The static comparison of formulations × algorithms (paper §V)."""
     report.heading("2. Forward kinematics: formulations × algorithms (paper §V)")
-    expected = 4 * len(fk_study.solvers()) * len(fk_study.DISTANCES)
-    with ProgressBar(expected, "fk study") as bar:
-        rows = fk_study.run_study("industrial", poses=plan.fk_poses, progress=lambda row: bar.advance())
+    fk = _core.ForwardKinematics(preset("industrial"))
+    cases = sum(fk.supports(s.formulation) for s in fk_study.solvers()) * len(fk_study.DISTANCES)
+    with ProgressBar(cases * plan.fk_repeats, "fk study") as bar:
+        rows = fk_study.run_study("industrial", poses=plan.fk_poses, progress=bar.advance, repeats=plan.fk_repeats)
     ranking = fk_study.summary(rows)
     report.table(["formulation", "algorithm", "real-time", "success rate", "median µs / solve",
                   "median evaluations", "max pose error"],

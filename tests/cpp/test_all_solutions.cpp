@@ -12,6 +12,7 @@
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/errors.hpp"
+#include "hexapod/presets.hpp"
 
 using namespace hexapod;
 using all_solutions::Complex;
@@ -32,23 +33,6 @@ StewartPlatform make_platform(const Anchors& base, const Anchors& platform) {
   g.min_length = 0.0;
   g.max_length = 1e3;
   return StewartPlatform(g);
-}
-
-StewartPlatform dietmaier() {
-  Anchors b, p;
-  b << 0, 1.107915, 0.549094, 0.735077, 0.514188, 0.590473,  //
-      0, 0, 0.756063, -0.223935, -0.526063, 0.094733,         //
-      0, 0, 0, 0.525991, -0.368418, -0.205018;
-  p << 0, 0.542805, 0.956919, 0.665885, 0.478359, -0.137087,  //
-      0, 0, -0.528915, -0.353482, 1.158742, -0.235121,         //
-      0, 0, 0, 1.402538, 0.107672, 0.353913;
-  return make_platform(b, p);
-}
-
-LegVector dietmaier_lengths() {
-  LegVector L;
-  L << 1, 0.645275, 1.086284, 1.503439, 1.281933, 0.771071;
-  return L;
 }
 
 double max_residual(const StewartPlatform& platform, const Pose& T, const LegVector& L) {
@@ -137,7 +121,7 @@ TEST_CASE("stored start system: 40 distinct solutions of a complex instance") {
 }
 
 TEST_CASE("Dietmaier's platform: 40 distinct real assembly modes") {
-  const StewartPlatform platform = dietmaier();
+  const StewartPlatform platform = dietmaier_platform();
   const LegVector L = dietmaier_lengths();
   const AllSolutionsResult result = solve_all(platform, L);
   CHECK(result.status == Status::Ok);
@@ -181,7 +165,7 @@ TEST_CASE("random generic geometries: 40 finite complex solutions, every real on
 }
 
 TEST_CASE("bad input: defined results") {
-  const StewartPlatform platform = dietmaier();
+  const StewartPlatform platform = dietmaier_platform();
   LegVector L = dietmaier_lengths();
   SUBCASE("NaN and Inf lengths") {
     L[2] = std::nan("");
@@ -208,6 +192,17 @@ TEST_CASE("bad input: defined results") {
     b.col(1) = b.col(0);
     b.col(2) = b.col(0);
     CHECK_THROWS_AS(make_platform(b, platform.platform_anchors()), InvalidGeometry);
+  }
+  SUBCASE("extreme length / anchor ratios: a defined result, no spurious solution") {
+    const StewartPlatform paper = StewartPlatform::paper_type1();  // anchors at radius 25..50
+    for (double length : {1e-6, 1e6, 1e12}) {
+      const LegVector Lx = LegVector::Constant(length);
+      const AllSolutionsResult result = solve_all(paper, Lx);
+      CHECK(result.status == Status::Ok);
+      CHECK_FALSE(result.report.complete);
+      for (const AssemblyMode& m : result.solutions) CHECK(max_residual(paper, m.T_base_tool, Lx) <= 1e-9 * length);
+    }
+    CHECK(solve_all(paper, LegVector::Constant(1e-6)).solutions.empty());  // too short to reach
   }
   SUBCASE("nearby modes from a non-finite pose: empty") {
     Pose T;
@@ -265,13 +260,19 @@ TEST_CASE("special designs: fewer finite solutions, the same real ones as dense 
 }
 
 TEST_CASE("batch and nearby assembly modes") {
-  const StewartPlatform platform = dietmaier();
+  const StewartPlatform platform = dietmaier_platform();
   std::vector<LegVector> lengths(5, dietmaier_lengths());
   lengths[3][0] = std::nan("");
   const std::vector<AllSolutionsResult> results = solve_all_batch(platform, lengths, 2);
   REQUIRE(results.size() == 5u);
   CHECK(results[3].status == Status::InvalidInput);
   const AllSolutionsResult single = solve_all(platform, dietmaier_lengths());
+  AllSolutionsOptions two;
+  two.num_threads = 2;
+  const AllSolutionsResult threaded = solve_all(platform, dietmaier_lengths(), two);
+  REQUIRE(threaded.solutions.size() == single.solutions.size());
+  for (std::size_t i = 0; i < single.solutions.size(); ++i)
+    CHECK(threaded.solutions[i].T_base_tool.matrix() == single.solutions[i].T_base_tool.matrix());  // bit-identical
   for (int k : {0, 1, 2, 4}) {
     REQUIRE(results[k].solutions.size() == single.solutions.size());
     for (std::size_t i = 0; i < single.solutions.size(); ++i)

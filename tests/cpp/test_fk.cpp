@@ -199,7 +199,8 @@ TEST_CASE("bad input gives a defined status") {
   SUBCASE("non-convergence is a status: one iteration is not enough from far away") {
     FkOptions options;
     options.max_iterations = 1;
-    Pose truth = random_pose(*new std::mt19937_64(9), home, 0.1, 0.2);
+    std::mt19937_64 rng(9);
+    const Pose truth = random_pose(rng, home, 0.1, 0.2);
     LegVector qt;
     platform.inverse_kinematics(truth, qt);
     CHECK(fk.solve(qt, home, options, result) == Status::MaxIterations);
@@ -224,4 +225,20 @@ TEST_CASE("the result reports residual and sigma_min at the answer") {
   const FkResult same = solve_forward_kinematics(platform, q, industrial_home());
   CHECK(same.status == Status::Ok);
   CHECK(pose_error(same.T_base_platform, result.T_base_platform).norm() < 1e-15);
+}
+
+TEST_CASE("NearSingular is reported from sigma_min; compute_sigma_min = false skips it") {
+  const StewartPlatform platform = industrial_hexapod();
+  const ForwardKinematics fk(platform);
+  LegVector q;
+  platform.inverse_kinematics(industrial_home(), q);
+  FkOptions options;
+  options.near_singular_sigma = 1e6;  // every answer is "near singular" against this threshold
+  FkResult result;
+  CHECK(fk.solve(q, industrial_home(), options, result) == Status::NearSingular);
+  CHECK(has_answer(result.status));
+  CHECK(pose_error(result.T_base_platform, industrial_home()).norm() < 1e-12);
+  options.compute_sigma_min = false;
+  CHECK(fk.solve(q, industrial_home(), options, result) == Status::Ok);
+  CHECK(std::isnan(result.sigma_min));
 }
