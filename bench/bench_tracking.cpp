@@ -45,8 +45,8 @@ void print(const char* name, const Stats& s, const Stats& base) {
 
 int main(int argc, char** argv) {
   const int cycles = argc > 1 ? std::atoi(argv[1]) : 1000000;
-  const StewartPlatform platform = semi_regular_hexapod();
-  const Pose home = semi_regular_home();
+  const StewartPlatform platform = industrial_hexapod();
+  const Pose home = industrial_home();
   // Lengths precomputed: the loop times only the tracker.
   std::vector<LegVector> lengths(static_cast<std::size_t>(cycles));
   for (int k = 0; k < cycles; ++k) platform.inverse_kinematics(motion(home, 1e-3 * k), lengths[static_cast<std::size_t>(k)]);

@@ -8,8 +8,8 @@
 
 int main() {
   using namespace hexapod;
-  const StewartPlatform platform = semi_regular_hexapod();
-  const Pose home = semi_regular_home();
+  const StewartPlatform platform = industrial_hexapod();
+  const Pose home = industrial_home();
   TrackerOptions options;                  // quadratic prediction, branch guard on
   StewartTracker tracker(platform, home, options);
 

@@ -134,7 +134,6 @@ void bind_tracking(py::module_& m) {
       },
       py::arg("which"), py::arg("period") = kPaperPeriod, py::arg("duration") = kPaperDuration, "(N, 4, 4) samples.");
   m.def("division_point_hexapod", &division_point_hexapod, "The planar 6-6 of movements A and B (docs/tracking).");
-  m.def("semi_regular_hexapod", &semi_regular_hexapod, "The industrial hexapod of the latency benchmark.");
   m.def(
       "simulate_tracking",
       [](const StewartPlatform& platform, const py::handle& poses, double period, const TrackerOptions& options,

@@ -73,7 +73,6 @@ from ._core import (  # noqa: F401  (real-time tracking, docs/tracking)
     paper_trajectory,
     paper_trajectory_xyz_rpy_deg,
     sample_paper_trajectory,
-    semi_regular_hexapod,
     simulate_tracking,
 )
 try:  # the NLopt comparators are optional (built with HEXAPOD_BUILD_NLOPT)

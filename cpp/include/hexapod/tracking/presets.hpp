@@ -1,5 +1,5 @@
 #pragma once
-// Geometries used by the tracking study and the latency benchmark.
+// The geometry of the tracking study (the latency benchmark uses industrial_hexapod(), presets.hpp).
 
 #include "hexapod/pose.hpp"
 #include "hexapod/stewart.hpp"
@@ -13,13 +13,5 @@ namespace hexapod {
 /// where the true FK branch and its mirror merge. Stroke [4, 15] covers both movements.
 /// See docs/tracking/README.md for the coordinates and the search.
 StewartPlatform division_point_hexapod();
-
-/// Set-up path: the semi-regular industrial hexapod of the latency benchmark. Base joints at radius
-/// 0.5 at -15, 15, 105, 135, 225, 255 deg; platform joints at radius 0.3 at -45, 45, 75, 165, 195,
-/// 285 deg; both planar; leg i joins base joint i to platform joint i; stroke [0.3, 0.9]
-/// (as the Python preset "industrial").
-StewartPlatform semi_regular_hexapod();
-/// Its home pose: identity rotation, z = 0.5.
-Pose semi_regular_home();
 
 }  // namespace hexapod
