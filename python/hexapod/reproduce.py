@@ -67,7 +67,8 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
             path = report.figure_path(f"fig5_{name}.png")
             plot_section(section, path, f"{name}: κ and σ_min over z = {z:g}")
             report.figure(path, f"Fig. 5 analogue, {name}: κ and σ_min over the plane z = {z:g} "
-                                f"(grid step {plan.map_step:g}); black line: working-area boundary")
+                                f"(grid step {plan.map_step:g}); black line: working-area boundary "
+                                f"[hexapod.evaluation.cross_section + plot_section]")
     rows = []
     for key, label in (("volume", "working-area volume"), ("kappa", "mean κ"), ("sigma_min", "mean σ_min"),
                        ("det_j", "mean |det J|")):
@@ -79,7 +80,7 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
             row += [paper, ours, _pct(ours, paper)]
         rows.append(row)
     report.table(["quantity", "paper type 1", "ours type 1", "Δ", "paper type 2", "ours type 2", "Δ"], rows,
-                 "TABLE I/II side by side (ours: this run)")
+                 "TABLE I/II side by side (ours: this run) [hexapod.evaluation.evaluate(...).summary()]")
     report.paragraph(
         f"Assumptions (the paper leaves them open; each is a parameter of EvaluationSettings): grid step "
         f"{settings.step:g} length units (volume = points × step³); tool axes: the vertical plus "
@@ -108,10 +109,12 @@ def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
                  [[r["formulation"], r["algorithm"], "yes" if r["real_time"] else "no (NLopt)", r["success_rate"],
                    r["median_time_us"], r["median_evaluations"], r["max_error"]] for r in ranking],
                  f"Ranking over initial guesses near … very far ({plan.fk_poses} seeded poses of the industrial "
-                 f"hexapod each; success = status ok and pose error ≤ {fk_study.SUCCESS_ERROR:g})")
+                 f"hexapod each; success = status ok and pose error ≤ {fk_study.SUCCESS_ERROR:g}) "
+                 f"[hexapod.fk_study.run_study + summary]")
     path = report.figure_path("fk_study.png")
     fk_study.plot_study(rows, ranking, path, "FK static study: success rate and time per solve")
-    report.figure(path, "Success rate and median time per solve, by initial-guess distance")
+    report.figure(path, "Success rate and median time per solve, by initial-guess distance "
+                        "[hexapod.fk_study.plot_study]")
 
     def place(formulation: str, algorithm: str) -> str:
         for k, r in enumerate(ranking, 1):
@@ -150,12 +153,12 @@ def stage_tracking(report: Report, plan: Plan) -> Dict:
                       "silent wrong (error > 1e-6, status ok)", "flagged cycles", "worst iterations / cycle"],
                      [[r["variant"].name, "yes" if r["stayed_on_branch"] else "NO", r["max_error"], r["wrong"],
                        r["silent_wrong"], r["flagged"], r["max_iterations"]] for r in results],
-                     f"Movement {name}: 4000 cycles, T = 1 ms")
+                     f"Movement {name}: 4000 cycles, T = 1 ms [hexapod.tracking.run_study]")
         for r in _plot_selection(results, plan):
             path = report.figure_path(f"track_{name}_{tracking.slug(r['variant'].name)}.png")
             tracking.plot_errors(r, path, f"movement {name}: {r['variant'].name}")
             report.figure(path, f"Movement {name}, {r['variant'].name}: worst absolute error per 100-ms window "
-                                f"(ticks at the bottom: flagged cycles)")
+                                f"(ticks at the bottom: flagged cycles) [hexapod.tracking.plot_errors]")
     return out
 
 
@@ -176,7 +179,7 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
                   "median time (Python call)"],
                  [["Dietmaier 1998", len(result), r.num_finite, "yes" if r.complete else "no", residual,
                    f"{1e3 * float(np.median(times)):.2f} ms"]],
-                 "Dietmaier's platform: expected 40 real solutions")
+                 "Dietmaier's platform: expected 40 real solutions [hexapod.solve_all]")
 
     geometry = _core.division_point_hexapod()
     naive = tracking_results["B"][0]
@@ -188,7 +191,8 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
                  [[i + 1, m.pose[2, 3], *np.degrees(_core.rpy_from_pose(m.pose)[1]), m.distance, m.mode.sigma_min]
                   for i, m in enumerate(modes)],
                  f"Trajectory B at t = {naive['time'][k]:.3f} s (smallest σ_min along B, "
-                 f"{naive['sigma_min'][k]:.3g}): the real assembly modes for the same six lengths")
+                 f"{naive['sigma_min'][k]:.3g}): the real assembly modes for the same six lengths "
+                 f"[hexapod.nearby_assembly_modes]")
     report.paragraph("At a division point two of these modes merge with the true pose: that is the "
                      "'equivalent trajectory' a tracker can jump to with a residual of 1e-30.")
     return {"dietmaier_real": len(result), "dietmaier_ms": 1e3 * float(np.median(times)),
@@ -210,8 +214,19 @@ def reproduce(out_dir: Path, quick: bool = False) -> Dict:
     results["tracking"] = stage_tracking(report, plan)
     results["all_solutions"] = stage_all_solutions(report, plan, results["tracking"])
     results["seconds"] = time.perf_counter() - start
-    report.heading("Run")
-    report.paragraph(f"Total run time {results['seconds']:.1f} s on {machine_line()}.")
+    report.heading("5. Measured speeds")
+    nr = next(r for r in results["forward_kinematics"]["ranking"]
+              if r["formulation"] == "length_so3" and r["algorithm"] == "newton_raphson")
+    ev = results["evaluation"]["seconds"]
+    report.table(["what", "time"], [
+        ["kinematic evaluation, paper type 1 (grid step %g, 49 tool axes, both cores)" % plan.evaluation_step,
+         f"{ev['paper-type1']:.2f} s"],
+        ["kinematic evaluation, paper type 2 (same settings)", f"{ev['paper-type2']:.2f} s"],
+        ["FK, Newton on SO(3), median per solve (industrial hexapod, timed in C++)", f"{nr['median_time_us']:.3g} µs"],
+        ["all assembly modes, Dietmaier, median per Python call", f"{results['all_solutions']['dietmaier_ms']:.2f} ms"],
+        ["this whole report", f"{results['seconds']:.1f} s"],
+    ], f"Machine: {machine_line()}. Shared machine: absolute times drift; the benchmarks in bench/ "
+       f"compare against baselines in the same run (tracker latency: bench/bench_tracking).")
     results["markdown"], results["html"] = report.write()
     return results
 
