@@ -102,6 +102,11 @@ void validate_anchors(const Anchors& anchors, const char* name) {
       msg << name << "[" << i << "] is not finite: (" << anchors.col(i).transpose() << ")";
       throw InvalidGeometry(msg.str());
     }
+    if (anchors.col(i).cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      std::ostringstream msg;
+      msg << name << "[" << i << "] exceeds the largest accepted coordinate 1e100: (" << anchors.col(i).transpose() << ")";
+      throw InvalidGeometry(msg.str());
+    }
   }
   const double scale = std::max(1e-300, (anchors.colwise() - anchors.rowwise().mean()).cwiseAbs().maxCoeff());
   const double tol = 1e-9 * scale;

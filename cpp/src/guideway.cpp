@@ -6,6 +6,7 @@
 
 #include "hexapod/errors.hpp"
 #include "layout.hpp"
+#include "numeric.hpp"
 
 namespace hexapod {
 
@@ -15,15 +16,21 @@ GuidewayHexapod::GuidewayHexapod(const GuidewayGeometry& g) : geometry_(g) {
   for (int i = 0; i < kNumLegs; ++i) {
     if (!g.guide_start.col(i).allFinite() || !g.guide_end.col(i).allFinite())
       throw InvalidGeometry("guideway " + std::to_string(i) + " has a non-finite end point");
-    guide_lengths_[i] = (g.guide_end.col(i) - g.guide_start.col(i)).norm();
+    if (g.guide_start.col(i).cwiseAbs().maxCoeff() > kMaxCoordinate || g.guide_end.col(i).cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw InvalidGeometry("guideway " + std::to_string(i) + " has an end point beyond the largest accepted coordinate 1e100");
+    guide_lengths_[i] = detail::safe_norm(Vector3d(g.guide_end.col(i) - g.guide_start.col(i)));
+    if (!std::isfinite(guide_lengths_[i]))
+      throw InvalidGeometry("guideway " + std::to_string(i) + " is too long to represent (length overflows)");
     const double scale = std::max(1.0, g.guide_start.col(i).cwiseAbs().maxCoeff());
     if (!(guide_lengths_[i] > 1e-9 * scale))
       throw InvalidGeometry("guideway " + std::to_string(i) + " has zero length (guide_start == guide_end)");
     directions_.col(i) = (g.guide_end.col(i) - g.guide_start.col(i)) / guide_lengths_[i];
   }
-  if (!(g.strut_length > 0.0) || !std::isfinite(g.strut_length))
-    throw InvalidGeometry("strut_length must be finite and > 0 (got " + detail::number(g.strut_length) + ")");
+  if (!(g.strut_length > 0.0) || !(g.strut_length <= kMaxCoordinate))
+    throw InvalidGeometry("strut_length must be finite, > 0 and <= 1e100 (got " + detail::number(g.strut_length) + ")");
   if (!g.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
+  if (g.tool_offset.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
   if (g.branch != SliderBranch::NearStart && g.branch != SliderBranch::NearEnd)
     throw InvalidGeometry("branch must be NearStart or NearEnd");
   platform_anchors_ = g.platform_anchors.colwise() - g.tool_offset;
@@ -108,11 +115,15 @@ Status GuidewayHexapod::jacobian(const Pose& T, Matrix6d& J_u_x) const noexcept 
   for (int i = 0; i < kNumLegs; ++i) {
     const Vector3d rotated = T.rotation * platform_anchors_.col(i);
     const Vector3d w = (rotated + T.translation - joints.col(i)) / geometry_.strut_length;
+    // |w| = 1 by construction; far from the guideways the slider root cancels catastrophically
+    // (s ~ 1e20 with a strut of length 1): the pose is then out of the double-precision domain.
+    if (!(std::abs(w.squaredNorm() - 1.0) < 1e-6)) return Status::InvalidInput;
     const double along = w.dot(directions_.col(i));
     if (std::abs(along) < 1e-9) return Status::SingularJacobian;
     J_u_x.row(i).head<3>() = w.transpose() / along;
     J_u_x.row(i).tail<3>() = rotated.cross(w).transpose() / along;
   }
+  if (!J_u_x.allFinite()) return Status::InvalidInput;  // overflow (a non-rigid, huge rotation)
   return Status::Ok;  // sliders off their guideways still have a Jacobian; check_constraints() tells
 }
 

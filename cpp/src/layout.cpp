@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "hexapod/errors.hpp"
+#include "numeric.hpp"
 
 namespace hexapod::detail {
 
@@ -29,7 +30,10 @@ void check_pair_angle(double angle, const char* name) {
 }
 
 double mean_radius(const Anchors& anchors) noexcept {
-  return (anchors.colwise() - anchors.rowwise().mean()).colwise().norm().mean();
+  const Anchors centred = anchors.colwise() - anchors.rowwise().mean();
+  double sum = 0.0;
+  for (int i = 0; i < kNumLegs; ++i) sum += safe_norm(centred.col(i));  // tiny geometries: no underflow
+  return sum / kNumLegs;
 }
 
 std::string number(double value) {

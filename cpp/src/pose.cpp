@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 
 namespace hexapod {
 
@@ -111,6 +112,17 @@ Matrix3d so3_exp(const Vector3d& w) noexcept {
   if (theta2 < 1e-12) {
     a = 1.0 - theta2 / 6.0;
     b = 0.5 - theta2 / 24.0;
+  } else if (!(theta2 < 1e16)) {
+    // Huge angles (or an overflowing theta2): unit axis and the angle reduced modulo 2 pi, so the
+    // result stays a rotation; NaN/Inf input gives NaN.
+    const double scale = w.cwiseAbs().maxCoeff();
+    if (!std::isfinite(scale)) return Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    const Vector3d scaled = w / scale;
+    const double n = scaled.norm(), theta = scale * n;
+    const Matrix3d axis = skew(scaled / n);
+    // Beyond 1e308 the angle is meaningless anyway (its ulp exceeds 2 pi); any rotation about the axis is as good.
+    const double angle = std::isfinite(theta) ? std::fmod(theta, 2.0 * M_PI) : std::fmod(std::fmod(scale, 2.0 * M_PI) * n, 2.0 * M_PI);
+    return Matrix3d::Identity() + std::sin(angle) * axis + (1.0 - std::cos(angle)) * (axis * axis);
   } else {
     const double theta = std::sqrt(theta2);
     a = std::sin(theta) / theta;

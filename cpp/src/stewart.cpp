@@ -5,6 +5,7 @@
 
 #include "hexapod/errors.hpp"
 #include "layout.hpp"
+#include "numeric.hpp"
 
 namespace hexapod {
 
@@ -16,12 +17,16 @@ StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(ge
   if (!std::isfinite(geometry.min_length) || !std::isfinite(geometry.max_length))
     throw InvalidGeometry("min_length and max_length must be finite (got " + detail::number(geometry.min_length) + ", " +
                           detail::number(geometry.max_length) + ")");
+  if (geometry.max_length > kMaxCoordinate)
+    throw InvalidGeometry("max_length exceeds the largest accepted length 1e100 (got " + detail::number(geometry.max_length) + ")");
   if (!(geometry.min_length >= 0.0))
     throw InvalidGeometry("min_length must be >= 0 (got " + detail::number(geometry.min_length) + ")");
   if (!(geometry.max_length > geometry.min_length))
     throw InvalidGeometry("max_length must be greater than min_length (got min_length = " +
                           detail::number(geometry.min_length) + ", max_length = " + detail::number(geometry.max_length) + ")");
   if (!geometry.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
+  if (geometry.tool_offset.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
   for (int i = 0; i < kNumLegs; ++i) {
     for (int j = i + 1; j < kNumLegs; ++j) {
       const double tol = 1e-9 * std::max(1.0, geometry.base_anchors.cwiseAbs().maxCoeff());
@@ -64,7 +69,7 @@ StewartPlatform StewartPlatform::paper_type1() { return from_parameters(StewartP
 Status StewartPlatform::inverse_kinematics(const Pose& T, LegVector& lengths) const noexcept {
   if (!T.is_finite()) return Status::InvalidInput;
   const Anchors struts = (T.rotation * platform_anchors_).colwise() + (T.translation) - geometry_.base_anchors;
-  lengths = struts.colwise().norm().transpose();
+  for (int i = 0; i < kNumLegs; ++i) lengths[i] = detail::safe_norm(struts.col(i));
   const bool in_stroke = (lengths.array() >= geometry_.min_length).all() && (lengths.array() <= geometry_.max_length).all();
   return in_stroke ? Status::Ok : Status::Unreachable;
 }
@@ -82,13 +87,14 @@ Status StewartPlatform::jacobian(const Pose& T, Matrix6d& J_q_x) const noexcept 
   const Anchors rotated = T.rotation * platform_anchors_;
   for (int i = 0; i < kNumLegs; ++i) {
     const Vector3d strut = rotated.col(i) + T.translation - geometry_.base_anchors.col(i);
-    const double length = strut.norm();
+    const double length = detail::safe_norm(strut);
+    if (!std::isfinite(length)) return Status::InvalidInput;  // a finite pose too far away to represent
     if (!(length > 1e-300)) return Status::SingularJacobian;
     const Vector3d w = strut / length;
     J_q_x.row(i).head<3>() = w.transpose();
     J_q_x.row(i).tail<3>() = rotated.col(i).cross(w).transpose();
   }
-  return Status::Ok;
+  return J_q_x.allFinite() ? Status::Ok : Status::InvalidInput;  // overflow (a non-rigid, huge rotation)
 }
 
 Constraint StewartPlatform::check_constraints(const Pose& T) const noexcept {

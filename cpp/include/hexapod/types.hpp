@@ -7,6 +7,10 @@ namespace hexapod {
 
 inline constexpr int kNumLegs = 6;
 
+/// Largest magnitude of a geometry coordinate or length the set-up path accepts (InvalidGeometry
+/// beyond): squares and products of such numbers cannot overflow, so the real-time path stays finite.
+inline constexpr double kMaxCoordinate = 1e100;
+
 using Vector3d = Eigen::Vector3d;
 using Matrix3d = Eigen::Matrix3d;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
