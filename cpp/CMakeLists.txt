@@ -57,6 +57,8 @@ if(HEXAPOD_BUILD_PYTHON)
   else()
     # Development build: drop the module next to the Python sources (git-ignored), so that
     # PYTHONPATH=python imports the package straight from the tree.
-    set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_SOURCE_DIR}/python/hexapod")
+    # HEXAPOD_PYTHON_OUTPUT_DIR moves it elsewhere (the sanitizer build stages its own package).
+    set(HEXAPOD_PYTHON_OUTPUT_DIR "${PROJECT_SOURCE_DIR}/python/hexapod" CACHE PATH "Where the dev build puts _core")
+    set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${HEXAPOD_PYTHON_OUTPUT_DIR}")
   endif()
 endif()

@@ -105,9 +105,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!hexa) return 0;
   HEXAPOD_FUZZ_CHECK(std::isfinite(hexa->characteristic_length()) && hexa->characteristic_length() > 0.0);
   HEXAPOD_FUZZ_CHECK(hexa->guide_lengths().allFinite() && (hexa->guide_lengths().array() > 0.0).all());
-  // home_pose() scans 4000 heights: fuzz it one time in four, else start near the guideway centres.
+  // home_pose() scans 4000 heights: fuzz it one time in sixteen, else start near the guideway centres.
   Pose home;
-  if (in.byte() % 4 == 0) {
+  if (in.byte() % 16 == 1) {  // not 0: exhausted inputs read zeros
     home = hexa->home_pose();
     HEXAPOD_FUZZ_CHECK(home.is_finite());
   } else {

@@ -57,6 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       Pose Q = P;
       Q.rotation = N;
       const Pose moved = retract(Q, twist);
+      HEXAPOD_FUZZ_CHECK(moved.rotation.allFinite() && rotation_defect(moved.rotation) < 1e-9);
+      if (Q.translation.cwiseAbs().maxCoeff() > 1e300 || twist.cwiseAbs().maxCoeff() > 1e300) return 0;  // t + v may overflow
       HEXAPOD_FUZZ_CHECK(moved.is_finite());
       const Vector6d e = pose_error(moved, Q);
       HEXAPOD_FUZZ_CHECK(e.allFinite());

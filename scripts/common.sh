@@ -3,7 +3,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="${HEXAPOD_VENV:-$ROOT/.venv}"
 BUILD="${HEXAPOD_BUILD_DIR:-$ROOT/build/dev}"
-APT_PACKAGES="g++ libeigen3-dev libnlopt-cxx-dev doctest-dev python3-venv"
+APT_PACKAGES="g++ libeigen3-dev libnlopt-cxx-dev doctest-dev python3-venv clang libclang-rt-14-dev"
 
 ensure_system_packages() {
   local missing=()

@@ -28,9 +28,13 @@ if(NOT HEXAPOD_SANITIZE)
 endif()
 
 # A tiny controller project that does find_package(hexapod) against a fresh install of this tree.
-add_test(NAME test_consumer_package
-  COMMAND ${CMAKE_COMMAND}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
-    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+# Not in sanitizer builds: the installed library then needs the sanitizer runtimes, which the
+# consumer (built without -fsanitize) does not link.
+if(NOT HEXAPOD_SANITIZE)
+  add_test(NAME test_consumer_package
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
+      -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()

@@ -74,8 +74,15 @@ py::array_t<double> batch_inverse_kinematics(const Model& model, const py::handl
 /// Metrics at poses: KinematicMetrics for one pose, a dict of arrays for a batch.
 template <class Model>
 py::object batch_metrics(const Model& model, const py::handle& poses, py::object characteristic_length) {
-  const double length = characteristic_length.is_none() ? model.characteristic_length()
-                                                        : characteristic_length.cast<double>();
+  double length = model.characteristic_length();
+  if (!characteristic_length.is_none()) {
+    try {
+      length = characteristic_length.cast<double>();
+    } catch (const py::cast_error&) {
+      throw InvalidArgument("characteristic_length: expected a number, got " +
+                            std::string(py::str(py::type::handle_of(characteristic_length).attr("__name__"))));
+    }
+  }
   if (!(length > 0.0) || !std::isfinite(length))
     throw InvalidArgument("characteristic_length must be finite and > 0 (got " + std::to_string(length) + ")");
   const py::array_t<double> values = map_poses(

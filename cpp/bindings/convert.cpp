@@ -7,6 +7,9 @@ namespace hexapod::bindings {
 
 Array as_array(const py::handle& object, const char* name) {
   if (object.is_none()) throw InvalidArgument(std::string(name) + ": expected an array of numbers, got None");
+  // Complex input would be cast to its real part (numpy only warns): refuse it instead.
+  if (py::isinstance<py::array>(object) && py::reinterpret_borrow<py::array>(object).dtype().kind() == 'c')
+    throw InvalidArgument(std::string(name) + ": expected real numbers, got a complex array");
   Array array = Array::ensure(object);
   if (!array) {
     PyErr_Clear();

@@ -27,17 +27,20 @@ StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(ge
   if (!geometry.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
   if (geometry.tool_offset.cwiseAbs().maxCoeff() > kMaxCoordinate)
     throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
+  // Each side gets a tolerance of its own size: a 1e6 base with a 1e-3 platform is not "duplicated".
+  const double base_tol = 1e-9 * std::max(1.0, geometry.base_anchors.cwiseAbs().maxCoeff());
+  const double platform_tol = 1e-9 * std::max(1.0, geometry.platform_anchors.cwiseAbs().maxCoeff());
   for (int i = 0; i < kNumLegs; ++i) {
     for (int j = i + 1; j < kNumLegs; ++j) {
-      const double tol = 1e-9 * std::max(1.0, geometry.base_anchors.cwiseAbs().maxCoeff());
-      if ((geometry.base_anchors.col(i) - geometry.base_anchors.col(j)).norm() <= tol &&
-          (geometry.platform_anchors.col(i) - geometry.platform_anchors.col(j)).norm() <= tol)
+      if ((geometry.base_anchors.col(i) - geometry.base_anchors.col(j)).norm() <= base_tol &&
+          (geometry.platform_anchors.col(i) - geometry.platform_anchors.col(j)).norm() <= platform_tol)
         throw InvalidGeometry("legs " + std::to_string(i) + " and " + std::to_string(j) +
                               " join the same two anchors (duplicated leg)");
     }
   }
   platform_anchors_ = geometry.platform_anchors.colwise() - geometry.tool_offset;
   characteristic_length_ = detail::mean_radius(geometry.platform_anchors);
+  degenerate_length_ = 1e-9 * std::max(geometry_.base_anchors.cwiseAbs().maxCoeff(), platform_anchors_.cwiseAbs().maxCoeff());
 }
 
 StewartPlatform StewartPlatform::from_parameters(const StewartParameters& p) {
@@ -89,7 +92,7 @@ Status StewartPlatform::jacobian(const Pose& T, Matrix6d& J_q_x) const noexcept 
     const Vector3d strut = rotated.col(i) + T.translation - geometry_.base_anchors.col(i);
     const double length = detail::safe_norm(strut);
     if (!std::isfinite(length)) return Status::InvalidInput;  // a finite pose too far away to represent
-    if (!(length > 1e-300)) return Status::SingularJacobian;
+    if (!(length > degenerate_length_)) return Status::SingularJacobian;
     const Vector3d w = strut / length;
     J_q_x.row(i).head<3>() = w.transpose();
     J_q_x.row(i).tail<3>() = rotated.col(i).cross(w).transpose();

@@ -63,8 +63,10 @@ class StewartPlatform {
   Status inverse_kinematics(const Pose& T_base_tool, LegVector& lengths, Anchors& directions) const noexcept;
 
   /// J_q_x = dq/dx, row i = [w_i^T, ((R p_i) x w_i)^T] (eq. 4), x = base-frame twist (v, w) of the
-  /// tool frame. Returns Ok (whatever the stroke: limits are check_constraints()' job), InvalidInput,
-  /// or SingularJacobian when a strut has zero length.
+  /// tool frame. Returns Ok (whatever the stroke: limits are check_constraints()' job); InvalidInput
+  /// for a non-finite pose or one so far away that a strut overflows; SingularJacobian when a strut
+  /// is shorter than 1e-9 times the geometry's size (largest anchor coordinate): its direction is
+  /// then rounding noise.
   /// Real-time safe: no allocation, no exceptions.
   Status jacobian(const Pose& T_base_tool, Matrix6d& J_q_x) const noexcept;
 
@@ -80,6 +82,7 @@ class StewartPlatform {
   StewartGeometry geometry_;
   Anchors platform_anchors_;
   double characteristic_length_ = 1.0;
+  double degenerate_length_ = 0.0;  ///< struts shorter than this make the Jacobian singular
 };
 
 }  // namespace hexapod

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Reliability step of CI (called at the end of scripts/test.sh; also runnable on its own):
+#  1. the C++ tests (and the Python tests, against a sanitizer-built _core) under
+#     AddressSanitizer + UndefinedBehaviorSanitizer (g++, build/asan), any report aborts;
+#  2. a short seeded run of every libFuzzer target (clang, build/fuzz) from its committed corpus.
+# Knobs: HEXAPOD_FUZZ_SECONDS (per target, default 15; 0 skips fuzzing), HEXAPOD_SANITIZE_PYTHON=0
+# skips the Python part. See docs/reliability.md.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+ensure_system_packages
+ensure_venv
+ASAN_BUILD="${HEXAPOD_ASAN_BUILD_DIR:-$ROOT/build/asan}"
+FUZZ_BUILD="${HEXAPOD_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}"
+FUZZ_SECONDS="${HEXAPOD_FUZZ_SECONDS:-15}"
+JOBS="$(nproc)"
+export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1"
+export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
+start=$(date +%s)
+
+echo "== sanitizer build (ASan + UBSan, $ASAN_BUILD)"
+# The Python module is staged with a copy of the package, so the dev module in python/hexapod stays.
+STAGE="$ASAN_BUILD/python"
+cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXAPOD_SANITIZE=ON \
+  -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=ON -DPython_EXECUTABLE="$VENV/bin/python" \
+  -DHEXAPOD_PYTHON_OUTPUT_DIR="$STAGE/hexapod" >/dev/null
+cmake --build "$ASAN_BUILD" -j "$JOBS"
+echo "== ctest under ASan + UBSan"
+(cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS")
+
+if [ "${HEXAPOD_SANITIZE_PYTHON:-1}" != 0 ]; then
+  echo "== pytest against the sanitizer-built module"
+  mkdir -p "$STAGE/hexapod"
+  # Refresh the pure-Python files next to the staged _core (never the dev .so).
+  (cd "$ROOT/python/hexapod" && find . -name '*.py' -print0 | xargs -0 cp --parents -t "$STAGE/hexapod")
+  # The interpreter is not instrumented: preload the runtimes; CPython's own allocations look like
+  # leaks to LeakSanitizer, so leak checking is off here (the C++ tests above keep it on).
+  preload="$(g++ -print-file-name=libasan.so):$(g++ -print-file-name=libubsan.so)"
+  (cd "$ROOT" && LD_PRELOAD="$preload" ASAN_OPTIONS="abort_on_error=1:detect_leaks=0" \
+     HEXAPOD_HYPOTHESIS_PROFILE=ci PYTHONPATH="$STAGE" python -m pytest -q -p no:cacheprovider tests/python)
+fi
+
+if [ "$FUZZ_SECONDS" != 0 ]; then
+  echo "== fuzz build (clang + libFuzzer, $FUZZ_BUILD)"
+  cmake -S "$ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    -DHEXAPOD_BUILD_FUZZ=ON -DHEXAPOD_BUILD_TESTS=OFF -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=OFF \
+    -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_EXAMPLES=OFF >/dev/null
+  cmake --build "$FUZZ_BUILD" -j "$JOBS"
+  echo "== short fuzz runs (${FUZZ_SECONDS}s per target, seed 1)"
+  for target in "$FUZZ_BUILD"/fuzz/fuzz_*; do
+    name="$(basename "$target")"
+    name="${name#fuzz_}"
+    work="$FUZZ_BUILD/corpus/$name"  # new inputs go here; the committed seeds are only read
+    mkdir -p "$work"
+    log="$FUZZ_BUILD/$name.log"
+    if ! "$target" -seed=1 -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+         -artifact_prefix="$FUZZ_BUILD/crash-$name-" "$work" "$ROOT/fuzz/corpus/$name" >"$log" 2>&1; then
+      tail -40 "$log"
+      echo "fuzz target $name FAILED (reproduce: $target $FUZZ_BUILD/crash-$name-*)"
+      exit 1
+    fi
+    echo "fuzz_$name: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*') inputs, no failure"
+  done
+fi
+echo "== sanitizer + fuzz step took $(( $(date +%s) - start )) s"

@@ -1,0 +1,186 @@
+// The bad-input catalogue (docs/bad_inputs.md), C++ side: each case gives the exact status or
+// InvalidGeometry message, and the regressions found by the fuzz targets (fuzz/) stay fixed.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "hexapod/hexapod.hpp"
+
+using namespace hexapod;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <class Geometry, class Model = StewartPlatform>
+std::string message_of(const Geometry& g) {
+  try {
+    Model m(g);
+  } catch (const InvalidGeometry& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("catalogue: non-finite poses give InvalidInput / InvalidPose on every pose entry point") {
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  const GuidewayHexapod g = GuidewayHexapod::paper_type2();
+  for (double bad : {kNaN, kInf, -kInf}) {
+    for (int entry = 0; entry < 12; ++entry) {
+      Pose T = s.home_pose();
+      if (entry < 3) T.translation[entry] = bad; else T.rotation((entry - 3) / 3, (entry - 3) % 3) = bad;
+      LegVector q;
+      Anchors w;
+      Matrix6d J;
+      CHECK(s.inverse_kinematics(T, q) == Status::InvalidInput);
+      CHECK(s.inverse_kinematics(T, q, w) == Status::InvalidInput);
+      CHECK(s.jacobian(T, J) == Status::InvalidInput);
+      CHECK(s.check_constraints(T) == Constraint::InvalidPose);
+      CHECK(g.inverse_kinematics(T, q) == Status::InvalidInput);
+      CHECK(g.jacobian(T, J) == Status::InvalidInput);
+      CHECK(g.check_constraints(T) == Constraint::InvalidPose);
+    }
+  }
+}
+
+TEST_CASE("catalogue: out-of-stroke and unreachable poses") {
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  Pose T = s.home_pose();
+  T.translation.z() += 100.0;
+  LegVector q;
+  CHECK(s.inverse_kinematics(T, q) == Status::Unreachable);
+  CHECK(q.allFinite());  // lengths are still written
+  CHECK((q.array() > s.max_length()).all());
+  CHECK(s.check_constraints(T) == Constraint::Stroke);
+  Matrix6d J;
+  CHECK(s.jacobian(T, J) == Status::Ok);  // the Jacobian exists whatever the stroke
+}
+
+TEST_CASE("regression (fuzz): Stewart IK and Jacobian stay exact for struts beyond 1e154 and below 1e-154") {
+  StewartParameters p;  // a platform of size 1e-160: squares of its coordinates underflow
+  p.base_radius = 2e-160, p.platform_radius = 1e-160, p.min_length = 0.0, p.max_length = 1e-159;
+  const StewartPlatform tiny = StewartPlatform::from_parameters(p);
+  CHECK(tiny.characteristic_length() == doctest::Approx(1e-160).epsilon(1e-12));
+  Pose T;
+  T.translation.z() = 2e-160;
+  LegVector q;
+  Matrix6d J;
+  REQUIRE(tiny.inverse_kinematics(T, q) == Status::Ok);
+  // Same shape as the paper platform scaled by 4e-162: lengths scale exactly.
+  const StewartPlatform big = StewartPlatform::paper_type1();  // r1 = 50, r2 = 25
+  Pose Tbig;
+  Tbig.translation.z() = 50.0;
+  LegVector qbig;
+  big.inverse_kinematics(Tbig, qbig);
+  for (int i = 0; i < kNumLegs; ++i) CHECK(q[i] == doctest::Approx(qbig[i] * 4e-162).epsilon(1e-12));
+  REQUIRE(tiny.jacobian(T, J) == Status::Ok);
+  for (int i = 0; i < kNumLegs; ++i) CHECK(J.row(i).head<3>().norm() == doctest::Approx(1.0).epsilon(1e-12));
+
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  Pose far;
+  far.translation = Vector3d(0.0, 0.0, 1e200);  // |strut|^2 overflows
+  REQUIRE(s.inverse_kinematics(far, q) == Status::Unreachable);
+  for (int i = 0; i < kNumLegs; ++i) CHECK(q[i] == doctest::Approx(1e200).epsilon(1e-12));  // not inf
+  REQUIRE(s.jacobian(far, J) == Status::Ok);
+  CHECK(J.allFinite());
+  for (int i = 0; i < kNumLegs; ++i) CHECK(J.row(i).head<3>().norm() == doctest::Approx(1.0).epsilon(1e-12));
+  far.translation = Vector3d(1.7e308, 0.0, 1.7e308);  // the strut itself overflows: out of the domain
+  CHECK(s.jacobian(far, J) == Status::InvalidInput);
+  CHECK(s.inverse_kinematics(far, q) == Status::Unreachable);
+}
+
+TEST_CASE("regression (fuzz): geometry coordinates beyond 1e100 are refused on the set-up path") {
+  StewartGeometry g = StewartPlatform::paper_type1().geometry();
+  g.platform_anchors *= 1e297;  // characteristic_length() used to overflow to inf
+  CHECK(message_of(g).find("platform_anchors[0] exceeds the largest accepted coordinate 1e100") != std::string::npos);
+  g = StewartPlatform::paper_type1().geometry();
+  g.max_length = 1e101;
+  CHECK(message_of(g).find("max_length exceeds the largest accepted length 1e100") != std::string::npos);
+  g = StewartPlatform::paper_type1().geometry();
+  g.tool_offset.z() = -1e101;
+  CHECK(message_of(g).find("tool_offset exceeds") != std::string::npos);
+
+  GuidewayGeometry gg = GuidewayHexapod::paper_type2().geometry();
+  gg.guide_end(2, 0) = -9.47e302;  // the guideway length used to be accepted as inf
+  CHECK(message_of<GuidewayGeometry, GuidewayHexapod>(gg).find("guideway 0 has an end point beyond") != std::string::npos);
+  gg = GuidewayHexapod::paper_type2().geometry();
+  gg.strut_length = kInf;
+  CHECK(message_of<GuidewayGeometry, GuidewayHexapod>(gg).find("strut_length must be finite, > 0 and <= 1e100") !=
+        std::string::npos);
+  gg = GuidewayHexapod::paper_type2().geometry();
+  gg.branch = static_cast<SliderBranch>(2);
+  CHECK(message_of<GuidewayGeometry, GuidewayHexapod>(gg).find("branch must be NearStart or NearEnd") != std::string::npos);
+}
+
+TEST_CASE("regression: guideway Jacobian far off the guideways is refused, not garbage") {
+  // Six parallel sloped guideways under the platform joints; moving the platform 1e19 along them
+  // keeps every strut sphere on its line, but the slider root ~1e19 cancels against l = 70.
+  GuidewayGeometry geo = GuidewayHexapod::paper_type2().geometry();
+  const Vector3d along = Vector3d(2.0, 0.0, 1.0).normalized();
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d joint = geo.platform_anchors.col(i);
+    geo.guide_start.col(i) = Vector3d(joint.x(), joint.y(), 0.0) - 5.0 * along;
+    geo.guide_end.col(i) = Vector3d(joint.x(), joint.y(), 0.0) + 5.0 * along;
+  }
+  const GuidewayHexapod g(geo);
+  Pose T;
+  T.translation = Vector3d(0.0, 0.0, 60.0);
+  LegVector s;
+  Matrix6d J;
+  REQUIRE(g.inverse_kinematics(T, s) != Status::InvalidInput);
+  REQUIRE(g.jacobian(T, J) == Status::Ok);  // near the guideways: an answer
+  T.translation += 1e19 * along;
+  CHECK(g.inverse_kinematics(T, s) == Status::Unreachable);  // s ~ 1e18: off the guideway
+  CHECK(g.jacobian(T, J) == Status::InvalidInput);
+}
+
+TEST_CASE("regression (fuzz): metrics with a tiny characteristic length say NaN, not 'singular'") {
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  Matrix6d J;
+  REQUIRE(s.jacobian(s.home_pose(), J) == Status::Ok);
+  const KinematicMetrics m = kinematic_metrics(J, 1e-310);  // rotational columns overflow to inf
+  CHECK(std::isnan(m.sigma_min));
+  CHECK(std::isnan(m.condition_number));
+  CHECK(m.singular_values.array().isNaN().all());
+  for (double bad : {0.0, -1.0, kNaN, kInf}) CHECK(std::isnan(kinematic_metrics(J, bad).condition_number));
+}
+
+TEST_CASE("regression (fuzz): manipulability of an extreme spread is a number, not inf * 0 = NaN") {
+  Matrix6d J = Matrix6d::Zero();
+  J.diagonal() << 1e200, 1e200, 1e-200, 1e-200, 1e-150, 1e-150;
+  const KinematicMetrics m = kinematic_metrics(J);
+  CHECK(m.manipulability == doctest::Approx(1e-300).epsilon(1e-9));
+  J.diagonal() << 1e300, 1e300, 1e300, 1e-300, 1e-300, 0.0;
+  CHECK(kinematic_metrics(J).manipulability == 0.0);
+}
+
+TEST_CASE("regression (fuzz): so3_exp of a huge rotation vector is still a rotation") {
+  for (const Vector3d w : {Vector3d(1e200, 0, 0), Vector3d(1.7976931348623157e308, 1.7976931348623157e308, -10.0),
+                           Vector3d(3e8, -2e8, 1e9)}) {
+    const Matrix3d R = so3_exp(w);
+    CHECK(R.allFinite());
+    CHECK(rotation_defect(R) < 1e-12);
+  }
+  CHECK(so3_exp(Vector3d(kNaN, 0, 0)).array().isNaN().all());
+  // Continuity at the switch to the reduced form.
+  const Vector3d axis = Vector3d(1, 2, 3).normalized();
+  CHECK((so3_exp(axis * (1e8 - 1e-3)) - so3_exp(axis * (1e8 + 1e-3))).norm() < 1e-2);
+}
+
+TEST_CASE("regression: a strut shorter than 1e-9 of the geometry size makes the Jacobian singular") {
+  StewartParameters p;
+  p.alpha = 0.3, p.beta = 0.4;  // coordinates that do not cancel exactly
+  const StewartPlatform s = StewartPlatform::from_parameters(p);
+  Pose T;
+  T.translation = s.base_anchors().col(0) - s.platform_anchors().col(0);  // strut 0 ~ rounding noise long
+  Matrix6d J;
+  CHECK(s.jacobian(T, J) == Status::SingularJacobian);
+  T.translation.z() += 1e-9;  // 2e-11 of the size 50
+  CHECK(s.jacobian(T, J) == Status::SingularJacobian);
+  T.translation.z() += 1e-4;
+  REQUIRE(s.jacobian(T, J) == Status::Ok);
+  CHECK(J.row(0).head<3>().isApprox(Vector3d::UnitZ().transpose(), 1e-9));
+}
