@@ -10,3 +10,9 @@ echo "== ctest"
 echo "== pytest"
 cd "$ROOT"
 PYTHONPATH="$ROOT/python" python -m pytest -q tests/python
+# Reliability: C++ and Python tests under ASan + UBSan, then short seeded fuzz runs (docs/reliability.md).
+# HEXAPOD_SKIP_SANITIZE=1 skips it for a quick local run.
+if [ "${HEXAPOD_SKIP_SANITIZE:-0}" != 1 ]; then
+  echo "== sanitizers and fuzzing"
+  bash "$ROOT/scripts/sanitize.sh"
+fi

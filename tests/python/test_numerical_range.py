@@ -98,26 +98,36 @@ def test_stewart_approaching_a_zero_length_strut():
 
 
 def test_guideway_approaching_a_strut_perpendicular_to_its_guideway():
-    """sigma_min -> 0 smoothly (kappa finite and growing) until the exact singularity, which is a
-    status (HexapodError / NaN row), not a division by zero."""
+    """Guideway 0 is turned about its home joint until it is perpendicular to strut 0: sigma_min -> 0
+    smoothly (kappa finite and growing like 1/theta) and the exact singularity is a status
+    (HexapodError for one pose, a NaN row in a batch), not a division by zero."""
     g = paper_guideway(1.0)
-    platform = g.platform_anchors
-    start = np.column_stack([platform[:, 0] - 5.0, platform[:, 1], np.zeros(6)])
-    end = np.column_stack([platform[:, 0] + 5.0, platform[:, 1], np.zeros(6)])
-    flat = hx.GuidewayHexapod(start, end, platform, 70.0)
+    T = g.home_pose()
+    s = g.inverse_kinematics(T)
+    joint = g.slider_points(s)[0]
+    w = (T[:3, :3] @ g.platform_anchors[0] + T[:3, 3]) - joint
+    w /= np.linalg.norm(w)
+    n = np.cross(w, [0.0, 0.0, 1.0])
+    n /= np.linalg.norm(n)
+
+    def turned(theta):
+        d = np.cos(theta) * n + np.sin(theta) * w
+        start, end = g.guide_start.copy(), g.guide_end.copy()
+        start[0], end[0] = joint - 5.0 * d, joint + 5.0 * d
+        return hx.GuidewayHexapod(start, end, g.platform_anchors, g.strut_length)
+
     kappas = []
-    for dx in [1.0, 1e-2, 1e-4, 1e-6]:
-        T = np.eye(4)
-        T[:3, 3] = [dx, 0.0, np.sqrt(70.0**2 - dx**2)]  # struts tilted by dx along the guideways
-        m = flat.metrics(T)
-        assert np.isfinite(m.condition_number)
+    for theta in [0.1, 1e-3, 1e-5, 1e-7]:
+        model = turned(theta)
+        assert model.inverse_kinematics(T)[0] == pytest.approx(0.5, abs=1e-6)  # the joint stays put
+        m = model.metrics(T)
+        assert np.isfinite(m.condition_number) and np.isfinite(model.jacobian(T)).all()
         kappas.append(m.condition_number)
-    assert all(b > a for a, b in zip(kappas, kappas[1:]))
-    above = np.eye(4)
-    above[2, 3] = 70.0
+    assert all(b > 10 * a for a, b in zip(kappas, kappas[1:]))
+    perpendicular = turned(0.0)
     with pytest.raises(hx.HexapodError, match="no answer at this pose"):
-        flat.jacobian(above)
-    assert np.isnan(flat.metrics(above[None])["condition_number"]).all()
+        perpendicular.jacobian(T)
+    assert np.isnan(perpendicular.metrics(T[None])["condition_number"]).all()
 
 
 @pytest.mark.parametrize("k", [1e-3, 1.0, 1e3])
