@@ -6,54 +6,16 @@
 #include <optional>
 
 #include "contracts.hpp"
+#include "make_geometry.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 #include "hexapod/stewart.hpp"
 
 using namespace hexapod;
 using hexapod::fuzz::FuzzInput;
+using hexapod::fuzz::make_platform;
 
 namespace {
-
-std::optional<StewartPlatform> make_platform(FuzzInput& in, double& scale) {
-  const uint8_t mode = in.byte() % 3;
-  scale = in.log_number(1e-3, 1e3);
-  try {
-    if (mode == 0) {  // the paper's parametrisation
-      StewartParameters p;
-      p.base_radius = scale * in.number(0.1, 3.0);
-      p.platform_radius = scale * in.number(0.1, 3.0);
-      p.alpha = in.number(0.0, 2.2);
-      p.beta = in.number(0.0, 2.2);
-      p.min_length = scale * in.number(0.0, 3.0);
-      p.max_length = p.min_length + scale * in.number(0.0, 3.0);
-      p.joint_half_angle = in.number(0.0, 4.0);
-      p.tool_length = scale * in.number(-1.0, 1.0);
-      p.strut_diameter = scale * in.number(0.0, 0.2);
-      return StewartPlatform::from_parameters(p);
-    }
-    StewartGeometry g;
-    for (int i = 0; i < kNumLegs; ++i)
-      for (int r = 0; r < 3; ++r) {
-        g.base_anchors(r, i) = scale * in.number(-2.0, 2.0);
-        g.platform_anchors(r, i) = scale * in.number(-2.0, 2.0);
-      }
-    if (mode == 2) {  // near-coincident anchors: pull some onto their neighbour
-      const double eps = in.log_number(1e-16, 1e-2);
-      for (int i = 1; i < kNumLegs; ++i)
-        if (in.byte() & 1) g.base_anchors.col(i) = g.base_anchors.col(i - 1) + Vector3d::Constant(eps * scale);
-    }
-    g.min_length = scale * in.number(0.0, 3.0);
-    g.max_length = g.min_length + scale * in.number(0.0, 5.0);
-    g.tool_offset = scale * Vector3d(in.number(-1, 1), in.number(-1, 1), in.number(-1, 1));
-    g.joint_limits.base_half_angle = in.number(0.0, 4.0);
-    g.joint_limits.platform_half_angle = in.number(0.0, 4.0);
-    g.joint_limits.strut_diameter = scale * in.number(0.0, 0.2);
-    return StewartPlatform(g);
-  } catch (const InvalidGeometry&) {
-    return std::nullopt;  // the only exception the set-up path may throw
-  }
-}
 
 void check_pose(const StewartPlatform& hexa, const Pose& T) {
   const bool finite_pose = T.is_finite();

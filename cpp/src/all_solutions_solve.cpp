@@ -168,8 +168,8 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
     mode.T_base_tool = T;
     mode.residual_norm = residual;
     Matrix6d J;
-    platform.jacobian(T, J);
-    mode.sigma_min = kinematic_metrics(J, lc).sigma_min;
+    // A zero-length strut leaves J unwritten (SingularJacobian): that mode is singular, sigma_min = 0.
+    mode.sigma_min = platform.jacobian(T, J) == Status::Ok ? kinematic_metrics(J, lc).sigma_min : 0.0;
     mode.feasible = platform.check_constraints(T) == Constraint::None;
     result.solutions.push_back(mode);
   }

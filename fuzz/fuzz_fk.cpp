@@ -1,0 +1,88 @@
+// Fuzz target: forward kinematics, every formulation x algorithm, with fuzzed lengths, initial
+// guesses and options. Contract: set-up throws only InvalidGeometry; solve() returns a defined
+// status equal to out.status; iterations stay within max_iterations; an answer (Ok/NearSingular)
+// is a finite rigid pose whose strut lengths reproduce the input to the accept tolerance, with a
+// finite residual; non-finite lengths or guesses give InvalidInput.
+#include <cmath>
+#include <optional>
+
+#include "contracts.hpp"
+#include "hexapod/errors.hpp"
+#include "hexapod/fk/forward_kinematics.hpp"
+#include "make_geometry.hpp"
+
+using namespace hexapod;
+using hexapod::fuzz::FuzzInput;
+
+namespace {
+
+FkOptions make_options(FuzzInput& in) {
+  FkOptions o;
+  o.formulation = static_cast<Formulation>(in.byte() % (kNumFormulations + 1));  // one out of range
+  o.algorithm = static_cast<Algorithm>(in.byte() % (kNumAlgorithms + 1));
+  if (in.byte() & 1) {  // non-default bounds and tolerances, sometimes hostile
+    o.max_iterations = static_cast<int>(in.byte()) - 8;
+    o.max_evaluations = static_cast<int>(in.u16() % 20000) - 8;
+    o.residual_tolerance = in.log_number(1e-16, 1e-3);
+    o.step_tolerance = in.log_number(1e-18, 1e-6);
+    o.accept_tolerance = in.log_number(1e-12, 1e-3);
+    o.near_singular_sigma = in.log_number(1e-12, 1e-1);
+    o.check_stroke = in.byte() & 1;
+    o.compute_sigma_min = in.byte() & 1;
+  }
+  return o;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  FuzzInput in(data, size);
+  double scale = 1.0;
+  const std::optional<StewartPlatform> hexa = hexapod::fuzz::make_platform(in, scale);
+  if (!hexa) return 0;
+  const FkOptions options = make_options(in);
+  const bool options_ok = check_fk_options(options) == Status::Ok;
+  std::optional<ForwardKinematics> fk;
+  try {
+    fk.emplace(*hexa, options);
+  } catch (const InvalidGeometry&) {
+    HEXAPOD_FUZZ_CHECK(!options_ok);  // only bad options may be refused here
+    fk.emplace(*hexa);               // then solve with per-call options below
+  }
+  const Pose home = hexa->home_pose();
+  Pose target = in.pose(0.3 * scale, -0.3 * scale, 0.3 * scale);
+  target.translation += home.translation;
+  LegVector q;
+  hexa->inverse_kinematics(target, q);
+  const uint8_t mode = in.byte() % 4;
+  if (mode == 1) {
+    for (int i = 0; i < kNumLegs; ++i) q[i] *= 1.0 + in.number(-0.05, 0.05);  // maybe no real solution
+  } else if (mode == 2) {
+    for (int i = 0; i < kNumLegs; ++i) q[i] = scale * in.number(-1.0, 4.0);
+  }
+  Pose guess = home;
+  if (in.byte() & 1) guess = in.pose(scale, -scale, 3.0 * scale);
+
+  FkResult out;
+  const Status status = fk->solve(q, guess, options, out);
+  HEXAPOD_FUZZ_CHECK(hexapod::fuzz::is_defined(status) && status == out.status);
+  if (!options_ok) HEXAPOD_FUZZ_CHECK(status == Status::InvalidInput);
+  if (!q.allFinite() || !guess.is_finite()) HEXAPOD_FUZZ_CHECK(status == Status::InvalidInput);
+  if (options_ok && options.max_iterations >= 0) HEXAPOD_FUZZ_CHECK(out.iterations <= options.max_iterations);
+  if (status == Status::Ok || status == Status::NearSingular) {
+    HEXAPOD_FUZZ_CHECK(out.T_base_platform.is_finite());
+    HEXAPOD_FUZZ_CHECK(rotation_defect(out.T_base_platform.rotation) < 1e-9);
+    HEXAPOD_FUZZ_CHECK(std::isfinite(out.residual_norm) && out.residual_norm >= 0.0);
+    const double unit = std::max(1.0, q.maxCoeff());
+    HEXAPOD_FUZZ_CHECK(out.residual_norm <= options.accept_tolerance * unit * (1.0 + 1e-6));
+    LegVector back;
+    const Status ik = hexa->inverse_kinematics(out.T_base_platform, back);
+    HEXAPOD_FUZZ_CHECK(ik != Status::InvalidInput);
+    // The reported residual is the real one (recomputed here, up to rounding of the coordinates).
+    const double size = std::max({unit, out.T_base_platform.translation.cwiseAbs().maxCoeff(),
+                                  hexa->base_anchors().cwiseAbs().maxCoeff()});
+    HEXAPOD_FUZZ_CHECK((back - q).cwiseAbs().maxCoeff() <= out.residual_norm + 1e-12 * size);
+    if (options.compute_sigma_min) HEXAPOD_FUZZ_CHECK(std::isfinite(out.sigma_min) && out.sigma_min >= 0.0);
+  }
+  return 0;
+}

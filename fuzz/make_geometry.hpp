@@ -1,0 +1,54 @@
+#pragma once
+// A Stewart platform from fuzz bytes: the paper's parametrisation, a general 6-6 geometry, or one
+// with near-coincident anchors, at a size from 1e-3 to 1e3 (or a hostile one).
+#include <optional>
+
+#include "fuzz_input.hpp"
+#include "hexapod/errors.hpp"
+#include "hexapod/stewart.hpp"
+
+namespace hexapod::fuzz {
+
+/// The platform, or nullopt when the set-up path refused it with InvalidGeometry (the only
+/// exception it may throw: any other escapes and libFuzzer reports it).
+inline std::optional<StewartPlatform> make_platform(FuzzInput& in, double& scale) {
+  const uint8_t mode = in.byte() % 3;
+  scale = in.log_number(1e-3, 1e3);
+  try {
+    if (mode == 0) {  // the paper's parametrisation
+      StewartParameters p;
+      p.base_radius = scale * in.number(0.1, 3.0);
+      p.platform_radius = scale * in.number(0.1, 3.0);
+      p.alpha = in.number(0.0, 2.2);
+      p.beta = in.number(0.0, 2.2);
+      p.min_length = scale * in.number(0.0, 3.0);
+      p.max_length = p.min_length + scale * in.number(0.0, 3.0);
+      p.joint_half_angle = in.number(0.0, 4.0);
+      p.tool_length = scale * in.number(-1.0, 1.0);
+      p.strut_diameter = scale * in.number(0.0, 0.2);
+      return StewartPlatform::from_parameters(p);
+    }
+    StewartGeometry g;
+    for (int i = 0; i < kNumLegs; ++i)
+      for (int r = 0; r < 3; ++r) {
+        g.base_anchors(r, i) = scale * in.number(-2.0, 2.0);
+        g.platform_anchors(r, i) = scale * in.number(-2.0, 2.0);
+      }
+    if (mode == 2) {  // near-coincident anchors: pull some onto their neighbour
+      const double eps = in.log_number(1e-16, 1e-2);
+      for (int i = 1; i < kNumLegs; ++i)
+        if (in.byte() & 1) g.base_anchors.col(i) = g.base_anchors.col(i - 1) + Vector3d::Constant(eps * scale);
+    }
+    g.min_length = scale * in.number(0.0, 3.0);
+    g.max_length = g.min_length + scale * in.number(0.0, 5.0);
+    g.tool_offset = scale * Vector3d(in.number(-1, 1), in.number(-1, 1), in.number(-1, 1));
+    g.joint_limits.base_half_angle = in.number(0.0, 4.0);
+    g.joint_limits.platform_half_angle = in.number(0.0, 4.0);
+    g.joint_limits.strut_diameter = scale * in.number(0.0, 0.2);
+    return StewartPlatform(g);
+  } catch (const InvalidGeometry&) {
+    return std::nullopt;  // the only exception the set-up path may throw
+  }
+}
+
+}  // namespace hexapod::fuzz
