@@ -19,9 +19,11 @@ start=$(date +%s)
 echo "== sanitizer build (ASan + UBSan, $ASAN_BUILD)"
 # The Python module is staged with a copy of the package, so the dev module in python/hexapod stays.
 STAGE="$ASAN_BUILD/python"
-cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXAPOD_SANITIZE=ON \
-  -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=ON -DPython_EXECUTABLE="$VENV/bin/python" \
-  -DHEXAPOD_PYTHON_OUTPUT_DIR="$STAGE/hexapod" >/dev/null
+# -O1 -g1: line tables for the reports, and a quarter of the compile time of -O2 -g. No benches,
+# no NLopt comparators (not real-time, a system library we do not instrument).
+cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DHEXAPOD_SANITIZE=ON -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_PYTHON=ON \
+  -DPython_EXECUTABLE="$VENV/bin/python" -DHEXAPOD_PYTHON_OUTPUT_DIR="$STAGE/hexapod" >/dev/null
 cmake --build "$ASAN_BUILD" -j "$JOBS"
 echo "== ctest under ASan + UBSan"
 (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS")
@@ -40,7 +42,8 @@ fi
 
 if [ "$FUZZ_SECONDS" != 0 ]; then
   echo "== fuzz build (clang + libFuzzer, $FUZZ_BUILD)"
-  cmake -S "$ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  cmake -S "$ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+    -DCMAKE_CXX_COMPILER=clang++ \
     -DHEXAPOD_BUILD_FUZZ=ON -DHEXAPOD_BUILD_TESTS=OFF -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=OFF \
     -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_EXAMPLES=OFF >/dev/null
   cmake --build "$FUZZ_BUILD" -j "$JOBS"

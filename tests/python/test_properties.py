@@ -176,3 +176,54 @@ def test_guideway_leg_permutation(seed, perm):
     np.testing.assert_array_equal(shuffled.jacobian(poses), g.jacobian(poses)[:, perm, :])
     np.testing.assert_allclose(shuffled.metrics(poses)["condition_number"], g.metrics(poses)["condition_number"],
                                rtol=1e-10)
+
+
+# ---------------------------------------------------------------- forward kinematics round trips
+
+@given(seed=seeds, scale=scales)
+def test_stewart_ik_fk_round_trip(seed, scale):
+    """IK -> FK from a nearby guess returns the pose (Newton on SO(3), the default), on random 6-6
+    geometries of any size; the reported residual is the real one."""
+    rng = np.random.default_rng(seed)
+    base, plat, lmin, lmax = random_stewart(rng, scale)
+    hexa = hx.StewartPlatform(base, plat, lmin, lmax)
+    T = random_pose(hexa, rng, scale)
+    q = hexa.inverse_kinematics(T)
+    guess = hx.retract(T, np.concatenate([rng.uniform(-0.01, 0.01, 3) * scale, rng.uniform(-0.01, 0.01, 3)]))
+    r = hx.ForwardKinematics(hexa).solve(q, guess)
+    assert r.status in (hx.Status.OK, hx.Status.NEAR_SINGULAR)
+    assert np.abs(hexa.inverse_kinematics(r.pose) - q).max() <= r.residual_norm + 1e-12 * scale
+    err = hx.pose_error(r.pose, T)
+    assert np.abs(err[:3]).max() <= 1e-8 * scale and np.abs(err[3:]).max() <= 1e-8
+
+
+@given(seed=seeds, perm=st.permutations(range(6)))
+def test_fk_is_independent_of_the_leg_order(seed, perm):
+    rng = np.random.default_rng(seed)
+    base, plat, lmin, lmax = random_stewart(rng)
+    perm = list(perm)
+    hexa = hx.StewartPlatform(base, plat, lmin, lmax)
+    shuffled = hx.StewartPlatform(base[perm], plat[perm], lmin, lmax)
+    T = random_pose(hexa, rng)
+    q = hexa.inverse_kinematics(T)
+    guess = hx.retract(T, np.full(6, 0.005))
+    a = hx.ForwardKinematics(hexa).solve(q, guess)
+    b = hx.ForwardKinematics(shuffled).solve(q[perm], guess)
+    assert a.status == b.status
+    np.testing.assert_allclose(b.pose, a.pose, atol=1e-10)
+
+
+@given(seed=seeds)
+def test_fk_is_invariant_under_a_base_frame_change(seed):
+    rng = np.random.default_rng(seed)
+    base, plat, lmin, lmax = random_stewart(rng)
+    hexa = hx.StewartPlatform(base, plat, lmin, lmax)
+    G = random_rigid(rng, 2.0)
+    moved = hx.StewartPlatform(transform_points(G, base), plat, lmin, lmax)
+    T = random_pose(hexa, rng)
+    q = hexa.inverse_kinematics(T)
+    guess = hx.retract(T, np.full(6, 0.005))
+    a = hx.ForwardKinematics(hexa).solve(q, guess)
+    b = hx.ForwardKinematics(moved).solve(q, G @ guess)
+    assert a.status == b.status
+    np.testing.assert_allclose(b.pose, G @ a.pose, atol=1e-9)

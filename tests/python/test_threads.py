@@ -108,3 +108,46 @@ def test_kinematic_metrics_batch_releases_the_gil(rng):
     finally:
         sys.setswitchinterval(old)
     assert state["seen_inside"]
+
+
+def test_fk_batches_from_threads_match_serial(rng):
+    model = hx.StewartPlatform.paper_type1()
+    poses = np.stack([hx.pose_from_xyz_rpy(p) for p in random_poses(model, rng, 400)])
+    lengths = model.inverse_kinematics(poses)
+    chunks = np.array_split(np.arange(len(poses)), 8)
+    fk = hx.ForwardKinematics(model)
+    serial = [fk.solve_batch(lengths[c], poses[c]) for c in chunks]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        shared = list(pool.map(lambda c: fk.solve_batch(lengths[c], poses[c]), chunks))
+        own = list(pool.map(lambda c: hx.ForwardKinematics(model).solve_batch(lengths[c], poses[c]), chunks))
+    for e, a, b in zip(serial, shared, own):
+        for key in ("poses", "status", "iterations", "residual_norm", "sigma_min"):
+            np.testing.assert_array_equal(a[key], e[key])
+            np.testing.assert_array_equal(b[key], e[key])
+
+
+def test_fk_batch_releases_the_gil(rng):
+    model = hx.StewartPlatform.paper_type1()
+    poses = np.stack([hx.pose_from_xyz_rpy(p) for p in random_poses(model, rng, 20_000)])
+    lengths = model.inverse_kinematics(poses)
+    fk = hx.ForwardKinematics(model)
+    state = {"inside": False, "seen_inside": False}
+    entered = threading.Event()
+
+    def worker():
+        state["inside"] = True
+        entered.set()
+        fk.solve_batch(lengths, poses)
+        state["inside"] = False
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        thread = threading.Thread(target=worker)
+        thread.start()
+        entered.wait()
+        state["seen_inside"] = state["inside"]
+        thread.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert state["seen_inside"]
