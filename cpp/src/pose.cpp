@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "numeric.hpp"
+
 namespace hexapod {
 
 Pose Pose::inverse() const noexcept {
@@ -86,7 +88,7 @@ Vector6d xyz_rpy_from_pose(const Pose& pose) noexcept {
 }
 
 Matrix3d rotation_from_quaternion(const Eigen::Vector4d& wxyz) noexcept {
-  const double norm = wxyz.norm();
+  const double norm = detail::safe_norm(wxyz);  // tiny quaternions: the plain norm underflows to denormals
   if (!(norm > 0.0) || !std::isfinite(norm)) return Matrix3d::Identity();
   const Eigen::Quaterniond q(wxyz[0] / norm, wxyz[1] / norm, wxyz[2] / norm, wxyz[3] / norm);
   return q.toRotationMatrix();

@@ -27,9 +27,11 @@ StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(ge
   if (!geometry.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
   if (geometry.tool_offset.cwiseAbs().maxCoeff() > kMaxCoordinate)
     throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
-  // Each side gets a tolerance of its own size: a 1e6 base with a 1e-3 platform is not "duplicated".
-  const double base_tol = 1e-9 * std::max(1.0, geometry.base_anchors.cwiseAbs().maxCoeff());
-  const double platform_tol = 1e-9 * std::max(1.0, geometry.platform_anchors.cwiseAbs().maxCoeff());
+  // Each side gets a tolerance relative to its own size: a 1e6 base with a 1e-3 platform, or a
+  // 1e-160 platform, is not "duplicated".
+  const double base_tol = 1e-9 * (geometry.base_anchors.colwise() - geometry.base_anchors.rowwise().mean()).cwiseAbs().maxCoeff();
+  const double platform_tol =
+      1e-9 * (geometry.platform_anchors.colwise() - geometry.platform_anchors.rowwise().mean()).cwiseAbs().maxCoeff();
   for (int i = 0; i < kNumLegs; ++i) {
     for (int j = i + 1; j < kNumLegs; ++j) {
       if ((geometry.base_anchors.col(i) - geometry.base_anchors.col(j)).norm() <= base_tol &&

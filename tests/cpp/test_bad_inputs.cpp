@@ -116,8 +116,10 @@ TEST_CASE("regression (fuzz): geometry coordinates beyond 1e100 are refused on t
 }
 
 TEST_CASE("regression: guideway Jacobian far off the guideways is refused, not garbage") {
-  // Six parallel sloped guideways under the platform joints; moving the platform 1e19 along them
-  // keeps every strut sphere on its line, but the slider root ~1e19 cancels against l = 70.
+  // Six parallel sloped guideways under the platform joints; moving the platform 1e13 along them
+  // keeps every strut sphere on its line, but the joint position B(s) ~ 1e13 carries rounding
+  // errors of ~1e-3, a relative 1e-5 of the strut (further out, ~1e19, the sphere misses the line
+  // in rounding already: Unreachable).
   GuidewayGeometry geo = GuidewayHexapod::paper_type2().geometry();
   const Vector3d along = Vector3d(2.0, 0.0, 1.0).normalized();
   for (int i = 0; i < kNumLegs; ++i) {
@@ -132,9 +134,11 @@ TEST_CASE("regression: guideway Jacobian far off the guideways is refused, not g
   Matrix6d J;
   REQUIRE(g.inverse_kinematics(T, s) != Status::InvalidInput);
   REQUIRE(g.jacobian(T, J) == Status::Ok);  // near the guideways: an answer
-  T.translation += 1e19 * along;
-  CHECK(g.inverse_kinematics(T, s) == Status::Unreachable);  // s ~ 1e18: off the guideway
+  T.translation += 1e13 * along;
+  CHECK(g.inverse_kinematics(T, s) == Status::Unreachable);  // s ~ 1e12: off the guideway
   CHECK(g.jacobian(T, J) == Status::InvalidInput);
+  T.translation += 1e19 * along;
+  CHECK(g.jacobian(T, J) == Status::Unreachable);
 }
 
 TEST_CASE("regression (fuzz): metrics with a tiny characteristic length say NaN, not 'singular'") {
@@ -165,6 +169,10 @@ TEST_CASE("regression (fuzz): so3_exp of a huge rotation vector is still a rotat
     CHECK(rotation_defect(R) < 1e-12);
   }
   CHECK(so3_exp(Vector3d(kNaN, 0, 0)).array().isNaN().all());
+  // Found by the long fuzz run: a tiny quaternion's plain norm underflowed into denormals.
+  const Matrix3d Rq = rotation_from_quaternion(Eigen::Vector4d(0, 0, 0, -8.682380022189075e-162));
+  CHECK(rotation_defect(Rq) < 1e-12);
+  CHECK(Rq.isApprox(rotation_from_quaternion(Eigen::Vector4d(0, 0, 0, -1))));
   // Continuity at the switch to the reduced form.
   const Vector3d axis = Vector3d(1, 2, 3).normalized();
   CHECK((so3_exp(axis * (1e8 - 1e-3)) - so3_exp(axis * (1e8 + 1e-3))).norm() < 1e-2);
