@@ -1,8 +1,9 @@
 // Predictor-corrector path tracking for the parameter homotopy (see all_solutions/homotopy.hpp).
-// Predictor: cubic Hermite extrapolation from the last two points and their tangents
-// dx/ds = -F_x^-1 F_s (RK4 for the first step). Corrector: up to three Newton steps at the new s,
-// which must contract; the tangent comes from the same factorisations. Step size: from the size of
-// the first correction (the predictor error, O(h^4)), halved on a rejected step.
+// Predictor: Hermite extrapolation through the last three accepted points and their tangents
+// dx/ds = -F_x^-1 F_s (degree 5; degree 3 with two points; RK4 for the first step). Corrector: up to
+// three Newton steps at the new s, which must contract; the tangent reuses the last factorisation.
+// Step size: from the first correction (the predictor error, O(h^(2m)) with m points), halved on a
+// rejected step. Allocation-free: fixed-size types only.
 
 #include <algorithm>
 #include <cmath>
@@ -41,12 +42,11 @@ struct Homotopy {
     const Complex* e = x.data();
     const Complex* g = x.data() + 4;
     const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
-    const Complex zero[4] = {0.0, 0.0, 0.0, 0.0};
     const Complex dt = dtau(s);
     for (int i = 0; i < 6; ++i) {
       detail::Quat w, dw;
-      detail::leg_terms(e, g, P.base[i], P.platform[i], w);
-      detail::leg_terms(e, zero, delta.base[i], delta.platform[i], dw);
+      detail::leg_terms(e, g, P.platform[i] - P.base[i], P.platform[i] + P.base[i], w);
+      detail::leg_map(e, delta.platform[i] - delta.base[i], delta.platform[i] + delta.base[i], dw);
       const Complex d = 2.0 * (w[0] * dw[0] + w[1] * dw[1] + w[2] * dw[2] + w[3] * dw[3]) - delta.length_sq[i] * ee;
       Fs[1 + i] = dt * d;
     }
@@ -139,7 +139,7 @@ double infinity_measure(const StudyVector& x) noexcept {
   return std::abs(x.head<4>().cwiseProduct(x.head<4>()).sum()) / x.squaredNorm();
 }
 
-void classify_end(const StudyParameters& P, const StudyVector& chart, const TrackerOptions& options,
+void classify_end(const StudyParameters& P, const StudyVector& chart, const PathTrackerOptions& options,
                   PathResult& result) noexcept {
   const StudyVector& x = result.x;
   StudyVector F;
@@ -164,7 +164,7 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Trac
 }  // namespace
 
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
-                      Complex gamma, const StudyVector& x0, const TrackerOptions& options) noexcept {
+                      Complex gamma, const StudyVector& x0, const PathTrackerOptions& options) noexcept {
   Homotopy H{start, {}, chart, gamma};
   for (int i = 0; i < 6; ++i) {
     H.delta.base[i] = target.base[i] - start.base[i];
@@ -224,7 +224,7 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
         if (k == 0) {
           first = r;
           if (r > options.max_first_correction) ok = false;
-          converged = r <= 1e-3 * options.corrector_tolerance;
+          converged = r <= options.single_newton_tolerance;
         } else if (r > 0.25 * last && r > 1e-13) {
           ok = false;  // not contracting: we are not in the basin of this path
         } else {

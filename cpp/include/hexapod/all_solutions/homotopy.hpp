@@ -68,7 +68,7 @@ struct PathResult {
   double condition = 0.0;  ///< 2-norm condition number of dF/dx at the end (Finite only)
 };
 
-struct TrackerOptions {
+struct PathTrackerOptions {
   double initial_step = 0.05;
   double max_step = 0.2;
   double min_step = 1e-13;
@@ -76,6 +76,8 @@ struct TrackerOptions {
   double predictor_target = 1e-2;      ///< relative predictor error the step size aims at
   double max_first_correction = 5e-2;  ///< larger first Newton corrections reject the step
   double corrector_tolerance = 1e-7;   ///< relative Newton step accepted during tracking
+  /// A first Newton step this small is enough (what is left is of its square's order).
+  double single_newton_tolerance = 1e-10;
   double end_tolerance = 1e-13;        ///< relative Newton step at the target
   double singular_condition = 1e10;    ///< condition number above which an end point is singular
   double infinity_ratio = 1e-7;        ///< |e.e| / |x|^2 below which a point is at infinity
@@ -85,7 +87,9 @@ struct TrackerOptions {
 /// Tracks solutions of F(x; P(s)) = 0 from s = 0 (start) to s = 1 (target) along
 /// P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)) (the gamma trick: the path in
 /// parameter space is a complex arc that misses the discriminant with probability one).
+/// No allocation, no exceptions (tests/cpp/realtime), at most max_steps steps; but a path takes
+/// ~0.2 ms: not for a control cycle.
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
-                      Complex gamma, const StudyVector& x0, const TrackerOptions& options = {}) noexcept;
+                      Complex gamma, const StudyVector& x0, const PathTrackerOptions& options = {}) noexcept;
 
 }  // namespace hexapod::all_solutions
