@@ -4,14 +4,14 @@
 #     AddressSanitizer + UndefinedBehaviorSanitizer (g++, build/asan), any report aborts;
 #  2. a short seeded run of every libFuzzer target (clang, build/fuzz) from its committed corpus.
 # Knobs: HEXAPOD_FUZZ_SECONDS (per target, default 15; 0 skips fuzzing), HEXAPOD_SANITIZE_PYTHON=0
-# skips the Python part. See docs/reliability.md.
+# skips the Python part, HEXAPOD_JOBS sets the build parallelism. See docs/reliability.md.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
 ensure_venv
 ASAN_BUILD="${HEXAPOD_ASAN_BUILD_DIR:-$ROOT/build/asan}"
 FUZZ_BUILD="${HEXAPOD_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}"
 FUZZ_SECONDS="${HEXAPOD_FUZZ_SECONDS:-15}"
-JOBS="$(nproc)"
+JOBS="${HEXAPOD_JOBS:-$(nproc)}"
 export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 start=$(date +%s)
