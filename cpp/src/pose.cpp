@@ -88,9 +88,14 @@ Vector6d xyz_rpy_from_pose(const Pose& pose) noexcept {
 }
 
 Matrix3d rotation_from_quaternion(const Eigen::Vector4d& wxyz) noexcept {
-  const double norm = detail::safe_norm(wxyz);  // tiny quaternions: the plain norm underflows to denormals
-  if (!(norm > 0.0) || !std::isfinite(norm)) return Matrix3d::Identity();
-  const Eigen::Quaterniond q(wxyz[0] / norm, wxyz[1] / norm, wxyz[2] / norm, wxyz[3] / norm);
+  // Scale by the largest entry first: the norm of a tiny (denormal) quaternion is too coarse to
+  // divide by, and that of a huge one overflows.
+  if (!wxyz.allFinite()) return Matrix3d::Identity();
+  const double scale = wxyz.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return Matrix3d::Identity();
+  const Eigen::Vector4d u = wxyz / scale;
+  const double norm = u.norm();
+  const Eigen::Quaterniond q(u[0] / norm, u[1] / norm, u[2] / norm, u[3] / norm);
   return q.toRotationMatrix();
 }
 

@@ -173,6 +173,8 @@ TEST_CASE("regression (fuzz): so3_exp of a huge rotation vector is still a rotat
   const Matrix3d Rq = rotation_from_quaternion(Eigen::Vector4d(0, 0, 0, -8.682380022189075e-162));
   CHECK(rotation_defect(Rq) < 1e-12);
   CHECK(Rq.isApprox(rotation_from_quaternion(Eigen::Vector4d(0, 0, 0, -1))));
+  const double d = std::numeric_limits<double>::denorm_min();  // the norm itself rounds to 2 d here
+  CHECK(rotation_from_quaternion(Eigen::Vector4d(d, 0, d, d)).isApprox(rotation_from_quaternion(Eigen::Vector4d(1, 0, 1, 1))));
   // Continuity at the switch to the reduced form.
   const Vector3d axis = Vector3d(1, 2, 3).normalized();
   CHECK((so3_exp(axis * (1e8 - 1e-3)) - so3_exp(axis * (1e8 + 1e-3))).norm() < 1e-2);
