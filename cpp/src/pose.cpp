@@ -2,6 +2,9 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
+
+#include "numeric.hpp"
 
 namespace hexapod {
 
@@ -85,9 +88,14 @@ Vector6d xyz_rpy_from_pose(const Pose& pose) noexcept {
 }
 
 Matrix3d rotation_from_quaternion(const Eigen::Vector4d& wxyz) noexcept {
-  const double norm = wxyz.norm();
-  if (!(norm > 0.0) || !std::isfinite(norm)) return Matrix3d::Identity();
-  const Eigen::Quaterniond q(wxyz[0] / norm, wxyz[1] / norm, wxyz[2] / norm, wxyz[3] / norm);
+  // Scale by the largest entry first: the norm of a tiny (denormal) quaternion is too coarse to
+  // divide by, and that of a huge one overflows.
+  if (!wxyz.allFinite()) return Matrix3d::Identity();
+  const double scale = wxyz.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return Matrix3d::Identity();
+  const Eigen::Vector4d u = wxyz / scale;
+  const double norm = u.norm();
+  const Eigen::Quaterniond q(u[0] / norm, u[1] / norm, u[2] / norm, u[3] / norm);
   return q.toRotationMatrix();
 }
 
@@ -111,6 +119,17 @@ Matrix3d so3_exp(const Vector3d& w) noexcept {
   if (theta2 < 1e-12) {
     a = 1.0 - theta2 / 6.0;
     b = 0.5 - theta2 / 24.0;
+  } else if (!(theta2 < 1e16)) {
+    // Huge angles (or an overflowing theta2): unit axis and the angle reduced modulo 2 pi, so the
+    // result stays a rotation; NaN/Inf input gives NaN.
+    const double scale = w.cwiseAbs().maxCoeff();
+    if (!std::isfinite(scale)) return Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    const Vector3d scaled = w / scale;
+    const double n = scaled.norm(), theta = scale * n;
+    const Matrix3d axis = skew(scaled / n);
+    // Beyond 1e308 the angle is meaningless anyway (its ulp exceeds 2 pi); any rotation about the axis is as good.
+    const double angle = std::isfinite(theta) ? std::fmod(theta, 2.0 * M_PI) : std::fmod(std::fmod(scale, 2.0 * M_PI) * n, 2.0 * M_PI);
+    return Matrix3d::Identity() + std::sin(angle) * axis + (1.0 - std::cos(angle)) * (axis * axis);
   } else {
     const double theta = std::sqrt(theta2);
     a = std::sin(theta) / theta;

@@ -5,6 +5,7 @@
 
 #include "hexapod/errors.hpp"
 #include "layout.hpp"
+#include "numeric.hpp"
 
 namespace hexapod {
 
@@ -16,23 +17,32 @@ StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(ge
   if (!std::isfinite(geometry.min_length) || !std::isfinite(geometry.max_length))
     throw InvalidGeometry("min_length and max_length must be finite (got " + detail::number(geometry.min_length) + ", " +
                           detail::number(geometry.max_length) + ")");
+  if (geometry.max_length > kMaxCoordinate)
+    throw InvalidGeometry("max_length exceeds the largest accepted length 1e100 (got " + detail::number(geometry.max_length) + ")");
   if (!(geometry.min_length >= 0.0))
     throw InvalidGeometry("min_length must be >= 0 (got " + detail::number(geometry.min_length) + ")");
   if (!(geometry.max_length > geometry.min_length))
     throw InvalidGeometry("max_length must be greater than min_length (got min_length = " +
                           detail::number(geometry.min_length) + ", max_length = " + detail::number(geometry.max_length) + ")");
   if (!geometry.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
+  if (geometry.tool_offset.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
+  // Each side gets a tolerance relative to its own size: a 1e6 base with a 1e-3 platform, or a
+  // 1e-160 platform, is not "duplicated".
+  const double base_tol = 1e-9 * (geometry.base_anchors.colwise() - geometry.base_anchors.rowwise().mean()).cwiseAbs().maxCoeff();
+  const double platform_tol =
+      1e-9 * (geometry.platform_anchors.colwise() - geometry.platform_anchors.rowwise().mean()).cwiseAbs().maxCoeff();
   for (int i = 0; i < kNumLegs; ++i) {
     for (int j = i + 1; j < kNumLegs; ++j) {
-      const double tol = 1e-9 * std::max(1.0, geometry.base_anchors.cwiseAbs().maxCoeff());
-      if ((geometry.base_anchors.col(i) - geometry.base_anchors.col(j)).norm() <= tol &&
-          (geometry.platform_anchors.col(i) - geometry.platform_anchors.col(j)).norm() <= tol)
+      if ((geometry.base_anchors.col(i) - geometry.base_anchors.col(j)).norm() <= base_tol &&
+          (geometry.platform_anchors.col(i) - geometry.platform_anchors.col(j)).norm() <= platform_tol)
         throw InvalidGeometry("legs " + std::to_string(i) + " and " + std::to_string(j) +
                               " join the same two anchors (duplicated leg)");
     }
   }
   platform_anchors_ = geometry.platform_anchors.colwise() - geometry.tool_offset;
   characteristic_length_ = detail::mean_radius(geometry.platform_anchors);
+  degenerate_length_ = 1e-9 * std::max(geometry_.base_anchors.cwiseAbs().maxCoeff(), platform_anchors_.cwiseAbs().maxCoeff());
 }
 
 StewartPlatform StewartPlatform::from_parameters(const StewartParameters& p) {
@@ -61,7 +71,7 @@ StewartPlatform StewartPlatform::paper_type1() { return from_parameters(StewartP
 Status StewartPlatform::inverse_kinematics(const Pose& T, LegVector& lengths) const noexcept {
   if (!T.is_finite()) return Status::InvalidInput;
   const Anchors struts = (T.rotation * platform_anchors_).colwise() + (T.translation) - geometry_.base_anchors;
-  lengths = struts.colwise().norm().transpose();
+  for (int i = 0; i < kNumLegs; ++i) lengths[i] = detail::safe_norm(struts.col(i));
   const bool in_stroke = (lengths.array() >= geometry_.min_length).all() && (lengths.array() <= geometry_.max_length).all();
   return in_stroke ? Status::Ok : Status::Unreachable;
 }
@@ -79,13 +89,14 @@ Status StewartPlatform::jacobian(const Pose& T, Matrix6d& J_q_x) const noexcept 
   const Anchors rotated = T.rotation * platform_anchors_;
   for (int i = 0; i < kNumLegs; ++i) {
     const Vector3d strut = rotated.col(i) + T.translation - geometry_.base_anchors.col(i);
-    const double length = strut.norm();
-    if (!(length > 1e-300)) return Status::SingularJacobian;
+    const double length = detail::safe_norm(strut);
+    if (!std::isfinite(length)) return Status::InvalidInput;  // a finite pose too far away to represent
+    if (!(length > degenerate_length_)) return Status::SingularJacobian;
     const Vector3d w = strut / length;
     J_q_x.row(i).head<3>() = w.transpose();
     J_q_x.row(i).tail<3>() = rotated.col(i).cross(w).transpose();
   }
-  return Status::Ok;
+  return J_q_x.allFinite() ? Status::Ok : Status::InvalidInput;  // overflow (a non-rigid, huge rotation)
 }
 
 Constraint StewartPlatform::check_constraints(const Pose& T) const noexcept {
