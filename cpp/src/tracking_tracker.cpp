@@ -354,7 +354,8 @@ void validate_tracker_options(const TrackerOptions& o) {
 StewartTracker::StewartTracker(const StewartPlatform& platform, const Pose& initial_pose, const TrackerOptions& options)
     : platform_(platform), fk_(platform), options_(options) {
   validate_tracker_options(options);
-  if (!initial_pose.is_finite()) throw InvalidGeometry("initial_pose is not finite");
+  if (!is_rigid_matrix(initial_pose.matrix()))
+    throw InvalidGeometry("initial_pose is not a rigid pose (non-finite, or its rotation is not orthonormal with det +1)");
   max_step_ = std::isnan(options.max_measurement_step) ? 0.05 * (platform.max_length() - platform.min_length())
                                                        : options.max_measurement_step;
   reset_state(state_, initial_pose);
@@ -365,13 +366,18 @@ TrackStatus StewartTracker::update(const LegVector& lengths, TrackResult& out) n
   return track_cycle(model, options_, max_step_, state_, lengths, out);
 }
 
-void StewartTracker::reset(const Pose& pose) noexcept { reset_state(state_, pose); }
+bool StewartTracker::reset(const Pose& pose) noexcept {
+  if (!is_rigid_matrix(pose.matrix())) return false;
+  reset_state(state_, pose);
+  return true;
+}
 
 // --- GuidewayTracker ---
 GuidewayTracker::GuidewayTracker(const GuidewayHexapod& hexapod, const Pose& initial_pose, const TrackerOptions& options)
     : hexapod_(hexapod), options_(options) {
   validate_tracker_options(options);
-  if (!initial_pose.is_finite()) throw InvalidGeometry("initial_pose is not finite");
+  if (!is_rigid_matrix(initial_pose.matrix()))
+    throw InvalidGeometry("initial_pose is not a rigid pose (non-finite, or its rotation is not orthonormal with det +1)");
   max_step_ = std::isnan(options.max_measurement_step) ? 0.05 : options.max_measurement_step;
   reset_state(state_, initial_pose);
 }
@@ -381,6 +387,10 @@ TrackStatus GuidewayTracker::update(const LegVector& sliders, TrackResult& out) 
   return track_cycle(model, options_, max_step_, state_, sliders, out);
 }
 
-void GuidewayTracker::reset(const Pose& pose) noexcept { reset_state(state_, pose); }
+bool GuidewayTracker::reset(const Pose& pose) noexcept {
+  if (!is_rigid_matrix(pose.matrix())) return false;
+  reset_state(state_, pose);
+  return true;
+}
 
 }  // namespace hexapod

@@ -219,3 +219,22 @@ TEST_CASE("sigma_min estimate: an upper bound close to the SVD value along A and
     CHECK(worst_ratio < 1.15);         // warm start keeps it within 15% (measured: 5%)
   }
 }
+
+TEST_CASE("a tracker refuses a non-rigid start or reset pose") {
+  const StewartPlatform platform = industrial_hexapod();
+  Pose bad = industrial_home();
+  bad.rotation(0, 0) = 2.0;
+  CHECK_THROWS_WITH_AS(StewartTracker(platform, bad), doctest::Contains("initial_pose is not a rigid pose"),
+                       InvalidGeometry);
+  StewartTracker tracker(platform, industrial_home());
+  CHECK_FALSE(tracker.reset(bad));
+  Pose nan_pose = industrial_home();
+  nan_pose.translation.x() = std::nan("");
+  CHECK_FALSE(tracker.reset(nan_pose));
+  CHECK(tracker.reset(industrial_home()));
+  LegVector q;
+  platform.inverse_kinematics(industrial_home(), q);
+  TrackResult out;
+  CHECK(tracker.update(q, out) == TrackStatus::Ok);  // the refused resets left a usable state
+  CHECK(pose_error(out.T_base_platform, industrial_home()).norm() < 1e-12);
+}

@@ -127,9 +127,10 @@ class StewartTracker {
   /// iterations (default 4 * 6 = 24), at most two 6x6 SVDs (only when sigma_min is near the
   /// threshold), plus a constant. Measured: 2 on the industrial benchmark, 19 on movement B.
   TrackStatus update(const LegVector& lengths, TrackResult& out) noexcept;
-  /// Restarts from a known pose (clears the history, the gap and a latched jump).
+  /// Restarts from a known pose (clears the history, the gap and a latched jump). Returns false and
+  /// keeps the current state when the pose is not rigid (non-finite, or not a rotation within 1e-6).
   /// Real-time safe: no allocation, no exceptions.
-  void reset(const Pose& pose) noexcept;
+  bool reset(const Pose& pose) noexcept;
 
   const TrackerOptions& options() const noexcept { return options_; }
   const StewartPlatform& platform() const noexcept { return platform_; }
@@ -151,8 +152,8 @@ class GuidewayTracker {
   GuidewayTracker(const GuidewayHexapod& hexapod, const Pose& initial_pose, const TrackerOptions& options = {});
   /// One control cycle, as StewartTracker::update. Real-time safe: no allocation, no exceptions.
   TrackStatus update(const LegVector& sliders, TrackResult& out) noexcept;
-  /// Real-time safe: no allocation, no exceptions.
-  void reset(const Pose& pose) noexcept;
+  /// As StewartTracker::reset. Real-time safe: no allocation, no exceptions.
+  bool reset(const Pose& pose) noexcept;
 
   const TrackerOptions& options() const noexcept { return options_; }
   const GuidewayHexapod& hexapod() const noexcept { return hexapod_; }
