@@ -81,9 +81,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } else {
       HEXAPOD_FUZZ_CHECK(out.T_base_platform.is_finite());
     }
-    // reset() takes a known pose and has no status: a non-finite one would be held from then on
-    // (found by this target; callers must pass a finite pose), so only finite ones are fuzzed.
-    if (in.byte() % 16 == 1 && truth.is_finite()) tracker->reset(truth);
+    // reset() must refuse a non-rigid pose (found by this target) and accept a rigid one.
+    if (in.byte() % 16 == 1) {
+      const bool accepted = tracker->reset(truth);
+      HEXAPOD_FUZZ_CHECK(accepted == is_rigid_matrix(truth.matrix()));
+    }
   }
   (void)held;
   return 0;

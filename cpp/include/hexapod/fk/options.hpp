@@ -46,9 +46,11 @@ const char* to_string(Algorithm algorithm) noexcept;
 struct FkOptions {
   Formulation formulation = Formulation::LengthSO3;
   Algorithm algorithm = Algorithm::NewtonRaphson;
-  /// Bound on iterations (Newton steps, line-search steps, pattern-search moves).
+  /// Bound on the iterations of the Newton-type methods (NR, NR with a constant Jacobian, LM).
+  /// The minimisers (Hooke-Jeeves, steepest descent, Fletcher-Powell) count their moves in
+  /// FkResult::iterations but are bounded by max_evaluations only.
   int max_iterations = 50;
-  /// Bound on residual evaluations; what stops the derivative-free and line-search methods.
+  /// Bound on residual evaluations, for every algorithm; what stops the minimisers.
   int max_evaluations = 20000;
   /// Converged when every residual, converted to length units, is below
   /// residual_tolerance * max(1, longest strut length).
