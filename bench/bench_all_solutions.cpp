@@ -16,6 +16,7 @@
 
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/presets.hpp"
+#include "../tests/cpp/all_solutions_support.hpp"
 
 using namespace hexapod;
 using Clock = std::chrono::steady_clock;
@@ -46,51 +47,12 @@ double thread_cpu_ms() {
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-StewartPlatform make_platform(const Anchors& base, const Anchors& platform) {
-  StewartGeometry g;
-  g.base_anchors = base;
-  g.platform_anchors = platform;
-  g.min_length = 0.0;
-  g.max_length = 1e3;
-  return StewartPlatform(g);
-}
+using test::circle;
+using test::make_platform;
 
-Anchors circle(double radius, const double (&degrees)[6]) {
-  Anchors a;
-  for (int i = 0; i < 6; ++i) {
-    const double t = degrees[i] * M_PI / 180.0;
-    a.col(i) = Vector3d(radius * std::cos(t), radius * std::sin(t), 0.0);
-  }
-  return a;
-}
-
-// Baseline: Newton on the lengths from `starts` random poses; returns the distinct real solutions.
+// Baseline: the distinct real solutions that Newton from `starts` random poses reaches.
 int multistart_newton(const StewartPlatform& platform, const LegVector& L, int starts) {
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double scale = L.maxCoeff() + platform.base_anchors().cwiseAbs().maxCoeff();
-  std::vector<Pose> found;
-  for (int s = 0; s < starts; ++s) {
-    Pose T;
-    T.translation = scale * Vector3d(u(rng), u(rng), u(rng));
-    T.rotation = rotation_from_quaternion(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)));
-    LegVector q;
-    for (int k = 0; k < 60; ++k) {
-      platform.inverse_kinematics(T, q);
-      Matrix6d J;
-      if (platform.jacobian(T, J) != Status::Ok) break;
-      Vector6d dx = Eigen::PartialPivLU<Matrix6d>(J).solve(L - q);
-      if (!dx.allFinite()) break;
-      if (dx.norm() > 0.5 * scale) dx *= 0.5 * scale / dx.norm();
-      T = retract(T, dx);
-    }
-    platform.inverse_kinematics(T, q);
-    if (!((q - L).cwiseAbs().maxCoeff() < 1e-10)) continue;
-    bool seen = false;
-    for (const Pose& P : found) seen = seen || pose_error(P, T).norm() < 1e-6;
-    if (!seen) found.push_back(T);
-  }
-  return static_cast<int>(found.size());
+  return static_cast<int>(test::multistart_newton(platform, L, starts, 1).size());
 }
 
 void report_design(const char* name, const StewartPlatform& platform, const LegVector& L) {

@@ -13,70 +13,22 @@
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/presets.hpp"
+#include "all_solutions_support.hpp"
 
 using namespace hexapod;
 using all_solutions::Complex;
 using all_solutions::StudyMatrix;
 using all_solutions::StudyVector;
+using test::circle;
+using test::make_platform;
+using test::max_residual;
+using test::multistart_newton;
 
 namespace {
 
 int samples(int default_count) {
   const char* env = std::getenv("HEXAPOD_TEST_SAMPLES");
   return env ? std::max(1, std::atoi(env)) : default_count;
-}
-
-StewartPlatform make_platform(const Anchors& base, const Anchors& platform) {
-  StewartGeometry g;
-  g.base_anchors = base;
-  g.platform_anchors = platform;
-  g.min_length = 0.0;
-  g.max_length = 1e3;
-  return StewartPlatform(g);
-}
-
-double max_residual(const StewartPlatform& platform, const Pose& T, const LegVector& L) {
-  LegVector q;
-  platform.inverse_kinematics(T, q);
-  return (q - L).cwiseAbs().maxCoeff();
-}
-
-Anchors circle(double radius, const double (&degrees)[6]) {
-  Anchors a;
-  for (int i = 0; i < 6; ++i) {
-    const double t = degrees[i] * M_PI / 180.0;
-    a.col(i) = Vector3d(radius * std::cos(t), radius * std::sin(t), 0.0);
-  }
-  return a;
-}
-
-// Independent check: Newton on the lengths from many random starting poses; the distinct real
-// solutions it reaches.
-std::vector<Pose> multistart_newton(const StewartPlatform& platform, const LegVector& L, int starts, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double scale = L.maxCoeff() + platform.base_anchors().cwiseAbs().maxCoeff();
-  std::vector<Pose> found;
-  for (int s = 0; s < starts; ++s) {
-    Pose T;
-    T.translation = scale * Vector3d(u(rng), u(rng), u(rng));
-    T.rotation = rotation_from_quaternion(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)));
-    LegVector q;
-    for (int k = 0; k < 60; ++k) {
-      platform.inverse_kinematics(T, q);
-      Matrix6d J;
-      if (platform.jacobian(T, J) != Status::Ok) break;
-      Vector6d dx = Eigen::PartialPivLU<Matrix6d>(J).solve(L - q);
-      if (!dx.allFinite()) break;
-      if (dx.norm() > 0.5 * scale) dx *= 0.5 * scale / dx.norm();  // damped far from a root
-      T = retract(T, dx);
-    }
-    if (!(max_residual(platform, T, L) < 1e-10)) continue;
-    bool seen = false;
-    for (const Pose& P : found) seen = seen || pose_error(P, T).norm() < 1e-6;
-    if (!seen) found.push_back(T);
-  }
-  return found;
 }
 
 // Every solution of one list has a match in the other.
