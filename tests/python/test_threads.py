@@ -57,19 +57,16 @@ def test_single_pose_calls_from_threads_match_serial(rng):
         np.testing.assert_array_equal(a, e)
 
 
-@pytest.mark.parametrize("call", ["inverse_kinematics", "jacobian", "metrics", "check_constraints"])
-def test_batch_calls_release_the_gil(call, rng):
+def releases_the_gil(call) -> bool:
     """With a huge switch interval the interpreter never forces a GIL hand-over, so the main thread
-    can only observe the worker *inside* its batch call if that call released the GIL itself."""
-    model = hx.StewartPlatform.paper_type1()
-    poses = random_poses(model, rng, 200_000)
+    can only observe the worker *inside* `call()` if that call released the GIL itself."""
     state = {"inside": False, "seen_inside": False}
     entered = threading.Event()
 
     def worker():
         state["inside"] = True
         entered.set()  # wakes the main thread, which then needs the GIL
-        getattr(model, call)(poses)
+        call()
         state["inside"] = False
 
     old = sys.getswitchinterval()
@@ -82,32 +79,20 @@ def test_batch_calls_release_the_gil(call, rng):
         thread.join()
     finally:
         sys.setswitchinterval(old)
-    assert state["seen_inside"], f"{call} held the GIL for its whole batch"
+    return state["seen_inside"]
+
+
+@pytest.mark.parametrize("call", ["inverse_kinematics", "jacobian", "metrics", "check_constraints"])
+def test_batch_calls_release_the_gil(call, rng):
+    model = hx.StewartPlatform.paper_type1()
+    poses = random_poses(model, rng, 200_000)
+    assert releases_the_gil(lambda: getattr(model, call)(poses)), f"{call} held the GIL for its whole batch"
 
 
 def test_kinematic_metrics_batch_releases_the_gil(rng):
     model = hx.StewartPlatform.paper_type1()
     J = model.jacobian(random_poses(model, rng, 100_000))
-    state = {"inside": False, "seen_inside": False}
-    entered = threading.Event()
-
-    def worker():
-        state["inside"] = True
-        entered.set()
-        hx.kinematic_metrics(J)
-        state["inside"] = False
-
-    old = sys.getswitchinterval()
-    sys.setswitchinterval(1000.0)
-    try:
-        thread = threading.Thread(target=worker)
-        thread.start()
-        entered.wait()
-        state["seen_inside"] = state["inside"]
-        thread.join()
-    finally:
-        sys.setswitchinterval(old)
-    assert state["seen_inside"]
+    assert releases_the_gil(lambda: hx.kinematic_metrics(J))
 
 
 def test_fk_batches_from_threads_match_serial(rng):
@@ -131,23 +116,4 @@ def test_fk_batch_releases_the_gil(rng):
     poses = np.stack([hx.pose_from_xyz_rpy(p) for p in random_poses(model, rng, 20_000)])
     lengths = model.inverse_kinematics(poses)
     fk = hx.ForwardKinematics(model)
-    state = {"inside": False, "seen_inside": False}
-    entered = threading.Event()
-
-    def worker():
-        state["inside"] = True
-        entered.set()
-        fk.solve_batch(lengths, poses)
-        state["inside"] = False
-
-    old = sys.getswitchinterval()
-    sys.setswitchinterval(1000.0)
-    try:
-        thread = threading.Thread(target=worker)
-        thread.start()
-        entered.wait()
-        state["seen_inside"] = state["inside"]
-        thread.join()
-    finally:
-        sys.setswitchinterval(old)
-    assert state["seen_inside"]
+    assert releases_the_gil(lambda: fk.solve_batch(lengths, poses))
