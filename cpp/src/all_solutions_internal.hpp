@@ -37,9 +37,12 @@ inline void leg_gradient_e(const Quat& w, const ComplexPoint& d, const ComplexPo
 }
 
 /// LU with partial pivoting of an 8x8 complex matrix, for several right-hand sides. Real and
-/// imaginary parts are stored apart (plain double arithmetic, no complex-number library calls).
+/// imaginary parts are stored apart (plain double arithmetic, no complex-number library calls), and
+/// L and U are stored by columns, so that the substitutions are vector operations over rows.
 struct LuFactor {
-  double re[8][8], im[8][8];  // L (unit diagonal, below) and U (on and above the diagonal)
+  alignas(16) double lr[8][8], li[8][8];  ///< lr[c][r] + i li[c][r] = L(r, c) for r > c, else 0
+  alignas(16) double ur[8][8], ui[8][8];  ///< ur[c][r] + i ui[c][r] = U(r, c) for r < c, else 0
+  double dr[8], di[8];                    ///< 1 / U(c, c)
   std::array<int, 8> pivot{};
   bool factor(const StudyMatrix& A) noexcept;
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "all_solutions_internal.hpp"
 
@@ -53,83 +54,124 @@ void evaluate_with_jacobian(const StudyParameters& P, const StudyVector& chart, 
 
 namespace detail {
 
+namespace {
+
+constexpr int kN = 8;
+using Table = double[kN][kN];
+
+// Every loop below has bounds known at compile time (the step index is a template parameter), and
+// the row updates run over whole pairs of columns: the compiler turns them into vector operations.
+// Entries left of the diagonal of the working rows are eliminated (zero up to rounding); updating
+// them too costs nothing extra in vector form and they are never read.
+
+// Elimination step c on the working rows (a = A with rows swapped), L stored by columns.
+template <int c>
+inline bool eliminate(Table& ar, Table& ai, LuFactor& lu) noexcept {
+  int p = c;
+  double best = ar[c][c] * ar[c][c] + ai[c][c] * ai[c][c];
+  for (int r = c + 1; r < kN; ++r) {
+    const double v = ar[r][c] * ar[r][c] + ai[r][c] * ai[r][c];
+    if (v > best) {
+      best = v;
+      p = r;
+    }
+  }
+  lu.pivot[c] = p;
+  if (!(best > 0.0) || !std::isfinite(best)) return false;
+  if (p != c) {
+    for (int k = 0; k < kN; ++k) {
+      std::swap(ar[c][k], ar[p][k]);
+      std::swap(ai[c][k], ai[p][k]);
+    }
+    for (int k = 0; k < c; ++k) {  // the multipliers found so far belong to the rows they were found for
+      std::swap(lu.lr[k][c], lu.lr[k][p]);
+      std::swap(lu.li[k][c], lu.li[k][p]);
+    }
+  }
+  const double inv_r = ar[c][c] / best, inv_i = -ai[c][c] / best;
+  lu.dr[c] = inv_r;
+  lu.di[c] = inv_i;
+  constexpr int k0 = c & ~1;  // first column of the pair holding column c
+  double pr[kN], pi[kN];      // the pivot row, apart: no aliasing with the rows it updates
+  for (int k = k0; k < kN; ++k) {
+    pr[k] = ar[c][k];
+    pi[k] = ai[c][k];
+  }
+  for (int r = c + 1; r < kN; ++r) {
+    const double fr = ar[r][c] * inv_r - ai[r][c] * inv_i;
+    const double fi = ar[r][c] * inv_i + ai[r][c] * inv_r;
+    lu.lr[c][r] = fr;
+    lu.li[c][r] = fi;
+    for (int k = k0; k < kN; ++k) {
+      ar[r][k] -= fr * pr[k] - fi * pi[k];
+      ai[r][k] -= fr * pi[k] + fi * pr[k];
+    }
+  }
+  return true;
+}
+
+template <int... c>
+inline bool eliminate_all(Table& ar, Table& ai, LuFactor& lu, std::integer_sequence<int, c...>) noexcept {
+  return (eliminate<c>(ar, ai, lu) && ...);  // stops at the first vanishing pivot
+}
+
+// Substitution with column k: b[r] -= M(r, k) b[k] over the rows r of the pair range [r0, r1).
+template <int r0, int r1>
+inline void axpy(const double* mr, const double* mi, double xr, double xi, double* br, double* bi) noexcept {
+  for (int r = r0; r < r1; ++r) {
+    br[r] -= mr[r] * xr - mi[r] * xi;
+    bi[r] -= mr[r] * xi + mi[r] * xr;
+  }
+}
+template <int k>
+inline void forward_column(const LuFactor& lu, double* br, double* bi) noexcept {
+  axpy<(k + 1) & ~1, kN>(lu.lr[k], lu.li[k], br[k], bi[k], br, bi);  // L(r, k) = 0 for r <= k
+}
+template <int k>
+inline void backward_column(const LuFactor& lu, double* br, double* bi) noexcept {
+  const double xr = br[k] * lu.dr[k] - bi[k] * lu.di[k];
+  const double xi = br[k] * lu.di[k] + bi[k] * lu.dr[k];
+  br[k] = xr;
+  bi[k] = xi;
+  axpy<0, (k + 1) & ~1>(lu.ur[k], lu.ui[k], xr, xi, br, bi);  // U(r, k) stored as 0 for r >= k
+}
+template <int... k>
+inline void substitute(const LuFactor& lu, double* br, double* bi, std::integer_sequence<int, k...>) noexcept {
+  (forward_column<k>(lu, br, bi), ...);
+  (backward_column<kN - 1 - k>(lu, br, bi), ...);
+}
+
+}  // namespace
+
 bool LuFactor::factor(const StudyMatrix& A) noexcept {
-  constexpr int n = 8;
-  double ar[n][n], ai[n][n];  // local copies: no aliasing, so the compiler keeps rows in registers
-  for (int r = 0; r < n; ++r)
-    for (int k = 0; k < n; ++k) {
+  alignas(16) Table ar, ai;  // working rows
+  for (int r = 0; r < kN; ++r)
+    for (int k = 0; k < kN; ++k) {
       ar[r][k] = A(r, k).real();
       ai[r][k] = A(r, k).imag();
     }
-  bool ok = true;
-  for (int c = 0; c < n && ok; ++c) {
-    int p = c;
-    double best = ar[c][c] * ar[c][c] + ai[c][c] * ai[c][c];
-    for (int r = c + 1; r < n; ++r) {
-      const double v = ar[r][c] * ar[r][c] + ai[r][c] * ai[r][c];
-      if (v > best) {
-        best = v;
-        p = r;
-      }
+  std::memset(lr, 0, sizeof lr);
+  std::memset(li, 0, sizeof li);
+  const bool ok = eliminate_all(ar, ai, *this, std::make_integer_sequence<int, kN>{});
+  for (int k = 0; k < kN; ++k)  // U by columns, zero on and below the diagonal
+    for (int r = 0; r < kN; ++r) {
+      ur[k][r] = r < k ? ar[r][k] : 0.0;
+      ui[k][r] = r < k ? ai[r][k] : 0.0;
     }
-    pivot[c] = p;
-    if (!(best > 0.0) || !std::isfinite(best)) {
-      ok = false;
-      break;
-    }
-    if (p != c) {
-      for (int k = 0; k < n; ++k) {
-        std::swap(ar[c][k], ar[p][k]);
-        std::swap(ai[c][k], ai[p][k]);
-      }
-    }
-    const double inv_r = ar[c][c] / best, inv_i = -ai[c][c] / best;
-    for (int r = c + 1; r < n; ++r) {
-      const double fr = ar[r][c] * inv_r - ai[r][c] * inv_i;
-      const double fi = ar[r][c] * inv_i + ai[r][c] * inv_r;
-      ar[r][c] = fr;
-      ai[r][c] = fi;
-      for (int k = c + 1; k < n; ++k) {
-        ar[r][k] -= fr * ar[c][k] - fi * ai[c][k];
-        ai[r][k] -= fr * ai[c][k] + fi * ar[c][k];
-      }
-    }
-  }
-  std::memcpy(re, ar, sizeof ar);
-  std::memcpy(im, ai, sizeof ai);
   return ok;
 }
 
 void LuFactor::solve(StudyVector& b) const noexcept {
-  constexpr int n = 8;
-  double br[n], bi[n];
+  alignas(16) double br[kN], bi[kN];
   // P A = L U (whole rows were swapped during the factorisation): permute b first, then substitute.
-  for (int c = 0; c < n; ++c)
+  for (int c = 0; c < kN; ++c)
     if (pivot[c] != c) std::swap(b[c], b[pivot[c]]);
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < kN; ++k) {
     br[k] = b[k].real();
     bi[k] = b[k].imag();
   }
-  for (int r = 1; r < n; ++r) {
-    double sr = br[r], si = bi[r];
-    for (int k = 0; k < r; ++k) {
-      sr -= re[r][k] * br[k] - im[r][k] * bi[k];
-      si -= re[r][k] * bi[k] + im[r][k] * br[k];
-    }
-    br[r] = sr;
-    bi[r] = si;
-  }
-  for (int r = n - 1; r >= 0; --r) {
-    double sr = br[r], si = bi[r];
-    for (int k = r + 1; k < n; ++k) {
-      sr -= re[r][k] * br[k] - im[r][k] * bi[k];
-      si -= re[r][k] * bi[k] + im[r][k] * br[k];
-    }
-    const double d = re[r][r] * re[r][r] + im[r][r] * im[r][r];
-    br[r] = (sr * re[r][r] + si * im[r][r]) / d;
-    bi[r] = (si * re[r][r] - sr * im[r][r]) / d;
-  }
-  for (int k = 0; k < n; ++k) b[k] = Complex(br[k], bi[k]);
+  substitute(*this, br, bi, std::make_integer_sequence<int, kN>{});
+  for (int k = 0; k < kN; ++k) b[k] = Complex(br[k], bi[k]);
 }
 
 }  // namespace detail

@@ -116,22 +116,24 @@ struct History {
 
 double relative(const StudyVector& dx, const StudyVector& x) noexcept { return dx.norm() / (1.0 + x.norm()); }
 
-// Newton at fixed parameters: up to max_iterations; true when the last step is below tolerance.
-bool newton(const StudyParameters& P, const StudyVector& chart, StudyVector& x, int max_iterations, double tolerance,
-            double first_step_limit) noexcept {
+// Newton at fixed parameters: up to max_iterations, until a step is below tolerance. Returns the
+// last relative step (HUGE_VAL on failure), so that a caller can tell quadratic convergence stopped
+// by rounding (a tiny last step above a tinier tolerance) from a slow one.
+double newton(const StudyParameters& P, const StudyVector& chart, StudyVector& x, int max_iterations, double tolerance,
+              double first_step_limit) noexcept {
+  double r = HUGE_VAL;
   for (int k = 0; k < max_iterations; ++k) {
     StudyVector F;
     StudyMatrix J;
     evaluate_with_jacobian(P, chart, x, F, J);
     StudyVector dx = -F;
-    if (!solve_linear(J, dx)) return false;
+    if (!solve_linear(J, dx)) return HUGE_VAL;
     x += dx;
-    const double r = relative(dx, x);
-    if (!std::isfinite(r)) return false;
-    if (k == 0 && r > first_step_limit) return false;
-    if (r <= tolerance) return true;
+    r = relative(dx, x);
+    if (!std::isfinite(r) || (k == 0 && r > first_step_limit)) return HUGE_VAL;
+    if (r <= tolerance) break;
   }
-  return false;
+  return r;
 }
 
 // |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
@@ -228,9 +230,10 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
         } else if (r > 0.25 * last && r > 1e-13) {
           ok = false;  // not contracting: we are not in the basin of this path
         } else {
-          // Quadratic convergence: the next correction would be about r (r / last)^2.
+          // Quadratic convergence: the next correction, i.e. the error left after this one, would be
+          // about r (r / last)^2.
           const double q = r / last;
-          converged = r <= options.corrector_tolerance || r * q * q <= 1e-3 * options.corrector_tolerance;
+          converged = r * q * q <= options.corrector_tolerance;
         }
         last = r;
       }
@@ -262,10 +265,14 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
   result.x = x;
   const StudyParameters P1 = H.at(1.0);
   if (s >= 1.0) {
-    // Refine at the target; a singular end point does not converge quadratically, which is fine.
+    // Refine at the target. A nonsingular end point converges quadratically from the tracking
+    // accuracy; one that does not is singular (or on its way to infinity) whatever its condition
+    // number says.
     StudyVector xr = x;
-    if (newton(P1, chart, xr, 4, options.end_tolerance, 1e-2)) result.x = xr;
+    const bool refined = newton(P1, chart, xr, 4, options.end_tolerance, 1e-2) <= options.end_converged;
+    if (refined) result.x = xr;
     classify_end(P1, chart, options, result);
+    if (!refined && result.end == PathEnd::Finite) result.end = PathEnd::Singular;
     return result;
   }
   // The tracker stalled. With e.e small this is a path running to infinity; close to the target it

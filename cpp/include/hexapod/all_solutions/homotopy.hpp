@@ -75,10 +75,15 @@ struct PathTrackerOptions {
   int max_steps = 2000;
   double predictor_target = 1e-2;      ///< relative predictor error the step size aims at
   double max_first_correction = 5e-2;  ///< larger first Newton corrections reject the step
-  double corrector_tolerance = 1e-7;   ///< relative Newton step accepted during tracking
+  /// Relative error accepted during tracking: the size of the next Newton correction, estimated
+  /// from the quadratic convergence of the last two.
+  double corrector_tolerance = 1e-7;
   /// A first Newton step this small is enough (what is left is of its square's order).
   double single_newton_tolerance = 1e-10;
   double end_tolerance = 1e-13;        ///< relative Newton step at the target
+  /// An end point is nonsingular only if the refinement at the target gets a step below this
+  /// within its four Newton iterations (from the tracking accuracy: quadratic convergence).
+  double end_converged = 1e-10;
   double singular_condition = 1e10;    ///< condition number above which an end point is singular
   double infinity_ratio = 1e-7;        ///< |e.e| / |x|^2 below which a point is at infinity
   double stall_infinity_ratio = 1e-5;  ///< the same, for a path on which the tracker stalled
