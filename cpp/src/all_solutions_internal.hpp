@@ -39,12 +39,22 @@ inline void leg_gradient_e(const Quat& w, const ComplexPoint& d, const ComplexPo
 /// LU with partial pivoting of an 8x8 complex matrix, for several right-hand sides. Real and
 /// imaginary parts are stored apart (plain double arithmetic, no complex-number library calls), and
 /// L and U are stored by columns, so that the substitutions are vector operations over rows.
+/// An 8x8 complex matrix by rows, real and imaginary parts apart: the working array of LuFactor.
+struct SplitMatrix {
+  alignas(16) double re[8][8], im[8][8];
+};
+
+/// evaluate_with_jacobian, with the Jacobian written as a SplitMatrix (the tracker's inner loop).
+void evaluate_split(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
+                    SplitMatrix& J_F_x) noexcept;
+
 struct LuFactor {
   alignas(16) double lr[8][8], li[8][8];  ///< lr[c][r] + i li[c][r] = L(r, c) for r > c, else 0
   alignas(16) double ur[8][8], ui[8][8];  ///< ur[c][r] + i ui[c][r] = U(r, c) for r < c, else 0
   double dr[8], di[8];                    ///< 1 / U(c, c)
   std::array<int, 8> pivot{};
   bool factor(const StudyMatrix& A) noexcept;
+  bool factor(SplitMatrix& A) noexcept;  ///< A is overwritten
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b
 };
 

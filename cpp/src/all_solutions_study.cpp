@@ -29,30 +29,42 @@ StudyVector evaluate(const StudyParameters& P, const StudyVector& chart, const S
 
 void evaluate_with_jacobian(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
                             StudyMatrix& J) noexcept {
-  const Complex* e = x.data();
-  const Complex* g = x.data() + 4;
-  const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
-  F[0] = e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3];
-  for (int k = 0; k < 4; ++k) {
-    J(0, k) = g[k];
-    J(0, 4 + k) = e[k];
-  }
-  for (int i = 0; i < 6; ++i) {
-    detail::Quat w, ge;
-    const ComplexPoint d = P.platform[i] - P.base[i], c = P.platform[i] + P.base[i];
-    detail::leg_terms(e, g, d, c, w);
-    detail::leg_gradient_e(w, d, c, ge);
-    F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
-    for (int k = 0; k < 4; ++k) {
-      J(1 + i, k) = 2.0 * (ge[k] - P.length_sq[i] * e[k]);
-      J(1 + i, 4 + k) = 2.0 * w[k];
-    }
-  }
-  F[7] = chart.cwiseProduct(x).sum() - Complex(1.0);
-  J.row(7) = chart.transpose();
+  detail::SplitMatrix S;
+  detail::evaluate_split(P, chart, x, F, S);
+  for (int r = 0; r < 8; ++r)
+    for (int k = 0; k < 8; ++k) J(r, k) = Complex(S.re[r][k], S.im[r][k]);
 }
 
 namespace detail {
+
+void evaluate_split(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
+                    SplitMatrix& J) noexcept {
+  const Complex* e = x.data();
+  const Complex* g = x.data() + 4;
+  const auto set = [&J](int r, int k, const Complex& v) {
+    J.re[r][k] = v.real();
+    J.im[r][k] = v.imag();
+  };
+  const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
+  F[0] = e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3];
+  for (int k = 0; k < 4; ++k) {
+    set(0, k, g[k]);
+    set(0, 4 + k, e[k]);
+  }
+  for (int i = 0; i < 6; ++i) {
+    Quat w, ge;
+    const ComplexPoint d = P.platform[i] - P.base[i], c = P.platform[i] + P.base[i];
+    leg_terms(e, g, d, c, w);
+    leg_gradient_e(w, d, c, ge);
+    F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
+    for (int k = 0; k < 4; ++k) {
+      set(1 + i, k, 2.0 * (ge[k] - P.length_sq[i] * e[k]));
+      set(1 + i, 4 + k, 2.0 * w[k]);
+    }
+  }
+  F[7] = chart.cwiseProduct(x).sum() - Complex(1.0);
+  for (int k = 0; k < 8; ++k) set(7, k, chart[k]);
+}
 
 namespace {
 
@@ -144,19 +156,23 @@ inline void substitute(const LuFactor& lu, double* br, double* bi, std::integer_
 }  // namespace
 
 bool LuFactor::factor(const StudyMatrix& A) noexcept {
-  alignas(16) Table ar, ai;  // working rows
+  SplitMatrix S;
   for (int r = 0; r < kN; ++r)
     for (int k = 0; k < kN; ++k) {
-      ar[r][k] = A(r, k).real();
-      ai[r][k] = A(r, k).imag();
+      S.re[r][k] = A(r, k).real();
+      S.im[r][k] = A(r, k).imag();
     }
+  return factor(S);
+}
+
+bool LuFactor::factor(SplitMatrix& A) noexcept {
   std::memset(lr, 0, sizeof lr);
   std::memset(li, 0, sizeof li);
-  const bool ok = eliminate_all(ar, ai, *this, std::make_integer_sequence<int, kN>{});
+  const bool ok = eliminate_all(A.re, A.im, *this, std::make_integer_sequence<int, kN>{});
   for (int k = 0; k < kN; ++k)  // U by columns, zero on and below the diagonal
     for (int r = 0; r < kN; ++r) {
-      ur[k][r] = r < k ? ar[r][k] : 0.0;
-      ui[k][r] = r < k ? ai[r][k] : 0.0;
+      ur[k][r] = r < k ? A.re[r][k] : 0.0;
+      ui[k][r] = r < k ? A.im[r][k] : 0.0;
     }
   return ok;
 }

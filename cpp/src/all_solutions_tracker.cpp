@@ -211,8 +211,8 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
       bool converged = false;
       for (int k = 0; k < 3 && ok && !converged; ++k) {
         StudyVector F;
-        StudyMatrix J;
-        evaluate_with_jacobian(P, chart, xp, F, J);
+        detail::SplitMatrix J;
+        detail::evaluate_split(P, chart, xp, F, J);
         if (!lu.factor(J)) {
           ok = false;
           break;
