@@ -44,13 +44,16 @@ struct SplitMatrix {
   alignas(16) double re[8][8], im[8][8];
 };
 
-/// evaluate_with_jacobian, with the Jacobian written as a SplitMatrix (the tracker's inner loop).
+/// evaluate_with_jacobian, with the Jacobian written as a SplitMatrix (the tracker's inner loop);
+/// also writes w_i = g + e p_i - b_i e to legs[i] when legs is not null (the tangent needs them).
 void evaluate_split(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
-                    SplitMatrix& J_F_x) noexcept;
+                    SplitMatrix& J_F_x, Quat* legs = nullptr) noexcept;
 
 struct LuFactor {
-  alignas(16) double lr[8][8], li[8][8];  ///< lr[c][r] + i li[c][r] = L(r, c) for r > c, else 0
-  alignas(16) double ur[8][8], ui[8][8];  ///< ur[c][r] + i ui[c][r] = U(r, c) for r < c, else 0
+  /// lr[c][r] + i li[c][r] = L(r, c) for r > c; 0 for r = c even; other entries unused.
+  alignas(16) double lr[8][8], li[8][8];
+  /// ur[c][r] + i ui[c][r] = U(r, c) for r < c; 0 for r = c odd; other entries unused.
+  alignas(16) double ur[8][8], ui[8][8];
   double dr[8], di[8];                    ///< 1 / U(c, c)
   std::array<int, 8> pivot{};
   bool factor(const StudyMatrix& A) noexcept;

@@ -38,7 +38,7 @@ void evaluate_with_jacobian(const StudyParameters& P, const StudyVector& chart, 
 namespace detail {
 
 void evaluate_split(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
-                    SplitMatrix& J) noexcept {
+                    SplitMatrix& J, Quat* legs) noexcept {
   const Complex* e = x.data();
   const Complex* g = x.data() + 4;
   const auto set = [&J](int r, int k, const Complex& v) {
@@ -56,6 +56,7 @@ void evaluate_split(const StudyParameters& P, const StudyVector& chart, const St
     const ComplexPoint d = P.platform[i] - P.base[i], c = P.platform[i] + P.base[i];
     leg_terms(e, g, d, c, w);
     leg_gradient_e(w, d, c, ge);
+    if (legs) legs[i] = w;
     F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
     for (int k = 0; k < 4; ++k) {
       set(1 + i, k, 2.0 * (ge[k] - P.length_sq[i] * e[k]));
@@ -166,13 +167,14 @@ bool LuFactor::factor(const StudyMatrix& A) noexcept {
 }
 
 bool LuFactor::factor(SplitMatrix& A) noexcept {
-  std::memset(lr, 0, sizeof lr);
-  std::memset(li, 0, sizeof li);
+  // The substitutions run over pairs of rows: the one entry of a pair on the diagonal must be 0.
+  for (int k = 0; k < kN; k += 2) lr[k][k] = li[k][k] = 0.0;
+  for (int k = 1; k < kN; k += 2) ur[k][k] = ui[k][k] = 0.0;
   const bool ok = eliminate_all(A.re, A.im, *this, std::make_integer_sequence<int, kN>{});
-  for (int k = 0; k < kN; ++k)  // U by columns, zero on and below the diagonal
-    for (int r = 0; r < kN; ++r) {
-      ur[k][r] = r < k ? A.re[r][k] : 0.0;
-      ui[k][r] = r < k ? A.im[r][k] : 0.0;
+  for (int k = 1; k < kN; ++k)  // U by columns
+    for (int r = 0; r < k; ++r) {
+      ur[k][r] = A.re[r][k];
+      ui[k][r] = A.im[r][k];
     }
   return ok;
 }

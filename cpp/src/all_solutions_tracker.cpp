@@ -38,14 +38,20 @@ struct Homotopy {
   }
   // dF/ds at (x, s).
   StudyVector dF_ds(const StudyVector& x, const StudyParameters& P, double s) const noexcept {
+    std::array<detail::Quat, 6> legs;
+    for (int i = 0; i < 6; ++i)
+      detail::leg_terms(x.data(), x.data() + 4, P.platform[i] - P.base[i], P.platform[i] + P.base[i], legs[i]);
+    return dF_ds(x, legs.data(), s);
+  }
+  // The same with the w_i of the legs at x given (evaluate_split computes them).
+  StudyVector dF_ds(const StudyVector& x, const detail::Quat* legs, double s) const noexcept {
     StudyVector Fs = StudyVector::Zero();
     const Complex* e = x.data();
-    const Complex* g = x.data() + 4;
     const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
     const Complex dt = dtau(s);
     for (int i = 0; i < 6; ++i) {
-      detail::Quat w, dw;
-      detail::leg_terms(e, g, P.platform[i] - P.base[i], P.platform[i] + P.base[i], w);
+      const detail::Quat& w = legs[i];
+      detail::Quat dw;
       detail::leg_map(e, delta.platform[i] - delta.base[i], delta.platform[i] + delta.base[i], dw);
       const Complex d = 2.0 * (w[0] * dw[0] + w[1] * dw[1] + w[2] * dw[2] + w[3] * dw[3]) - delta.length_sq[i] * ee;
       Fs[1 + i] = dt * d;
@@ -208,11 +214,12 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
       const StudyParameters P = H.at(s1);
       detail::LuFactor lu;
       StudyVector x_factored;
+      std::array<detail::Quat, 6> legs;  // at x_factored
       bool converged = false;
       for (int k = 0; k < 3 && ok && !converged; ++k) {
         StudyVector F;
         detail::SplitMatrix J;
-        detail::evaluate_split(P, chart, xp, F, J);
+        detail::evaluate_split(P, chart, xp, F, J, legs.data());
         if (!lu.factor(J)) {
           ok = false;
           break;
@@ -239,7 +246,7 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
       }
       ok = ok && converged;
       if (ok) {  // tangent at the new point, from the last factorisation
-        v1 = -H.dF_ds(x_factored, P, s1);
+        v1 = -H.dF_ds(x_factored, legs.data(), s1);
         lu.solve(v1);
       }
     }
