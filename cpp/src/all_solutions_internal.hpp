@@ -44,9 +44,17 @@ struct SplitMatrix {
   alignas(16) double re[8][8], im[8][8];
 };
 
+/// The leg parameters d_i = p_i - b_i, c_i = p_i + b_i and L_i^2 by coordinate, the six legs side
+/// by side, real and imaginary parts apart: the layout in which evaluate_split runs the six legs as
+/// vector lanes.
+struct LegTable {
+  alignas(16) double dr[3][6], di[3][6], cr[3][6], ci[3][6], lr[6], li[6];
+};
+LegTable leg_table(const StudyParameters& P) noexcept;
+
 /// evaluate_with_jacobian, with the Jacobian written as a SplitMatrix (the tracker's inner loop);
 /// also writes w_i = g + e p_i - b_i e to legs[i] when legs is not null (the tangent needs them).
-void evaluate_split(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
+void evaluate_split(const LegTable& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
                     SplitMatrix& J_F_x, Quat* legs = nullptr) noexcept;
 
 struct LuFactor {

@@ -30,41 +30,122 @@ StudyVector evaluate(const StudyParameters& P, const StudyVector& chart, const S
 void evaluate_with_jacobian(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
                             StudyMatrix& J) noexcept {
   detail::SplitMatrix S;
-  detail::evaluate_split(P, chart, x, F, S);
+  detail::evaluate_split(detail::leg_table(P), chart, x, F, S);
   for (int r = 0; r < 8; ++r)
     for (int k = 0; k < 8; ++k) J(r, k) = Complex(S.re[r][k], S.im[r][k]);
 }
 
 namespace detail {
 
-void evaluate_split(const StudyParameters& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
+LegTable leg_table(const StudyParameters& P) noexcept {
+  LegTable T;
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const Complex d = P.platform[i][k] - P.base[i][k], c = P.platform[i][k] + P.base[i][k];
+      T.dr[k][i] = d.real();
+      T.di[k][i] = d.imag();
+      T.cr[k][i] = c.real();
+      T.ci[k][i] = c.imag();
+    }
+    T.lr[i] = P.length_sq[i].real();
+    T.li[i] = P.length_sq[i].imag();
+  }
+  return T;
+}
+
+void evaluate_split(const LegTable& P, const StudyVector& chart, const StudyVector& x, StudyVector& F,
                     SplitMatrix& J, Quat* legs) noexcept {
   const Complex* e = x.data();
   const Complex* g = x.data() + 4;
-  const auto set = [&J](int r, int k, const Complex& v) {
-    J.re[r][k] = v.real();
-    J.im[r][k] = v.imag();
-  };
   const Complex ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
   F[0] = e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3];
   for (int k = 0; k < 4; ++k) {
-    set(0, k, g[k]);
-    set(0, 4 + k, e[k]);
+    J.re[0][k] = g[k].real();
+    J.im[0][k] = g[k].imag();
+    J.re[0][4 + k] = e[k].real();
+    J.im[0][4 + k] = e[k].imag();
   }
+  double er[4], ei[4], gr[4], gi[4];
+  for (int k = 0; k < 4; ++k) {
+    er[k] = e[k].real();
+    ei[k] = e[k].imag();
+    gr[k] = g[k].real();
+    gi[k] = g[k].imag();
+  }
+  // The six legs as lanes: w = g + e p - b e and ge = b w - w p (see leg_terms, leg_gradient_e),
+  // written out in real arithmetic. Products: (a + i b)(c + i d) = (ac - bd) + i(ad + bc).
+  alignas(16) double wr[4][6], wi[4][6], jr[8][6], ji[8][6], fr[6], fi[6];
+  const auto& dr = P.dr;
+  const auto& di = P.di;
+  const auto& cr = P.cr;
+  const auto& ci = P.ci;
   for (int i = 0; i < 6; ++i) {
-    Quat w, ge;
-    const ComplexPoint d = P.platform[i] - P.base[i], c = P.platform[i] + P.base[i];
-    leg_terms(e, g, d, c, w);
-    leg_gradient_e(w, d, c, ge);
-    if (legs) legs[i] = w;
-    F[1 + i] = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] - P.length_sq[i] * ee;
+    // w0 = g0 - (e1 d0 + e2 d1 + e3 d2)
+    wr[0][i] = gr[0] - (er[1] * dr[0][i] - ei[1] * di[0][i] + er[2] * dr[1][i] - ei[2] * di[1][i] +
+                        er[3] * dr[2][i] - ei[3] * di[2][i]);
+    wi[0][i] = gi[0] - (er[1] * di[0][i] + ei[1] * dr[0][i] + er[2] * di[1][i] + ei[2] * dr[1][i] +
+                        er[3] * di[2][i] + ei[3] * dr[2][i]);
+    // w1 = g1 + e0 d0 + (e2 c2 - e3 c1), and cyclically
+    wr[1][i] = gr[1] + er[0] * dr[0][i] - ei[0] * di[0][i] + (er[2] * cr[2][i] - ei[2] * ci[2][i]) -
+               (er[3] * cr[1][i] - ei[3] * ci[1][i]);
+    wi[1][i] = gi[1] + er[0] * di[0][i] + ei[0] * dr[0][i] + (er[2] * ci[2][i] + ei[2] * cr[2][i]) -
+               (er[3] * ci[1][i] + ei[3] * cr[1][i]);
+    wr[2][i] = gr[2] + er[0] * dr[1][i] - ei[0] * di[1][i] + (er[3] * cr[0][i] - ei[3] * ci[0][i]) -
+               (er[1] * cr[2][i] - ei[1] * ci[2][i]);
+    wi[2][i] = gi[2] + er[0] * di[1][i] + ei[0] * dr[1][i] + (er[3] * ci[0][i] + ei[3] * cr[0][i]) -
+               (er[1] * ci[2][i] + ei[1] * cr[2][i]);
+    wr[3][i] = gr[3] + er[0] * dr[2][i] - ei[0] * di[2][i] + (er[1] * cr[1][i] - ei[1] * ci[1][i]) -
+               (er[2] * cr[0][i] - ei[2] * ci[0][i]);
+    wi[3][i] = gi[3] + er[0] * di[2][i] + ei[0] * dr[2][i] + (er[1] * ci[1][i] + ei[1] * cr[1][i]) -
+               (er[2] * ci[0][i] + ei[2] * cr[0][i]);
+  }
+  const double eer = ee.real(), eei = ee.imag();
+  for (int i = 0; i < 6; ++i) {
+    const double w0r = wr[0][i], w0i = wi[0][i], w1r = wr[1][i], w1i = wi[1][i];
+    const double w2r = wr[2][i], w2i = wi[2][i], w3r = wr[3][i], w3i = wi[3][i];
+    // ge0 = w1 d0 + w2 d1 + w3 d2
+    const double g0r = w1r * dr[0][i] - w1i * di[0][i] + w2r * dr[1][i] - w2i * di[1][i] + w3r * dr[2][i] - w3i * di[2][i];
+    const double g0i = w1r * di[0][i] + w1i * dr[0][i] + w2r * di[1][i] + w2i * dr[1][i] + w3r * di[2][i] + w3i * dr[2][i];
+    // ge1 = -w0 d0 + (c1 w3 - c2 w2), and cyclically
+    const double g1r = -(w0r * dr[0][i] - w0i * di[0][i]) + (cr[1][i] * w3r - ci[1][i] * w3i) - (cr[2][i] * w2r - ci[2][i] * w2i);
+    const double g1i = -(w0r * di[0][i] + w0i * dr[0][i]) + (cr[1][i] * w3i + ci[1][i] * w3r) - (cr[2][i] * w2i + ci[2][i] * w2r);
+    const double g2r = -(w0r * dr[1][i] - w0i * di[1][i]) + (cr[2][i] * w1r - ci[2][i] * w1i) - (cr[0][i] * w3r - ci[0][i] * w3i);
+    const double g2i = -(w0r * di[1][i] + w0i * dr[1][i]) + (cr[2][i] * w1i + ci[2][i] * w1r) - (cr[0][i] * w3i + ci[0][i] * w3r);
+    const double g3r = -(w0r * dr[2][i] - w0i * di[2][i]) + (cr[0][i] * w2r - ci[0][i] * w2i) - (cr[1][i] * w1r - ci[1][i] * w1i);
+    const double g3i = -(w0r * di[2][i] + w0i * dr[2][i]) + (cr[0][i] * w2i + ci[0][i] * w2r) - (cr[1][i] * w1i + ci[1][i] * w1r);
+    const double Lr = P.lr[i], Li = P.li[i];
+    // F = w.w - L^2 e.e
+    fr[i] = w0r * w0r - w0i * w0i + w1r * w1r - w1i * w1i + w2r * w2r - w2i * w2i + w3r * w3r - w3i * w3i -
+            (Lr * eer - Li * eei);
+    fi[i] = 2.0 * (w0r * w0i + w1r * w1i + w2r * w2i + w3r * w3i) - (Lr * eei + Li * eer);
+    // dF/de = 2 (ge - L^2 e), dF/dg = 2 w
+    jr[0][i] = 2.0 * (g0r - (Lr * er[0] - Li * ei[0]));
+    ji[0][i] = 2.0 * (g0i - (Lr * ei[0] + Li * er[0]));
+    jr[1][i] = 2.0 * (g1r - (Lr * er[1] - Li * ei[1]));
+    ji[1][i] = 2.0 * (g1i - (Lr * ei[1] + Li * er[1]));
+    jr[2][i] = 2.0 * (g2r - (Lr * er[2] - Li * ei[2]));
+    ji[2][i] = 2.0 * (g2i - (Lr * ei[2] + Li * er[2]));
+    jr[3][i] = 2.0 * (g3r - (Lr * er[3] - Li * ei[3]));
+    ji[3][i] = 2.0 * (g3i - (Lr * ei[3] + Li * er[3]));
     for (int k = 0; k < 4; ++k) {
-      set(1 + i, k, 2.0 * (ge[k] - P.length_sq[i] * e[k]));
-      set(1 + i, 4 + k, 2.0 * w[k]);
+      jr[4 + k][i] = 2.0 * wr[k][i];
+      ji[4 + k][i] = 2.0 * wi[k][i];
     }
   }
+  for (int i = 0; i < 6; ++i) {
+    F[1 + i] = Complex(fr[i], fi[i]);
+    for (int k = 0; k < 8; ++k) {
+      J.re[1 + i][k] = jr[k][i];
+      J.im[1 + i][k] = ji[k][i];
+    }
+    if (legs)
+      for (int k = 0; k < 4; ++k) legs[i][k] = Complex(wr[k][i], wi[k][i]);
+  }
   F[7] = chart.cwiseProduct(x).sum() - Complex(1.0);
-  for (int k = 0; k < 8; ++k) set(7, k, chart[k]);
+  for (int k = 0; k < 8; ++k) {
+    J.re[7][k] = chart[k].real();
+    J.im[7][k] = chart[k].imag();
+  }
 }
 
 namespace {

@@ -212,6 +212,7 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
     StudyVector v1;
     if (ok) {
       const StudyParameters P = H.at(s1);
+      const detail::LegTable legs_P = detail::leg_table(P);
       detail::LuFactor lu;
       StudyVector x_factored;
       std::array<detail::Quat, 6> legs;  // at x_factored
@@ -219,7 +220,7 @@ PathResult track_path(const StudyParameters& start, const StudyParameters& targe
       for (int k = 0; k < 3 && ok && !converged; ++k) {
         StudyVector F;
         detail::SplitMatrix J;
-        detail::evaluate_split(P, chart, xp, F, J, legs.data());
+        detail::evaluate_split(legs_P, chart, xp, F, J, legs.data());
         if (!lu.factor(J)) {
           ok = false;
           break;
