@@ -109,7 +109,7 @@ struct History {
         if (j == 1 && z[i] == z[i - 1]) {
           next[i] = v[i / 2];
         } else {
-          next[i] = (q[i] - q[i - 1]) / (z[i] - z[i - j]);
+          next[i] = (q[i] - q[i - 1]) * (1.0 / (z[i] - z[i - j]));  // one division, not sixteen
         }
       }
       for (int i = j; i < n; ++i) q[i] = next[i];

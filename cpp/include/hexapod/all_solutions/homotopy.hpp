@@ -93,7 +93,7 @@ struct PathTrackerOptions {
 /// P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)) (the gamma trick: the path in
 /// parameter space is a complex arc that misses the discriminant with probability one).
 /// No allocation, no exceptions (tests/cpp/realtime), at most max_steps steps; but a path takes
-/// ~0.2 ms: not for a control cycle.
+/// ~0.12 ms: not for a control cycle.
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                       Complex gamma, const StudyVector& x0, const PathTrackerOptions& options = {}) noexcept;
 
