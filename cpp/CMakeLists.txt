@@ -57,6 +57,11 @@ if(HEXAPOD_BUILD_PYTHON)
   file(GLOB HEXAPOD_BINDING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp")
   pybind11_add_module(_core ${HEXAPOD_BINDING_SOURCES})
   target_link_libraries(_core PRIVATE hexapod)
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    # The core library is linked in statically with default visibility: bind its calls inside the
+    # module directly instead of through the PLT (measurable in the per-pose batch loops).
+    target_link_options(_core PRIVATE "LINKER:-Bsymbolic")
+  endif()
   if(TARGET hexapod_nlopt)
     target_link_libraries(_core PRIVATE hexapod_nlopt)
     target_compile_definitions(_core PRIVATE HEXAPOD_WITH_NLOPT=1)

@@ -37,43 +37,10 @@ void throw_bad_pose(const char* name, py::ssize_t k, bool single) {
   throw InvalidArgument(s.str());
 }
 
-namespace {
-
-/// Rotation check of the batch path: unit, orthogonal columns with det +1, within `tolerance`
-/// (the same test as rotation_defect(), written out for the hot loop). NaN fails every comparison.
-inline bool is_rotation(const Matrix3d& r, double tolerance) noexcept {
-  const Vector3d a = r.col(0), b = r.col(1), c = r.col(2);
-  const double worst = std::max({std::abs(a.squaredNorm() - 1.0), std::abs(b.squaredNorm() - 1.0),
-                                 std::abs(c.squaredNorm() - 1.0), std::abs(a.dot(b)), std::abs(a.dot(c)),
-                                 std::abs(b.dot(c)), std::abs(a.cross(b).dot(c) - 1.0)});
-  return worst <= tolerance;
-}
-
-}  // namespace
-
-bool PoseBatch::read(py::ssize_t k, Pose& pose) const noexcept {
-  const double* p = data.data() + k * (matrices ? 16 : 6);
-  if (matrices) {
-    // Straight from the row-major buffer (no 4x4 temporary): this loop is the batch hot path.
-    Pose read;
-    read.rotation << p[0], p[1], p[2], p[4], p[5], p[6], p[8], p[9], p[10];
-    read.translation << p[3], p[7], p[11];
-    constexpr double tolerance = 1e-6;
-    const bool last_row = std::abs(p[12]) <= tolerance && std::abs(p[13]) <= tolerance &&
-                          std::abs(p[14]) <= tolerance && std::abs(p[15] - 1.0) <= tolerance;
-    if (!last_row || !read.translation.allFinite() || !is_rotation(read.rotation, tolerance)) return false;
-    pose = read;
-    return true;
-  }
-  const Eigen::Map<const Vector6d> x(p);
-  if (!x.allFinite()) return false;
-  pose = pose_from_xyz_rpy(x);
-  return true;
-}
-
 PoseBatch pose_batch(const py::handle& object, const char* name) {
   PoseBatch batch;
   batch.data = as_array(object, name);
+  batch.values = batch.data.data();
   const Array& a = batch.data;
   if (a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4) {
     batch.single = true, batch.count = 1;

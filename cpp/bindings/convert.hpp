@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,14 +34,41 @@ Pose pose_from_object(const py::handle& object, const char* name = "pose");
 py::array_t<double> pose_to_array(const Pose& pose);
 
 /// A batch of poses: (4,4), (N,4,4), (6,) or (N,6). `single` tells whether one pose was given.
-/// Reading happens in C++ with the GIL released by the caller-supplied loop; see for_each_pose().
+/// read() is inline: it is the per-pose hot path of every batch loop (run with the GIL released).
 struct PoseBatch {
   Array data;
+  const double* values = nullptr;  ///< data.data(), fetched once
   py::ssize_t count = 0;
   bool single = false;
   bool matrices = true;  ///< 4x4 matrices (else xyz + rpy rows)
   /// Pose k; returns false (and leaves `pose` untouched) when it is not finite or not rigid.
-  bool read(py::ssize_t k, Pose& pose) const noexcept;
+  bool read(py::ssize_t k, Pose& pose) const noexcept {
+    const double* p = values + k * (matrices ? 16 : 6);
+    if (matrices) {
+      if (!is_rigid_row_major(p)) return false;
+      // Straight from the row-major buffer into the column-major pose.
+      pose.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>, 0, Eigen::OuterStride<4>>(p);
+      pose.translation << p[3], p[7], p[11];
+      return true;
+    }
+    const Eigen::Map<const Vector6d> x(p);
+    if (!x.allFinite()) return false;
+    pose = pose_from_xyz_rpy(x);
+    return true;
+  }
+
+  /// Rigid within 1e-6: last row (0, 0, 0, 1), R R^T = I (the same as R^T R = I, and the rows are
+  /// contiguous) and det R = 1, finite translation. Every test is `|d| <= tolerance`, which a NaN
+  /// fails; `&` instead of `&&` keeps the hot loop free of branches.
+  static bool is_rigid_row_major(const double* p) noexcept {
+    constexpr double tolerance = 1e-6;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>, 0, Eigen::OuterStride<4>> R(p);
+    const Eigen::Matrix3d gram_defect = R * R.transpose() - Eigen::Matrix3d::Identity();
+    const Eigen::Vector4d last_row_defect(p[12], p[13], p[14], p[15] - 1.0);
+    return (gram_defect.array().abs() <= tolerance).all() & (last_row_defect.array().abs() <= tolerance).all() &
+           (std::abs(R.determinant() - 1.0) <= tolerance) & std::isfinite(p[3]) & std::isfinite(p[7]) &
+           std::isfinite(p[11]);
+  }
 };
 PoseBatch pose_batch(const py::handle& object, const char* name = "poses");
 

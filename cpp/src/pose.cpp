@@ -29,8 +29,6 @@ Eigen::Matrix4d Pose::matrix() const noexcept {
   return m;
 }
 
-bool Pose::is_finite() const noexcept { return translation.allFinite() && rotation.allFinite(); }
-
 Pose pose_from_matrix(const Eigen::Matrix4d& matrix) noexcept {
   Pose out;
   out.rotation = matrix.topLeftCorner<3, 3>();

@@ -27,6 +27,7 @@ POSE_METHODS = ["inverse_kinematics", "jacobian", "metrics", "check_constraints"
 BAD_POSES = [
     ("nan translation", with_entry(HOME, (0, 3), np.nan), "poses: " + NOT_A_POSE),
     ("inf rotation", with_entry(HOME, (1, 1), np.inf), "poses: " + NOT_A_POSE),
+    ("nan rotation", with_entry(HOME, (2, 2), np.nan), "poses: " + NOT_A_POSE),
     ("non-orthonormal", with_entry(HOME, (0, 1), 0.01), "poses: " + NOT_A_POSE),
     ("reflection", np.diag([1.0, 1.0, -1.0, 1.0]), "poses: " + NOT_A_POSE),
     ("bad last row", with_entry(HOME, (3, 0), 0.5), "poses: " + NOT_A_POSE),
@@ -52,6 +53,16 @@ def test_bad_pose_in_a_batch_names_its_index():
     poses = np.stack([HOME, HOME, with_entry(HOME, (2, 3), np.inf)])
     with pytest.raises(hx.HexapodError, match=r"^poses\[2\]: " + NOT_A_POSE):
         S.inverse_kinematics(poses)
+
+
+@pytest.mark.parametrize("entry", [(i, j) for i in range(4) for j in range(4)])
+def test_nan_anywhere_in_a_batch_matrix_is_refused(entry):
+    """Every entry of every matrix is checked, also when the others are fine (a NaN once slipped past
+    a max() over the rigidity defects and the IK answered with stale lengths)."""
+    poses = np.stack([HOME, with_entry(HOME, entry, np.nan)])
+    for method in POSE_METHODS:
+        with pytest.raises(hx.HexapodError, match=r"^poses\[1\]: " + NOT_A_POSE):
+            getattr(S, method)(poses)
 
 
 def test_accepted_dtypes_and_layouts_are_converted():

@@ -28,7 +28,7 @@ struct Pose {
   /// The 4x4 homogeneous matrix.
   Eigen::Matrix4d matrix() const noexcept;
   /// True when every entry is finite.
-  bool is_finite() const noexcept;
+  bool is_finite() const noexcept { return translation.allFinite() && rotation.allFinite(); }
 };
 
 /// Reads a 4x4 homogeneous matrix (no validation; see is_rigid_matrix()).
