@@ -63,6 +63,30 @@ TEST_CASE("study system: Jacobian matches central finite differences") {
   }
 }
 
+TEST_CASE("8x8 complex LU (solve_linear) agrees with Eigen, pivoting included") {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n;
+  const int count = samples(50) * 4;
+  for (int trial = 0; trial < count; ++trial) {
+    StudyMatrix A = StudyMatrix::NullaryExpr([&] { return Complex(n(rng), n(rng)); });
+    // Every fourth matrix has zeros where an unpivoted elimination would divide by them.
+    if (trial % 4 == 1) A.row(0).head<4>().setZero();
+    if (trial % 4 == 2) A.diagonal().setZero();
+    if (trial % 4 == 3) A.col(0).head<7>().setZero();
+    const StudyVector b = StudyVector::NullaryExpr([&] { return Complex(n(rng), n(rng)); });
+    const StudyVector reference = Eigen::PartialPivLU<StudyMatrix>(A).solve(b);
+    StudyMatrix A_copy = A;
+    StudyVector y = b;
+    REQUIRE(all_solutions::solve_linear(A_copy, y));
+    CHECK((y - reference).norm() <= 1e-10 * (1.0 + reference.norm()));
+    CHECK((A * y - b).norm() <= 1e-10 * (1.0 + b.norm()));
+  }
+  StudyMatrix singular = StudyMatrix::Identity();
+  singular(5, 5) = 0.0;
+  StudyVector b = StudyVector::Ones();
+  CHECK_FALSE(all_solutions::solve_linear(singular, b));
+}
+
 TEST_CASE("stored start system: 40 distinct solutions of a complex instance") {
   const auto& S = all_solutions::stored_start_system();
   REQUIRE(S.solutions.size() == 40u);
