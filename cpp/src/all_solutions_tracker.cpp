@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/LU>
 
 #include "all_solutions_internal.hpp"
 
@@ -36,14 +35,7 @@ struct Homotopy {
     }
     return P;
   }
-  // dF/ds at (x, s).
-  StudyVector dF_ds(const StudyVector& x, const StudyParameters& P, double s) const noexcept {
-    std::array<detail::Quat, 6> legs;
-    for (int i = 0; i < 6; ++i)
-      detail::leg_terms(x.data(), x.data() + 4, P.platform[i] - P.base[i], P.platform[i] + P.base[i], legs[i]);
-    return dF_ds(x, legs.data(), s);
-  }
-  // The same with the w_i of the legs at x given (evaluate_split computes them).
+  // dF/ds at (x, s), given the leg terms w_i at x (evaluate_split computes them).
   StudyVector dF_ds(const StudyVector& x, const detail::Quat* legs, double s) const noexcept {
     StudyVector Fs = StudyVector::Zero();
     const Complex* e = x.data();
@@ -60,12 +52,15 @@ struct Homotopy {
   }
   // Velocity dx/ds; false when F_x is singular.
   bool velocity(const StudyVector& x, double s, StudyVector& v) const noexcept {
-    const StudyParameters P = at(s);
     StudyVector F;
-    StudyMatrix J;
-    evaluate_with_jacobian(P, chart, x, F, J);
-    v = -dF_ds(x, P, s);
-    return solve_linear(J, v);
+    detail::SplitMatrix J;
+    std::array<detail::Quat, 6> legs;
+    detail::evaluate_split(detail::leg_table(at(s)), chart, x, F, J, legs.data());
+    detail::LuFactor lu;
+    if (!lu.factor(J)) return false;
+    v = -dF_ds(x, legs.data(), s);
+    lu.solve(v);
+    return true;
   }
 };
 
@@ -128,12 +123,15 @@ double relative(const StudyVector& dx, const StudyVector& x) noexcept { return d
 double newton(const StudyParameters& P, const StudyVector& chart, StudyVector& x, int max_iterations, double tolerance,
               double first_step_limit) noexcept {
   double r = HUGE_VAL;
+  const detail::LegTable legs = detail::leg_table(P);
   for (int k = 0; k < max_iterations; ++k) {
     StudyVector F;
-    StudyMatrix J;
-    evaluate_with_jacobian(P, chart, x, F, J);
+    detail::SplitMatrix J;
+    detail::evaluate_split(legs, chart, x, F, J);
+    detail::LuFactor lu;
+    if (!lu.factor(J)) return HUGE_VAL;
     StudyVector dx = -F;
-    if (!solve_linear(J, dx)) return HUGE_VAL;
+    lu.solve(dx);
     x += dx;
     r = relative(dx, x);
     if (!std::isfinite(r) || (k == 0 && r > first_step_limit)) return HUGE_VAL;
@@ -151,12 +149,22 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Path
                   PathResult& result) noexcept {
   const StudyVector& x = result.x;
   StudyVector F;
-  StudyMatrix J;
-  evaluate_with_jacobian(P, chart, x, F, J);
-  const Eigen::PartialPivLU<StudyMatrix> lu(J);
-  const StudyMatrix inverse = lu.inverse();
-  result.condition = J.norm() * inverse.norm();
-  if (!std::isfinite(result.condition)) result.condition = HUGE_VAL;
+  detail::SplitMatrix J;
+  detail::evaluate_split(detail::leg_table(P), chart, x, F, J);
+  double norm_sq = 0.0, inverse_norm_sq = 0.0;  // Frobenius norms of J and J^-1
+  for (int r = 0; r < 8; ++r)
+    for (int k = 0; k < 8; ++k) norm_sq += J.re[r][k] * J.re[r][k] + J.im[r][k] * J.im[r][k];
+  detail::LuFactor lu;
+  result.condition = HUGE_VAL;
+  if (lu.factor(J)) {
+    for (int k = 0; k < 8; ++k) {  // column k of J^-1
+      StudyVector column = StudyVector::Unit(k);
+      lu.solve(column);
+      inverse_norm_sq += column.squaredNorm();
+    }
+    result.condition = std::sqrt(norm_sq * inverse_norm_sq);
+    if (!std::isfinite(result.condition)) result.condition = HUGE_VAL;
+  }
   // A point on the component at infinity (e = 0, g.g = 0) is singular: a nonsingular end point is a
   // finite solution however large its (complex) translation.
   const bool singular = result.condition > options.singular_condition;
