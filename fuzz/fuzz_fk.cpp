@@ -10,37 +10,17 @@
 #include "hexapod/errors.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
 #include "make_geometry.hpp"
+#include "make_options.hpp"
 
 using namespace hexapod;
 using hexapod::fuzz::FuzzInput;
-
-namespace {
-
-FkOptions make_options(FuzzInput& in) {
-  FkOptions o;
-  o.formulation = static_cast<Formulation>(in.byte() % (kNumFormulations + 1));  // one out of range
-  o.algorithm = static_cast<Algorithm>(in.byte() % (kNumAlgorithms + 1));
-  if (in.byte() & 1) {  // non-default bounds and tolerances, sometimes hostile
-    o.max_iterations = static_cast<int>(in.byte()) - 8;
-    o.max_evaluations = static_cast<int>(in.u16() % 20000) - 8;
-    o.residual_tolerance = in.log_number(1e-16, 1e-3);
-    o.step_tolerance = in.log_number(1e-18, 1e-6);
-    o.accept_tolerance = in.log_number(1e-12, 1e-3);
-    o.near_singular_sigma = in.log_number(1e-12, 1e-1);
-    o.check_stroke = in.byte() & 1;
-    o.compute_sigma_min = in.byte() & 1;
-  }
-  return o;
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FuzzInput in(data, size);
   double scale = 1.0;
   const std::optional<StewartPlatform> hexa = hexapod::fuzz::make_platform(in, scale);
   if (!hexa) return 0;
-  const FkOptions options = make_options(in);
+  const FkOptions options = hexapod::fuzz::make_fk_options(in);
   const bool options_ok = check_fk_options(options) == Status::Ok;
   std::optional<ForwardKinematics> fk;
   try {

@@ -10,47 +10,12 @@
 #include "hexapod/errors.hpp"
 #include "hexapod/guideway.hpp"
 #include "hexapod/metrics.hpp"
+#include "make_geometry.hpp"
 
 using namespace hexapod;
 using hexapod::fuzz::FuzzInput;
 
 namespace {
-
-std::optional<GuidewayHexapod> make_hexapod(FuzzInput& in, double& scale) {
-  const uint8_t mode = in.byte() % 2;
-  scale = in.log_number(1e-3, 1e3);
-  try {
-    if (mode == 0) {
-      GuidewayParameters p;
-      p.strut_length = scale * in.number(0.1, 3.0);
-      p.outer_radius = scale * in.number(0.1, 3.0);
-      p.inner_radius = scale * in.number(0.01, 3.0);
-      p.height = scale * in.number(-1.0, 1.0);
-      p.rail_distance = scale * in.number(0.0, 0.5);
-      p.platform_radius = scale * in.number(0.1, 2.0);
-      p.beta = in.number(0.0, 2.2);
-      p.tool_length = scale * in.number(-1.0, 1.0);
-      p.joint_half_angle = in.number(0.0, 4.0);
-      p.strut_diameter = scale * in.number(0.0, 0.1);
-      return GuidewayHexapod::from_parameters(p);
-    }
-    GuidewayGeometry g;
-    for (int i = 0; i < kNumLegs; ++i)
-      for (int r = 0; r < 3; ++r) {
-        g.guide_start(r, i) = scale * in.number(-2.0, 2.0);
-        g.guide_end(r, i) = scale * in.number(-2.0, 2.0);
-        g.platform_anchors(r, i) = scale * in.number(-1.0, 1.0);
-      }
-    g.strut_length = scale * in.number(0.0, 3.0);
-    g.tool_offset = scale * Vector3d(in.number(-1, 1), in.number(-1, 1), in.number(-1, 1));
-    g.branch = static_cast<SliderBranch>(in.byte() % 3);  // 2 is out of range: must be rejected
-    g.joint_limits.base_half_angle = in.number(0.0, 4.0);
-    g.joint_limits.platform_half_angle = in.number(0.0, 4.0);
-    return GuidewayHexapod(g);
-  } catch (const InvalidGeometry&) {
-    return std::nullopt;
-  }
-}
 
 void check_pose(const GuidewayHexapod& hexa, const Pose& T, double scale) {
   const bool finite_pose = T.is_finite();
@@ -101,7 +66,7 @@ void check_pose(const GuidewayHexapod& hexa, const Pose& T, double scale) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FuzzInput in(data, size);
   double scale = 1.0;
-  const std::optional<GuidewayHexapod> hexa = make_hexapod(in, scale);
+  const std::optional<GuidewayHexapod> hexa = hexapod::fuzz::make_guideway(in, scale);
   if (!hexa) return 0;
   HEXAPOD_FUZZ_CHECK(std::isfinite(hexa->characteristic_length()) && hexa->characteristic_length() > 0.0);
   HEXAPOD_FUZZ_CHECK(hexa->guide_lengths().allFinite() && (hexa->guide_lengths().array() > 0.0).all());

@@ -1,10 +1,12 @@
 #pragma once
 // A Stewart platform from fuzz bytes: the paper's parametrisation, a general 6-6 geometry, or one
-// with near-coincident anchors, at a size from 1e-3 to 1e3 (or a hostile one).
+// with near-coincident anchors, at a size from 1e-3 to 1e3 (or a hostile one); and a guideway
+// hexapod (the paper's parametrisation or a general geometry, also with an out-of-range branch).
 #include <optional>
 
 #include "fuzz_input.hpp"
 #include "hexapod/errors.hpp"
+#include "hexapod/guideway.hpp"
 #include "hexapod/stewart.hpp"
 
 namespace hexapod::fuzz {
@@ -48,6 +50,43 @@ inline std::optional<StewartPlatform> make_platform(FuzzInput& in, double& scale
     return StewartPlatform(g);
   } catch (const InvalidGeometry&) {
     return std::nullopt;  // the only exception the set-up path may throw
+  }
+}
+
+/// The guideway hexapod, or nullopt when the set-up path refused it with InvalidGeometry.
+inline std::optional<GuidewayHexapod> make_guideway(FuzzInput& in, double& scale) {
+  const uint8_t mode = in.byte() % 2;
+  scale = in.log_number(1e-3, 1e3);
+  try {
+    if (mode == 0) {
+      GuidewayParameters p;
+      p.strut_length = scale * in.number(0.1, 3.0);
+      p.outer_radius = scale * in.number(0.1, 3.0);
+      p.inner_radius = scale * in.number(0.01, 3.0);
+      p.height = scale * in.number(-1.0, 1.0);
+      p.rail_distance = scale * in.number(0.0, 0.5);
+      p.platform_radius = scale * in.number(0.1, 2.0);
+      p.beta = in.number(0.0, 2.2);
+      p.tool_length = scale * in.number(-1.0, 1.0);
+      p.joint_half_angle = in.number(0.0, 4.0);
+      p.strut_diameter = scale * in.number(0.0, 0.1);
+      return GuidewayHexapod::from_parameters(p);
+    }
+    GuidewayGeometry g;
+    for (int i = 0; i < kNumLegs; ++i)
+      for (int r = 0; r < 3; ++r) {
+        g.guide_start(r, i) = scale * in.number(-2.0, 2.0);
+        g.guide_end(r, i) = scale * in.number(-2.0, 2.0);
+        g.platform_anchors(r, i) = scale * in.number(-1.0, 1.0);
+      }
+    g.strut_length = scale * in.number(0.0, 3.0);
+    g.tool_offset = scale * Vector3d(in.number(-1, 1), in.number(-1, 1), in.number(-1, 1));
+    g.branch = static_cast<SliderBranch>(in.byte() % 3);  // 2 is out of range: must be rejected
+    g.joint_limits.base_half_angle = in.number(0.0, 4.0);
+    g.joint_limits.platform_half_angle = in.number(0.0, 4.0);
+    return GuidewayHexapod(g);
+  } catch (const InvalidGeometry&) {
+    return std::nullopt;
   }
 }
 

@@ -133,9 +133,13 @@ def _check(value: Any, kind: str, where: str) -> Any:
     def number(v: Any, what: str) -> float:
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             raise GeometryFileError(f"{what} must be a number (got {v!r})")
-        if not math.isfinite(v):
+        try:
+            x = float(v)
+        except OverflowError:  # an integer beyond the float range (found by fuzz_geometry_file)
+            raise GeometryFileError(f"{what} must be finite (got an integer of {len(str(abs(v)))} digits)") from None
+        if not math.isfinite(x):
             raise GeometryFileError(f"{what} must be finite (got {v!r})")
-        return float(v)
+        return x
 
     if kind in ("length", "positive", "nonneg", "angle"):
         v = number(value, where)
@@ -213,7 +217,11 @@ def load_geometry(path: str | Path) -> GeometryFile:
     path = Path(path)
     try:
         raw = tomllib.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as error:  # found by fuzz_geometry_file: was a bare UnicodeDecodeError
+        raise GeometryFileError(f"{path}: not UTF-8 text (TOML files are UTF-8): byte {error.start}") from None
     except tomllib.TOMLDecodeError as error:
+        raise GeometryFileError(f"{path}: not valid TOML: {error}") from None
+    except ValueError as error:  # e.g. an integer of more than 4300 digits (found by fuzz_geometry_file)
         raise GeometryFileError(f"{path}: not valid TOML: {error}") from None
     except OSError as error:
         raise GeometryFileError(f"{path}: cannot read: {error.strerror}") from None
@@ -225,6 +233,12 @@ def load_geometry(path: str | Path) -> GeometryFile:
     return spec
 
 
+# TOML basic strings: backslash and quote escaped, and every control character (a raw newline in a
+# name made the saved file unreadable; found by fuzz_geometry_file).
+_TOML_ESCAPES = {"\\": "\\\\", '"': '\\"', "\b": "\\b", "\t": "\\t", "\n": "\\n", "\f": "\\f", "\r": "\\r"}
+_TOML_ESCAPES.update({chr(c): f"\\u{c:04x}" for c in [*range(0x20), 0x7F] if chr(c) not in _TOML_ESCAPES})
+
+
 def _toml_value(value: Any) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -232,7 +246,7 @@ def _toml_value(value: Any) -> str:
         text = repr(float(value))
         return text if ("." in text or "e" in text or "n" in text) else text + ".0"
     if isinstance(value, str):
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        return '"' + "".join(_TOML_ESCAPES.get(c, c) for c in value) + '"'
     if isinstance(value, list):
         if value and isinstance(value[0], list):
             return "[\n" + "".join(f"  {_toml_value(v)},\n" for v in value) + "]"
