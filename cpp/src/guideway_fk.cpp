@@ -25,7 +25,11 @@ Status GuidewayForwardKinematics::solve(const LegVector& s, const Pose& guess, c
   out = FkResult{};
   out.T_base_platform = guess;
   out.residual_norm = out.sigma_min = std::numeric_limits<double>::quiet_NaN();
-  if (!s.allFinite()) return out.status = Status::InvalidInput;
+  // Bad options or guess are InvalidInput before the stroke is looked at, as in ForwardKinematics
+  // (found by fuzz_guideway_fk: out-of-range sliders with a NaN guess answered Unreachable).
+  if (!s.allFinite() || check_fk_options(options) != Status::Ok || !guess.is_finite() ||
+      rotation_defect(guess.rotation) > 1e-6)
+    return out.status = Status::InvalidInput;
   if (options.check_stroke && ((s.array() < 0.0).any() || (s.array() > 1.0).any()))
     return out.status = Status::Unreachable;
   detail::FkModel model;

@@ -22,8 +22,8 @@ void require(bool ok, const std::string& field, double value, const char* rule) 
   if (!ok) throw InvalidOptions(field + " " + rule + " (got " + detail::number(value) + ")");
 }
 
-int points_along(double lower, double upper, double step) {
-  return static_cast<int>(std::floor((upper - lower) / step + kGridSlack)) + 1;
+double points_along(double lower, double upper, double step) {
+  return std::floor((upper - lower) / step + kGridSlack) + 1.0;
 }
 
 }  // namespace
@@ -44,6 +44,9 @@ const char* to_string(PointLimit limit) noexcept {
 
 void validate(const WorkspaceOptions& o) {
   require(std::isfinite(o.step) && o.step > 0.0, "step", o.step, "must be finite and > 0");
+  // A bigger step than any coordinate is meaningless, and step^3 (the volume) would overflow
+  // (found by fuzz_workspace: step 2e307 gave volume = inf).
+  require(o.step <= kMaxCoordinate, "step", o.step, "must be <= 1e100 (the largest accepted coordinate)");
   require(std::isfinite(o.cone_half_angle) && o.cone_half_angle > 0.0 && o.cone_half_angle < M_PI / 2,
           "cone_half_angle", o.cone_half_angle, "must lie in (0, pi/2) rad, i.e. (0, 90) deg");
   require(o.tilt_levels >= 0 && o.tilt_levels <= 1000, "tilt_levels", o.tilt_levels, "must lie in [0, 1000]");
@@ -128,13 +131,20 @@ namespace detail {
 GridLayout grid_layout(const Vector3d& lower, const Vector3d& upper, double step) {
   GridLayout layout;
   layout.origin = lower;
+  // Counts in double first, cast to int only once the total is known to be small (a huge count
+  // was cast to int before the check: undefined). An empty box (auto bounds of legs whose reaches
+  // never meet) has no grid point; it was a negative shape. Both found by fuzz_workspace.
+  std::array<double, 3> count;
   double points = 1.0;
   for (int k = 0; k < 3; ++k) {
-    layout.shape[k] = points_along(lower[k], upper[k], step);
-    points *= layout.shape[k];
+    const double along = points_along(lower[k], upper[k], step);
+    count[k] = along >= 1.0 ? along : 0.0;
   }
+  if (count[0] == 0.0 || count[1] == 0.0 || count[2] == 0.0) count = {0.0, 0.0, 0.0};
+  for (double c : count) points *= c;
   if (!(points <= kMaxGridPoints))
     throw InvalidOptions("step " + number(step) + " gives more than 50 million grid points in the bounds");
+  for (int k = 0; k < 3; ++k) layout.shape[k] = static_cast<int>(count[k]);
   return layout;
 }
 

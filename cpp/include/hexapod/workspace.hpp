@@ -119,7 +119,9 @@ struct WorkspaceProgress {
 
 /// A box that holds every reachable tool point of the platform above its base (the tool tip at or
 /// above the lowest base joint / guideway end): the intersection of the boxes around each leg's
-/// reach (type 1: l_max + |p_i|; type 2: the guideway segment swept by l + |p_i|).
+/// reach (type 1: l_max + |p_i|; type 2: the guideway segment swept by l + |p_i|). The box is
+/// empty (lower > upper) when the reaches do not meet: evaluate_workspace() then answers an empty
+/// grid (shape 0 x 0 x 0, volume 0).
 std::array<Vector3d, 2> default_bounds(const StewartPlatform& hexapod);
 std::array<Vector3d, 2> default_bounds(const GuidewayHexapod& hexapod);
 
@@ -127,7 +129,7 @@ std::array<Vector3d, 2> default_bounds(const GuidewayHexapod& hexapod);
 /// Throws InvalidOptions.
 std::vector<Matrix3d> orientation_samples(const WorkspaceOptions& options);
 
-/// Throws InvalidOptions naming the first bad field (step > 0 and finite, cone_half_angle in
+/// Throws InvalidOptions naming the first bad field (step > 0, finite and <= 1e100, cone_half_angle in
 /// (0, pi/2), max_condition_number > 1, tilt_levels >= 0, azimuths >= 1, spin_range >= 0, spin_step > 0, threads >= 0,
 /// lower <= upper, at most 50 million grid points).
 void validate(const WorkspaceOptions& options);
