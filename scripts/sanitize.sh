@@ -63,4 +63,27 @@ if [ "$FUZZ_SECONDS" != 0 ]; then
     echo "fuzz_$name: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*') inputs, no failure"
   done
 fi
+# --- begin: Python fuzz target (atheris) for the geometry-file loader (docs/reliability.md) ---
+# Runs against the dev module in python/hexapod (scripts/test.sh builds it first); skipped with a
+# message when atheris (requirements-dev.txt, Linux x86_64 wheels) or the module is missing.
+if [ "$FUZZ_SECONDS" != 0 ]; then
+  if ! python -c "import atheris" >/dev/null 2>&1; then
+    echo "fuzz_geometry_file skipped: atheris is not importable (pip install atheris)"
+  elif ! ls "$ROOT"/python/hexapod/_core*.so >/dev/null 2>&1; then
+    echo "fuzz_geometry_file skipped: no dev module in python/hexapod (run scripts/test.sh or the dev build first)"
+  else
+    work="$FUZZ_BUILD/corpus/geometry_file"
+    mkdir -p "$work"
+    log="$FUZZ_BUILD/geometry_file.log"
+    if ! (cd "$ROOT" && PYTHONPATH="$ROOT/python" python fuzz/python/fuzz_geometry_file.py -seed=1 \
+          -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+          -artifact_prefix="$FUZZ_BUILD/crash-geometry_file-" "$work" "$ROOT/fuzz/corpus/geometry_file") >"$log" 2>&1; then
+      tail -40 "$log"
+      echo "fuzz target geometry_file FAILED (reproduce: PYTHONPATH=python python fuzz/python/fuzz_geometry_file.py $FUZZ_BUILD/crash-geometry_file-*)"
+      exit 1
+    fi
+    echo "fuzz_geometry_file (atheris): $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*') inputs, no failure"
+  fi
+fi
+# --- end: Python fuzz target ---
 echo "== sanitizer + fuzz step took $(( $(date +%s) - start )) s"

@@ -194,3 +194,138 @@ TEST_CASE("regression: a strut shorter than 1e-9 of the geometry size makes the 
   REQUIRE(s.jacobian(T, J) == Status::Ok);
   CHECK(J.row(0).head<3>().isApprox(Vector3d::UnitZ().transpose(), 1e-9));
 }
+
+// --- Guideway FK and tracker, workspace evaluation (catalogue rows added with their fuzz targets) ---
+
+namespace {
+std::string workspace_message(const StewartPlatform& s, const WorkspaceOptions& o) {
+  try {
+    evaluate_workspace(s, o);
+  } catch (const InvalidOptions& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("regression (fuzz): guideway FK refuses bad options and guesses before looking at the stroke") {
+  const GuidewayHexapod g = GuidewayHexapod::paper_type2();
+  const GuidewayForwardKinematics fk(g);
+  const Pose home = g.home_pose();
+  LegVector s;
+  REQUIRE(g.inverse_kinematics(home, s) == Status::Ok);
+  LegVector outside = s;
+  outside[4] = 1.2;
+  FkResult r;
+  CHECK(fk.solve(outside, home, r) == Status::Unreachable);
+  Pose guess = home;
+  guess.translation.x() = kNaN;
+  CHECK(fk.solve(outside, guess, r) == Status::InvalidInput);  // was Unreachable
+  FkOptions bad;
+  bad.max_iterations = 0;
+  CHECK(fk.solve(outside, home, bad, r) == Status::InvalidInput);  // was Unreachable
+  CHECK(r.status == Status::InvalidInput);
+  guess = home;
+  guess.rotation(0, 1) = 0.5;  // not a rotation: as ForwardKinematics
+  CHECK(fk.solve(s, guess, r) == Status::InvalidInput);
+}
+
+TEST_CASE("catalogue: guideway FK and tracker bad input") {
+  const GuidewayHexapod g = GuidewayHexapod::paper_type2();
+  const Pose home = g.home_pose();
+  LegVector s;
+  REQUIRE(g.inverse_kinematics(home, s) == Status::Ok);
+  const GuidewayForwardKinematics fk(g);
+  FkResult r;
+  for (double v : {kNaN, kInf, -kInf}) {
+    LegVector bad = s;
+    bad[2] = v;
+    CHECK(fk.solve(bad, home, r) == Status::InvalidInput);
+  }
+  LegVector below = s;
+  below[0] = -0.01;
+  CHECK(fk.solve(below, home, r) == Status::Unreachable);
+  FkOptions canonical;
+  canonical.formulation = Formulation::Canonical;
+  LegVector uneven = s;
+  uneven[0] += 0.1;  // slider points no longer coplanar with the others' plane
+  CHECK(fk.solve(uneven, home, canonical, r) == Status::Unsupported);
+  FkOptions nan_tolerance;
+  nan_tolerance.residual_tolerance = kNaN;
+  CHECK_THROWS_WITH_AS(GuidewayForwardKinematics(g, nan_tolerance), doctest::Contains("FkOptions out of range"),
+                       InvalidGeometry);
+
+  GuidewayTracker tracker(g, home);
+  TrackResult t;
+  CHECK(tracker.update(s, t) == TrackStatus::Ok);
+  LegVector bad = s;
+  bad[3] = kNaN;
+  CHECK(tracker.update(bad, t) == TrackStatus::InvalidInput);
+  CHECK(t.T_base_platform.translation == tracker.pose().translation);  // held
+  bad = s;
+  bad[3] = 1.5;
+  CHECK(tracker.update(bad, t) == TrackStatus::OutOfStroke);
+  bad = s;
+  bad[3] += 0.4;  // more than the default 0.05 per cycle, even after two missed cycles
+  CHECK(tracker.update(bad, t) == TrackStatus::LengthJump);
+  Pose skew = home;
+  skew.rotation(0, 1) = 0.5;
+  CHECK(!tracker.reset(skew));
+  CHECK_THROWS_WITH_AS(GuidewayTracker(g, skew), doctest::Contains("initial_pose is not a rigid pose"), InvalidGeometry);
+  TrackerOptions o;
+  o.max_solves = 0;
+  CHECK_THROWS_WITH_AS(GuidewayTracker(g, home, o), doctest::Contains("TrackerOptions.max_solves must be in [1, 8]"),
+                       InvalidGeometry);
+}
+
+TEST_CASE("regression (fuzz): workspace grids: empty auto box, huge step, counts checked before the int cast") {
+  // Legs whose reaches never meet: base anchors 200 apart, struts at most 10 long.
+  StewartParameters p;
+  p.base_radius = 100.0;
+  p.platform_radius = 1.0;
+  p.min_length = 1.0;
+  p.max_length = 10.0;
+  const StewartPlatform far = StewartPlatform::from_parameters(p);
+  const auto box = default_bounds(far);
+  CHECK(box[0].x() > box[1].x());
+  WorkspaceOptions o;
+  o.step = 5.0;
+  o.threads = 1;
+  const WorkspaceResult r = evaluate_workspace(far, o);  // was a negative grid shape
+  CHECK(r.shape == std::array<int, 3>{{0, 0, 0}});
+  CHECK(r.size() == 0);
+  CHECK(r.inside_count == 0);
+  CHECK(r.volume == 0.0);
+  CHECK(std::isnan(r.condition_number_summary.mean));
+
+  const StewartPlatform type1 = StewartPlatform::paper_type1();
+  o = WorkspaceOptions{};
+  o.step = 2e307;  // valid before: volume = step^3 = inf
+  CHECK(workspace_message(type1, o) == "step must be <= 1e100 (the largest accepted coordinate) (got 2e+307)");
+  o.step = 1e-9;  // auto bounds: ~1e11 points per axis, cast to int before the check (undefined)
+  CHECK(workspace_message(type1, o).find("more than 50 million grid points") != std::string::npos);
+}
+
+TEST_CASE("catalogue: workspace options out of range") {
+  const StewartPlatform type1 = StewartPlatform::paper_type1();
+  WorkspaceOptions o;
+  o.spin_range = 4.0;
+  CHECK(workspace_message(type1, o).find("spin_range must lie in [0, pi]") == 0);
+  o = WorkspaceOptions{};
+  o.tilt_levels = -1;
+  CHECK(workspace_message(type1, o).find("tilt_levels must lie in [0, 1000]") == 0);
+  o = WorkspaceOptions{};
+  o.characteristic_length = kNaN;
+  CHECK(workspace_message(type1, o).find("characteristic_length must be finite") == 0);
+  o = WorkspaceOptions{};
+  o.auto_bounds = false;
+  o.lower = Vector3d(0, 0, kNaN);
+  CHECK(workspace_message(type1, o).find("lower.z must be finite") == 0);
+  o.lower = Vector3d(-1e6, -1e6, 0);
+  o.upper = Vector3d(1e6, 1e6, 100);
+  o.step = 1.0;
+  CHECK(workspace_message(type1, o).find("more than 50 million grid points in the given bounds") != std::string::npos);
+  o = WorkspaceOptions{};
+  o.max_condition_number = kNaN;
+  CHECK(workspace_message(type1, o).find("max_condition_number must be > 1") == 0);
+}
