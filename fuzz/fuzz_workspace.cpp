@@ -29,11 +29,12 @@ constexpr double kMaxPoses = 3000;    // (points x axes x spins) evaluated per i
 
 // The documented rules of validate() (workspace.hpp), written independently of it.
 bool options_valid(const WorkspaceOptions& o) {
-  bool ok = std::isfinite(o.step) && o.step > 0.0 && o.step <= 1e100 && std::isfinite(o.cone_half_angle) && o.cone_half_angle > 0.0 &&
-            o.cone_half_angle < M_PI / 2 && o.tilt_levels >= 0 && o.tilt_levels <= 1000 && o.azimuths >= 1 &&
-            o.azimuths <= 10000 && std::isfinite(o.spin_range) && o.spin_range >= 0.0 && o.spin_range <= M_PI &&
-            (!o.spin_search || (std::isfinite(o.spin_step) && o.spin_step > 0.0)) &&
-            std::isfinite(o.characteristic_length) && o.max_condition_number > 1.0 && o.threads >= 0;
+  const bool ok = std::isfinite(o.step) && o.step > 0.0 && o.step <= 1e100 && std::isfinite(o.cone_half_angle) &&
+                  o.cone_half_angle > 0.0 && o.cone_half_angle < M_PI / 2 && o.tilt_levels >= 0 &&
+                  o.tilt_levels <= 1000 && o.azimuths >= 1 && o.azimuths <= 10000 && std::isfinite(o.spin_range) &&
+                  o.spin_range >= 0.0 && o.spin_range <= M_PI &&
+                  (!o.spin_search || (std::isfinite(o.spin_step) && o.spin_step > 0.0)) &&
+                  std::isfinite(o.characteristic_length) && o.max_condition_number > 1.0 && o.threads >= 0;
   if (!ok || o.auto_bounds) return ok;
   double points = 1.0;
   for (int k = 0; k < 3; ++k) {

@@ -324,7 +324,8 @@ TEST_CASE("catalogue: workspace options out of range") {
   o.lower = Vector3d(-1e6, -1e6, 0);
   o.upper = Vector3d(1e6, 1e6, 100);
   o.step = 1.0;
-  CHECK(workspace_message(type1, o).find("more than 50 million grid points in the given bounds") != std::string::npos);
+  CHECK(workspace_message(type1, o).find("more than 50 million grid points in the given bounds") !=
+        std::string::npos);
   o = WorkspaceOptions{};
   o.max_condition_number = kNaN;
   CHECK(workspace_message(type1, o).find("max_condition_number must be > 1") == 0);
