@@ -137,6 +137,11 @@ Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, Solve
     return out.status;
   }
   out.residual_norm = r.cwiseAbs().maxCoeff();
+  // A formulation's own error is in length units only to first order (F2's orthogonality rows):
+  // "converged" on it is Ok only if the true length residual meets the tolerance too (found by the
+  // long fuzz_fk run: F2 + Fletcher-Powell, residual_tolerance 2e-7, Ok with a residual of 9.6e-7).
+  const double bound = std::max(o.residual_tolerance, o.accept_tolerance) * std::max(1.0, q.maxCoeff());
+  if (out.status == Status::Ok && !(out.residual_norm <= bound)) out.status = Status::MaxIterations;
   if (o.compute_sigma_min) {
     out.sigma_min = kinematic_metrics(J, m.characteristic_length).sigma_min;
     if (out.status == Status::Ok && out.sigma_min < o.near_singular_sigma) out.status = Status::NearSingular;

@@ -330,3 +330,46 @@ TEST_CASE("catalogue: workspace options out of range") {
   o.max_condition_number = kNaN;
   CHECK(workspace_message(type1, o).find("max_condition_number must be > 1") == 0);
 }
+
+TEST_CASE("regression (fuzz): F2 'converged' on its own error is Ok only when the length residual meets the tolerance") {
+  // Found by the long fuzz_fk run: the paper's parametrisation at size 0.42, F2 + Fletcher-Powell,
+  // residual_tolerance 2.1e-7: Ok with a length residual of 9.6e-7 (F2's error is in length units
+  // only to first order). Now MaxIterations unless the true residual is within the tolerance.
+  StewartGeometry g;
+  g.base_anchors << 0.31679402063704903, 0.31679402063704903, -0.017417404569376786, -0.29937661606767213,
+      -0.29937661606767224, -0.017417404569377033, -0.16278922665903539, 0.16278922665903539, 0.35574628296821387,
+      0.1929570563091785, -0.19295705630917831, -0.35574628296821381, 0, 0, 0, 0, 0, 0;
+  g.platform_anchors << 0.35622596516778832, 0.35622596516778832, 0.20798617356117238, -0.56421213872896059,
+      -0.56421213872896059, 0.20798617356117213, -0.44582890346848292, 0.44582890346848292, 0.53141518705717672,
+      0.085586283588693801, -0.085586283588693676, -0.53141518705717672, 0.05755307802091874, 0.05755307802091874,
+      0.05755307802091874, 0.05755307802091874, 0.05755307802091874, 0.05755307802091874;
+  g.min_length = 1.1707100400757924;
+  g.max_length = 2.2576452835634666;
+  const StewartPlatform s(g);
+  LegVector q;
+  q << 2.2519422715740496, 1.9876598955556026, 1.7807434472124033, 1.3221789075850126, 1.4687131052652442,
+      2.2481385478650173;
+  Pose guess;
+  guess.translation = Vector3d(0, 0, 1.6326358816470645);
+  FkOptions o;
+  o.formulation = Formulation::Canonical;
+  o.algorithm = Algorithm::FletcherPowell;
+  o.max_iterations = 247;
+  o.max_evaluations = 9725;
+  o.residual_tolerance = 2.1002478193380274e-07;
+  o.accept_tolerance = 7.8380711450747888e-11;
+  o.step_tolerance = 1.4608792759654842e-10;
+  o.near_singular_sigma = 0.0081437845590217727;
+  FkResult r;
+  const Status status = ForwardKinematics(s, o).solve(q, guess, r);
+  const double bound = o.residual_tolerance * q.maxCoeff();
+  CHECK((status == Status::Ok || status == Status::NearSingular) == (r.residual_norm <= bound));
+  // Every formulation and algorithm: an answer always meets the tolerance on the lengths.
+  for (int f = 0; f < kNumFormulations; ++f)
+    for (int a = 0; a < kNumAlgorithms; ++a) {
+      o.formulation = static_cast<Formulation>(f);
+      o.algorithm = static_cast<Algorithm>(a);
+      const Status st = ForwardKinematics(s, o).solve(q, guess, r);
+      if (st == Status::Ok || st == Status::NearSingular) CHECK(r.residual_norm <= bound);
+    }
+}
