@@ -136,7 +136,8 @@ def _check(value: Any, kind: str, where: str) -> Any:
         try:
             x = float(v)
         except OverflowError:  # an integer beyond the float range (found by fuzz_geometry_file)
-            raise GeometryFileError(f"{what} must be finite (got an integer of {len(str(abs(v)))} digits)") from None
+            raise GeometryFileError(f"{what} must be finite (got an integer beyond the float range, "
+                                    f"{v.bit_length()} bits)") from None
         if not math.isfinite(x):
             raise GeometryFileError(f"{what} must be finite (got {v!r})")
         return x

@@ -4,8 +4,8 @@ regressions found by fuzz/python/fuzz_geometry_file.py stay fixed."""
 import pytest
 
 import hexapod as hx
-from hexapod.geometry_io import (GeometryFileError, load_geometry, preset, resolve_geometry, save_geometry,
-                                 spec_from_model, to_toml)
+from hexapod.geometry_io import (GeometryFileError, load_geometry, parse_geometry, preset, resolve_geometry,
+                                 save_geometry, spec_from_model, to_toml)
 
 GENERAL = '''type = "stewart"
 [geometry]
@@ -92,9 +92,12 @@ def test_regression_fuzz_huge_integers_are_geometry_file_errors(tmp_path):
     # Found by fuzz_geometry_file: an integer beyond the float range raised OverflowError, one of
     # more than 4300 digits a plain ValueError from the TOML decoder.
     text = GENERAL.replace("max_length = 90.0", "max_length = 1" + "0" * 400)
-    assert error_of(tmp_path, text) == "geometry.max_length must be finite (got an integer of 401 digits)"
+    assert error_of(tmp_path, text) == "geometry.max_length must be finite (got an integer beyond the float range, 1329 bits)"
     text = GENERAL.replace("max_length = 90.0", "max_length = 1" + "0" * 5000)
     assert error_of(tmp_path, text).startswith("not valid TOML: Exceeds the limit (4300 digits)")
+    # The dict path too, where no decoder limits the digits (str() of such an int would raise).
+    with pytest.raises(GeometryFileError, match="beyond the float range, 16610 bits"):
+        parse_geometry({"type": "stewart", "parameters": {"base_radius": 10 ** 5000}})
     # Integers in range are lengths like any other.
     path = write(tmp_path, GENERAL.replace("max_length = 90.0", "max_length = 90"))
     assert load_geometry(path).values["max_length"] == 90.0
