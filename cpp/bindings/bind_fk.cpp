@@ -26,8 +26,9 @@ Array lengths_batch(const py::handle& object, const char* name) {
 /// Runs `solve(k, lengths, guess, result)` for every row; guesses are one pose or N poses, or with
 /// warm_start the previous answer (the first row starts from the first guess).
 template <class Solve>
-py::dict batch(const py::handle& lengths_object, const py::handle& guesses, bool warm_start, Solve solve) {
-  const Array lengths = lengths_batch(lengths_object, "lengths");
+py::dict batch(const char* name, const py::handle& lengths_object, const py::handle& guesses, bool warm_start,
+               Solve solve) {
+  const Array lengths = lengths_batch(lengths_object, name);
   const py::ssize_t n = lengths.shape(0);
   const PoseBatch g = pose_batch(guesses, "initial_guesses");
   if (!g.single && g.count != n)
@@ -161,7 +162,7 @@ void bind_fk(py::module_& m) {
           [](const ForwardKinematics& fk, const py::handle& lengths, const py::handle& guesses, py::object options,
              bool warm_start) {
             const FkOptions o = options.is_none() ? fk.options() : options.cast<FkOptions>();
-            return batch(lengths, guesses, warm_start,
+            return batch("lengths", lengths, guesses, warm_start,
                          [&](const LegVector& q, const Pose& g, FkResult& r) { fk.solve(q, g, o, r); });
           },
           py::arg("lengths"), py::arg("initial_guesses"), py::arg("options") = py::none(), py::arg("warm_start") = false,
@@ -186,7 +187,7 @@ void bind_fk(py::module_& m) {
           [](const GuidewayForwardKinematics& fk, const py::handle& sliders, const py::handle& guesses,
              py::object options, bool warm_start) {
             const FkOptions o = options.is_none() ? fk.options() : options.cast<FkOptions>();
-            return batch(sliders, guesses, warm_start,
+            return batch("sliders", sliders, guesses, warm_start,
                          [&](const LegVector& s, const Pose& g, FkResult& r) { fk.solve(s, g, o, r); });
           },
           py::arg("sliders"), py::arg("initial_guesses"), py::arg("options") = py::none(), py::arg("warm_start") = false,
@@ -207,7 +208,7 @@ void bind_fk(py::module_& m) {
         o.algorithm = algorithm;
         o.fk = options;
         o.seed = seed;
-        return batch(lengths, guesses, false, [&](const LegVector& q, const Pose& g, FkResult& r) {
+        return batch("lengths", lengths, guesses, false, [&](const LegVector& q, const Pose& g, FkResult& r) {
           r = nlopt::solve_forward_kinematics(fk, q, g, o);
         });
       },

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "fk_formulations.hpp"
@@ -295,7 +296,9 @@ void reset_state(detail::TrackerState& st, const Pose& pose) noexcept {
 }
 
 [[noreturn]] void bad_option(const char* field, double value, const char* rule) {
-  throw InvalidGeometry(std::string("TrackerOptions.") + field + " " + rule + " (got " + std::to_string(value) + ")");
+  std::ostringstream message;  // default stream format: 0, 2.5e-07, nan (not to_string's 0.000000)
+  message << "TrackerOptions." << field << " " << rule << " (got " << value << ")";
+  throw InvalidGeometry(message.str());
 }
 
 }  // namespace
