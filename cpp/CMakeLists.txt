@@ -56,6 +56,9 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hexapodConfig.cmake"
 if(HEXAPOD_BUILD_PYTHON)
   file(GLOB HEXAPOD_BINDING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp")
   pybind11_add_module(_core ${HEXAPOD_BINDING_SOURCES})
+  # pybind11's headers cost 5-12 s per translation unit (more in sanitizer builds): compile the
+  # bindings as two unity batches (one per core) instead of a dozen files.
+  set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
   target_link_libraries(_core PRIVATE hexapod)
   if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     # The core library is linked in statically with default visibility: bind its calls inside the

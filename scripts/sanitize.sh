@@ -25,6 +25,18 @@ cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DC
   -DHEXAPOD_SANITIZE=ON -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_PYTHON=ON \
   -DPython_EXECUTABLE="$VENV/bin/python" -DHEXAPOD_PYTHON_OUTPUT_DIR="$STAGE/hexapod" >/dev/null
 cmake --build "$ASAN_BUILD" -j "$JOBS"
+if [ "$FUZZ_SECONDS" != 0 ]; then
+  # The fuzz build runs next to the sanitized tests: they leave a core idle most of the time.
+  echo "== fuzz build in the background (clang + libFuzzer, $FUZZ_BUILD, log $FUZZ_BUILD.log)"
+  mkdir -p "$FUZZ_BUILD"
+  (cmake -S "$ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+     -DCMAKE_CXX_COMPILER=clang++ \
+     -DHEXAPOD_BUILD_FUZZ=ON -DHEXAPOD_BUILD_TESTS=OFF -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=OFF \
+     -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_EXAMPLES=OFF && cmake --build "$FUZZ_BUILD" -j "$JOBS") \
+    >"$FUZZ_BUILD.log" 2>&1 &
+  fuzz_build_pid=$!
+  trap 'kill "$fuzz_build_pid" 2>/dev/null || true' EXIT  # a failed test step stops it too
+fi
 echo "== ctest under ASan + UBSan"
 (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS")
 
@@ -41,12 +53,13 @@ if [ "${HEXAPOD_SANITIZE_PYTHON:-1}" != 0 ]; then
 fi
 
 if [ "$FUZZ_SECONDS" != 0 ]; then
-  echo "== fuzz build (clang + libFuzzer, $FUZZ_BUILD)"
-  cmake -S "$ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-    -DCMAKE_CXX_COMPILER=clang++ \
-    -DHEXAPOD_BUILD_FUZZ=ON -DHEXAPOD_BUILD_TESTS=OFF -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=OFF \
-    -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_EXAMPLES=OFF >/dev/null
-  cmake --build "$FUZZ_BUILD" -j "$JOBS"
+  echo "== waiting for the fuzz build"
+  if ! wait "$fuzz_build_pid"; then
+    tail -40 "$FUZZ_BUILD.log"
+    echo "fuzz build FAILED (log: $FUZZ_BUILD.log)"
+    exit 1
+  fi
+  trap - EXIT
   echo "== short fuzz runs (${FUZZ_SECONDS}s per target, seed 1)"
   for target in "$FUZZ_BUILD"/fuzz/fuzz_*; do
     name="$(basename "$target")"
