@@ -1,9 +1,11 @@
 #pragma once
 // Contract checks shared by the fuzz targets: what every answer of the real-time path must satisfy.
+#include <algorithm>
 #include <cmath>
 
 #include "fuzz_input.hpp"
 #include "hexapod/constraints.hpp"
+#include "hexapod/fk/options.hpp"
 #include "hexapod/metrics.hpp"
 #include "hexapod/status.hpp"
 
@@ -62,6 +64,33 @@ inline void check_metrics(const Matrix6d& J, double characteristic_length, const
   const double fro = biggest > 0.0 ? biggest * (scaled / biggest).norm() : 0.0;  // no underflow
   HEXAPOD_FUZZ_CHECK(m.sigma_max <= fro * (1.0 + 1e-9) + 1e-300);
   HEXAPOD_FUZZ_CHECK(m.sigma_max >= biggest * (1.0 - 1e-9));
+}
+
+/// FK contract of both solvers (ForwardKinematics, GuidewayForwardKinematics): bounded work and, for
+/// an answer, a finite rigid pose whose reported residual meets the tolerance in units of `unit`.
+/// Newton-type methods stop at max_iterations; the line-search and pattern-search methods are stopped
+/// by max_evaluations (their iteration count may pass max_iterations: found by fuzz_fk, e.g.
+/// SquaredQuaternion + SteepestDescent: 5001 iterations for max_iterations 50).
+inline void check_fk_result(const FkOptions& options, bool options_ok, Status status, const FkResult& out,
+                            double unit) {
+  HEXAPOD_FUZZ_CHECK(is_defined(status) && status == out.status);
+  if (!options_ok) HEXAPOD_FUZZ_CHECK(status == Status::InvalidInput);
+  if (options_ok) {
+    HEXAPOD_FUZZ_CHECK(out.evaluations <= options.max_evaluations + 2);
+    const bool newton = options.algorithm == Algorithm::NewtonRaphson ||
+                        options.algorithm == Algorithm::NewtonConstantJacobian ||
+                        options.algorithm == Algorithm::LevenbergMarquardt;
+    if (newton) HEXAPOD_FUZZ_CHECK(out.iterations <= options.max_iterations);
+  }
+  if (status == Status::Ok || status == Status::NearSingular) {
+    HEXAPOD_FUZZ_CHECK(out.T_base_platform.is_finite());
+    HEXAPOD_FUZZ_CHECK(rotation_defect(out.T_base_platform.rotation) < 1e-9);
+    HEXAPOD_FUZZ_CHECK(std::isfinite(out.residual_norm) && out.residual_norm >= 0.0);
+    // Converged (residual_tolerance) or accepted after a stall (accept_tolerance).
+    HEXAPOD_FUZZ_CHECK(out.residual_norm <=
+                       std::max(options.residual_tolerance, options.accept_tolerance) * unit * (1.0 + 1e-6));
+    if (options.compute_sigma_min) HEXAPOD_FUZZ_CHECK(std::isfinite(out.sigma_min) && out.sigma_min >= 0.0);
+  }
 }
 
 }  // namespace hexapod::fuzz

@@ -45,26 +45,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   FkResult out;
   const Status status = fk->solve(q, guess, options, out);
-  HEXAPOD_FUZZ_CHECK(hexapod::fuzz::is_defined(status) && status == out.status);
-  if (!options_ok) HEXAPOD_FUZZ_CHECK(status == Status::InvalidInput);
+  const double unit = std::max(1.0, q.maxCoeff());
+  hexapod::fuzz::check_fk_result(options, options_ok, status, out, unit);
   if (!q.allFinite() || !guess.is_finite()) HEXAPOD_FUZZ_CHECK(status == Status::InvalidInput);
-  // Bounded work. Newton-type methods stop at max_iterations; the line-search and pattern-search
-  // methods are stopped by max_evaluations (their iteration count may pass max_iterations: found by
-  // this target, e.g. SquaredQuaternion + SteepestDescent: 5001 iterations for max_iterations 50).
-  if (options_ok) {
-    HEXAPOD_FUZZ_CHECK(out.evaluations <= options.max_evaluations + 2);
-    const bool newton = options.algorithm == Algorithm::NewtonRaphson ||
-                        options.algorithm == Algorithm::NewtonConstantJacobian ||
-                        options.algorithm == Algorithm::LevenbergMarquardt;
-    if (newton) HEXAPOD_FUZZ_CHECK(out.iterations <= options.max_iterations);
-  }
   if (status == Status::Ok || status == Status::NearSingular) {
-    HEXAPOD_FUZZ_CHECK(out.T_base_platform.is_finite());
-    HEXAPOD_FUZZ_CHECK(rotation_defect(out.T_base_platform.rotation) < 1e-9);
-    HEXAPOD_FUZZ_CHECK(std::isfinite(out.residual_norm) && out.residual_norm >= 0.0);
-    const double unit = std::max(1.0, q.maxCoeff());
-    // Converged (residual_tolerance) or accepted after a stall (accept_tolerance).
-    HEXAPOD_FUZZ_CHECK(out.residual_norm <= std::max(options.residual_tolerance, options.accept_tolerance) * unit * (1.0 + 1e-6));
     LegVector back;
     const Status ik = hexa->inverse_kinematics(out.T_base_platform, back);
     HEXAPOD_FUZZ_CHECK(ik != Status::InvalidInput);
@@ -72,7 +56,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const double size = std::max({unit, out.T_base_platform.translation.cwiseAbs().maxCoeff(),
                                   hexa->base_anchors().cwiseAbs().maxCoeff()});
     HEXAPOD_FUZZ_CHECK((back - q).cwiseAbs().maxCoeff() <= out.residual_norm + 1e-12 * size);
-    if (options.compute_sigma_min) HEXAPOD_FUZZ_CHECK(std::isfinite(out.sigma_min) && out.sigma_min >= 0.0);
   }
   return 0;
 }

@@ -80,47 +80,19 @@ void fuzz_fk(FuzzInput& in, const GuidewayHexapod& hexa, double scale, const Pos
 
   FkResult out;
   const Status status = fk->solve(s, guess, options, out);
-  HEXAPOD_FUZZ_CHECK(hexapod::fuzz::is_defined(status) && status == out.status);
-  if (!options_ok || !s.allFinite() || !guess.is_finite()) HEXAPOD_FUZZ_CHECK(status == Status::InvalidInput);
+  hexapod::fuzz::check_fk_result(options, options_ok, status, out, std::max(1.0, hexa.strut_length()));
+  if (!s.allFinite() || !guess.is_finite()) HEXAPOD_FUZZ_CHECK(status == Status::InvalidInput);
   if (s.allFinite() && options.check_stroke && ((s.array() < 0.0).any() || (s.array() > 1.0).any()))
     HEXAPOD_FUZZ_CHECK(status == Status::Unreachable || status == Status::InvalidInput);
-  if (options_ok) {
-    HEXAPOD_FUZZ_CHECK(out.evaluations <= options.max_evaluations + 2);
-    const bool newton = options.algorithm == Algorithm::NewtonRaphson ||
-                        options.algorithm == Algorithm::NewtonConstantJacobian ||
-                        options.algorithm == Algorithm::LevenbergMarquardt;
-    if (newton) HEXAPOD_FUZZ_CHECK(out.iterations <= options.max_iterations);
-  }
   if (status == Status::Ok || status == Status::NearSingular) {
-    HEXAPOD_FUZZ_CHECK(out.T_base_platform.is_finite());
-    HEXAPOD_FUZZ_CHECK(rotation_defect(out.T_base_platform.rotation) < 1e-9);
-    HEXAPOD_FUZZ_CHECK(std::isfinite(out.residual_norm) && out.residual_norm >= 0.0);
-    const double unit = std::max(1.0, hexa.strut_length());
-    HEXAPOD_FUZZ_CHECK(out.residual_norm <=
-                       std::max(options.residual_tolerance, options.accept_tolerance) * unit * (1.0 + 1e-6));
     double size = 1.0;
     const double error = strut_error(hexa, s, out.T_base_platform, size);
     HEXAPOD_FUZZ_CHECK(error <= out.residual_norm + 1e-12 * size);
-    if (options.compute_sigma_min) HEXAPOD_FUZZ_CHECK(std::isfinite(out.sigma_min) && out.sigma_min >= 0.0);
   }
 }
 
 void fuzz_tracker(FuzzInput& in, const GuidewayHexapod& hexa, double scale, const Pose& home) {
-  TrackerOptions o;
-  if (in.byte() & 1) {
-    o.predictor = static_cast<Predictor>(in.byte() % 6);  // 5: out of range
-    o.monitor_predictor = static_cast<Predictor>(in.byte() % 6);
-    o.guard_branch = in.byte() & 1;
-    o.latch_branch_jump = in.byte() & 1;
-    o.max_iterations = static_cast<int>(in.byte() % 20) - 2;
-    o.max_solves = static_cast<int>(in.byte() % 8) - 1;
-    o.near_singular_sigma = in.log_number(1e-9, 1e-1);
-    o.agreement_ratio = in.number(-0.1, 2.0);
-    o.agreement_floor = in.log_number(1e-9, 1e-2);
-    o.max_measurement_step = in.byte() & 1 ? in.number(0.0, 1.0) : o.max_measurement_step;
-    o.max_gap = static_cast<int>(in.byte() % 20) - 2;
-    o.sigma_iterations = static_cast<int>(in.byte() % 5) - 1;
-  }
+  const TrackerOptions o = hexapod::fuzz::make_tracker_options(in, 1.0);
   Pose start = in.pose(0.1 * scale, -0.1 * scale, 0.1 * scale);
   start.translation += home.translation;
   std::optional<GuidewayTracker> tracker;

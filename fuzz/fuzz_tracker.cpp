@@ -11,6 +11,7 @@
 #include "hexapod/errors.hpp"
 #include "hexapod/tracking/tracker.hpp"
 #include "make_geometry.hpp"
+#include "make_options.hpp"
 
 using namespace hexapod;
 using hexapod::fuzz::FuzzInput;
@@ -29,21 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   double scale = 1.0;
   const std::optional<StewartPlatform> hexa = hexapod::fuzz::make_platform(in, scale);
   if (!hexa) return 0;
-  TrackerOptions o;
-  if (in.byte() & 1) {
-    o.predictor = static_cast<Predictor>(in.byte() % 6);  // 5: out of range
-    o.monitor_predictor = static_cast<Predictor>(in.byte() % 6);
-    o.guard_branch = in.byte() & 1;
-    o.latch_branch_jump = in.byte() & 1;
-    o.max_iterations = static_cast<int>(in.byte() % 20) - 2;
-    o.max_solves = static_cast<int>(in.byte() % 8) - 1;
-    o.near_singular_sigma = in.log_number(1e-9, 1e-1);
-    o.agreement_ratio = in.number(-0.1, 2.0);
-    o.agreement_floor = in.log_number(1e-9, 1e-2);
-    o.max_measurement_step = in.byte() & 1 ? in.number(0.0, 1.0) * scale : o.max_measurement_step;
-    o.max_gap = static_cast<int>(in.byte() % 20) - 2;
-    o.sigma_iterations = static_cast<int>(in.byte() % 5) - 1;
-  }
+  const TrackerOptions o = hexapod::fuzz::make_tracker_options(in, scale);
   const Pose home = hexa->home_pose();
   Pose start = in.pose(0.1 * scale, -0.1 * scale, 0.1 * scale);
   start.translation += home.translation;
