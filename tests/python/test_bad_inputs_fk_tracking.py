@@ -11,7 +11,9 @@ S = hx.StewartPlatform.paper_type1()
 G = hx.GuidewayHexapod.paper_type2()
 S_HOME, G_HOME = S.home_pose(), G.home_pose()
 Q, SL = S.inverse_kinematics(S_HOME), G.inverse_kinematics(G_HOME)
-SOLVERS = [(hx.ForwardKinematics(S), S_HOME, Q, "lengths"), (hx.GuidewayForwardKinematics(G), G_HOME, SL, "sliders")]
+BEYOND_Q, BEYOND_SL = Q * 10, SL + 2  # beyond the stroke / off the guideway ([0, 1])
+SOLVERS = [(hx.ForwardKinematics(S), S_HOME, Q, BEYOND_Q, "lengths"),
+           (hx.GuidewayForwardKinematics(G), G_HOME, SL, BEYOND_SL, "sliders")]
 IDS = ["stewart", "guideway"]
 NOT_A_POSE = r"not a valid pose \(non-finite entries, or a 4x4 matrix that is not rigid"
 
@@ -22,11 +24,10 @@ def with_nan(values):
     return values
 
 
-@pytest.mark.parametrize("fk,home,legs,name", SOLVERS, ids=IDS)
-def test_fk_statuses_for_bad_values(fk, home, legs, name):
+@pytest.mark.parametrize("fk,home,legs,beyond,name", SOLVERS, ids=IDS)
+def test_fk_statuses_for_bad_values(fk, home, legs, beyond, name):
     assert fk.solve(with_nan(legs), home).status == hx.Status.INVALID_INPUT
-    out_of_range = legs * 10 if name == "lengths" else legs + 2  # beyond the stroke / the guideway
-    assert fk.solve(out_of_range, home).status == hx.Status.UNREACHABLE
+    assert fk.solve(beyond, home).status == hx.Status.UNREACHABLE
     bad = hx.FkOptions()
     bad.max_iterations = 0
     assert fk.solve(legs, home, bad).status == hx.Status.INVALID_INPUT
@@ -34,8 +35,8 @@ def test_fk_statuses_for_bad_values(fk, home, legs, name):
     assert list(batch["status"]) == [int(hx.Status.OK), int(hx.Status.INVALID_INPUT)]
 
 
-@pytest.mark.parametrize("fk,home,legs,name", SOLVERS, ids=IDS)
-def test_fk_malformed_arguments_raise(fk, home, legs, name):
+@pytest.mark.parametrize("fk,home,legs,beyond,name", SOLVERS, ids=IDS)
+def test_fk_malformed_arguments_raise(fk, home, legs, beyond, name):
     with pytest.raises(hx.HexapodError, match=rf"^{name}: expected shape \(6,\), one value per leg; got \(5,\)"):
         fk.solve(legs[:5], home)
     with pytest.raises(hx.HexapodError, match=r"^initial_guess: expected shape \(4, 4\)"):
@@ -56,22 +57,21 @@ def test_fk_constructor_refuses_bad_options():
             make()
 
 
-TRACKERS = [(hx.StewartTracker, S, S_HOME, Q, 10.0), (hx.GuidewayTracker, G, G_HOME, SL, 0.0)]
+TRACKERS = [(hx.StewartTracker, S, S_HOME, Q, BEYOND_Q), (hx.GuidewayTracker, G, G_HOME, SL, BEYOND_SL)]
 
 
-@pytest.mark.parametrize("make,model,home,legs,scale", TRACKERS, ids=IDS)
-def test_tracker_rejects_bad_measurements_and_holds_its_pose(make, model, home, legs, scale):
+@pytest.mark.parametrize("make,model,home,legs,beyond", TRACKERS, ids=IDS)
+def test_tracker_rejects_bad_measurements_and_holds_its_pose(make, model, home, legs, beyond):
     tracker = make(model, home)
     assert tracker.update(with_nan(legs)).status == hx.TrackStatus.invalid_input
-    out_of_range = legs * scale if scale else legs + 2
-    assert tracker.update(out_of_range).status == hx.TrackStatus.out_of_stroke
+    assert tracker.update(beyond).status == hx.TrackStatus.out_of_stroke
     np.testing.assert_allclose(tracker.pose, home, atol=1e-12)  # rejected cycles hold the pose
     with pytest.raises(hx.HexapodError, match=r"^measurement: expected shape \(6,\), one value per leg; got \(3,\)"):
         tracker.update(legs[:3])
 
 
-@pytest.mark.parametrize("make,model,home,legs,scale", TRACKERS, ids=IDS)
-def test_tracker_set_up_errors(make, model, home, legs, scale):
+@pytest.mark.parametrize("make,model,home,legs,beyond", TRACKERS, ids=IDS)
+def test_tracker_set_up_errors(make, model, home, legs, beyond):
     with pytest.raises(hx.HexapodError, match=r"^initial_pose: " + NOT_A_POSE):
         make(model, np.diag([1.0, 1.0, -1.0, 1.0]))
     tracker = make(model, home)
