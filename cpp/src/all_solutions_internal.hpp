@@ -69,4 +69,12 @@ struct LuFactor {
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b
 };
 
+/// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
+double infinity_measure(const StudyVector& x) noexcept;
+
+/// The end of a path (all_solutions_end_game.cpp): Newton refinement at the target and the
+/// classification of the end point. `s` is where the tracker stopped (1: it reached the target).
+PathResult end_path(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
+                    const StudyVector& x, double s, int steps) noexcept;
+
 }  // namespace hexapod::all_solutions::detail

@@ -109,33 +109,48 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
   Normalisation n;
   const StudyParameters target = target_parameters(platform, lengths, n);
 
-  // Track every start solution. Then retry, with another gamma, the paths that did not end at a
-  // finite solution or that collided with another path (one of them jumped), until 40 distinct
-  // finite solutions are known or the attempts run out. Different gammas permute the end points,
-  // so the union of the finite end points of all attempts is what counts.
+  // Track every start solution. Then retry the paths that did not end at a finite solution or that
+  // collided with another path (one of them jumped), until 40 distinct finite solutions are known or
+  // the attempts run out: first along the same homotopy with shorter steps (which keeps the other
+  // paths' end points, so a pair that jumped gets its two solutions back), then with new gammas.
+  // Different gammas permute the end points, so the union of the finite end points of all attempts
+  // is what counts.
   const std::size_t num_paths = start.solutions.size();
   std::vector<StudyVector> finite, candidates;  // distinct nonsingular / singular end points
   std::vector<PathEnd> ends(num_paths, PathEnd::Failed);
   std::vector<StudyVector> end_points(num_paths, StudyVector::Zero());
   std::vector<char> todo(num_paths, 1);
-  const Complex gammas[] = {std::polar(1.0, 2.0), std::polar(1.0, -1.1), std::polar(1.0, 0.55), std::polar(1.0, -2.6)};
+  const Complex gammas[] = {std::polar(1.0, 2.0), std::polar(1.0, -1.1), std::polar(1.0, 0.55)};
+  all_solutions::PathTrackerOptions careful;  // for the retries: steps a third shorter, fewer rejected late
+  careful.max_first_correction = 1e-2;
+  careful.predictor_target = 3e-3;
   const int max_attempts = std::clamp(options.max_attempts, 1, 4);
   AllSolutionsReport& r = result.report;
   r.num_paths = static_cast<int>(num_paths);
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
     r.attempts = attempt + 1;
-    // The paths are independent: spread them over threads; merge in path order (deterministic).
-    std::vector<PathResult> paths(num_paths);
-    auto track = [&](std::size_t first, std::size_t stride) {
-      for (std::size_t k = first; k < num_paths; k += stride)
-        if (todo[k])
-          paths[k] = all_solutions::track_path(start.parameters, target, start.chart, gammas[attempt], start.solutions[k]);
+    // The paths are independent: spread them over threads (each tracks its share eight at a time);
+    // merge in path order (deterministic).
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < num_paths; ++k)
+      if (todo[k]) order.push_back(k);
+    std::vector<StudyVector> x0(order.size());
+    for (std::size_t j = 0; j < order.size(); ++j) x0[j] = start.solutions[order[j]];
+    std::vector<PathResult> tracked(order.size());
+    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.num_threads)),
+                                                      std::max<std::size_t>(1, order.size() / 8));
+    auto track = [&](std::size_t t) {  // a contiguous share per thread
+      const std::size_t first = order.size() * t / threads, last = order.size() * (t + 1) / threads;
+      all_solutions::track_paths(start.parameters, target, start.chart, gammas[std::max(0, attempt - 1)],
+                                 x0.data() + first, tracked.data() + first, last - first,
+                                 attempt == 0 ? all_solutions::PathTrackerOptions{} : careful);
     };
-    const std::size_t threads = static_cast<std::size_t>(std::max(1, options.num_threads));
     std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(track, t, threads);
-    track(0, threads);
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(track, t);
+    track(0);
     for (std::thread& thread : pool) thread.join();
+    std::vector<PathResult> paths(num_paths);
+    for (std::size_t j = 0; j < order.size(); ++j) paths[order[j]] = tracked[j];
     for (std::size_t k = 0; k < num_paths; ++k) {
       if (!todo[k]) continue;
       const PathResult& path = paths[k];
@@ -172,8 +187,11 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
     if (!real_pose(x, n, options.imaginary_tolerance, T)) continue;
     const double residual = polish(platform, lengths, T);
     if (!(residual <= tolerance)) continue;
-    if (std::any_of(result.solutions.begin(), result.solutions.end(),
-                    [&](const AssemblyMode& m) { return pose_distance(m.T_base_tool, T, lc) <= merge; }))
+    if (std::any_of(result.solutions.begin(), result.solutions.end(), [&](const AssemblyMode& m) {
+          // pose_distance >= |translation difference|: most pairs are told apart without a rotation log
+          return (m.T_base_tool.translation - T.translation).norm() <= merge &&
+                 pose_distance(m.T_base_tool, T, lc) <= merge;
+        }))
       continue;
     AssemblyMode mode;
     mode.T_base_tool = T;

@@ -89,11 +89,19 @@ struct PathTrackerOptions {
   double stall_infinity_ratio = 1e-5;  ///< the same, for a path on which the tracker stalled
 };
 
+/// Tracks `count` start solutions x0[0..count) of one homotopy (see track_path) into results[0..count),
+/// eight paths at a time as the lanes of one SIMD kernel (AVX-512 or AVX2 where the CPU has them,
+/// chosen at load time). Each result is what track_path gives for that start solution; no
+/// allocation, no exceptions.
+void track_paths(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart, Complex gamma,
+                 const StudyVector* x0, PathResult* results, std::size_t count,
+                 const PathTrackerOptions& options = {}) noexcept;
+
 /// Tracks solutions of F(x; P(s)) = 0 from s = 0 (start) to s = 1 (target) along
 /// P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)) (the gamma trick: the path in
 /// parameter space is a complex arc that misses the discriminant with probability one).
 /// No allocation, no exceptions (tests/cpp/realtime), at most max_steps steps; but a path takes
-/// ~0.12 ms: not for a control cycle.
+/// ~0.1 ms: not for a control cycle. Paths of one homotopy are cheaper by track_paths.
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                       Complex gamma, const StudyVector& x0, const PathTrackerOptions& options = {}) noexcept;
 

@@ -30,8 +30,9 @@ struct AllSolutionsReport {
   int num_at_infinity = 0;  ///< paths whose last attempt ended at infinity (e.e = 0)
   int num_singular = 0;     ///< paths whose last attempt ended at a singular point
   int num_failed = 0;       ///< paths the tracker gave up on in their last attempt
-  int attempts = 0;         ///< homotopies run; a retry re-tracks, with a new gamma, only the paths
-                            ///< that did not reach a finite solution or that collided
+  int attempts = 0;         ///< tracking rounds; a retry re-tracks only the paths that did not reach
+                            ///< a finite solution or that collided: with shorter steps along the same
+                            ///< homotopy (attempt 2), then along new ones (new gammas)
   /// True when 40 distinct nonsingular finite solutions were found: the generic count is an upper
   /// bound on the isolated nonsingular solutions, so none is missing.
   bool complete = false;
@@ -44,7 +45,7 @@ struct AllSolutionsResult {
 };
 
 struct AllSolutionsOptions {
-  int max_attempts = 3;              ///< homotopies (1..4) with new gammas while fewer than 40 finite
+  int max_attempts = 3;              ///< tracking rounds (1..4) while fewer than 40 finite (see attempts)
   double max_residual = 1e-9;        ///< accept a polished real pose when max |q_i - L_i| <= this
                                      ///< times max(1, geometry scale)
   double imaginary_tolerance = 1e-5; ///< relative imaginary part below which an end point is a real candidate
