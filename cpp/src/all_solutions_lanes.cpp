@@ -91,6 +91,12 @@ HEXAPOD_LANE_INLINE CL select(const Mask& m, const CL& a, const CL& b) noexcept 
 
 constexpr int kRows = 8, kColumns = 10;  // F_x | -F | -F_s
 constexpr double kThreshold = 0.1;
+// The order of rows and unknowns in the elimination: legs, chart, Study quadric; g before e. Any
+// order gives the same solution; this one has the largest diagonal entries most often (a swap on
+// any lane costs the swap on all of them): half the swaps of the natural order on the Dietmaier paths.
+constexpr int kLegRow = 0, kChartRow = 6, kStudyRow = 7;
+constexpr int kG = 0, kE = 4;  // first columns of g and e
+constexpr int column(int k) { return k < 4 ? kE + k : kG + k - 4; }  // column of unknown x_k
 
 HEXAPOD_LANE_INLINE bool any(const Mask& m) noexcept {
   long long bits = 0;
@@ -116,11 +122,11 @@ void lane_step(const LaneHomotopy& H, const StudyLanes& x, const Lanes& s, LaneS
   CL A[kRows][kColumns];
 
   // Row 0: the Study quadric e.g = 0 (independent of s).
-  A[0][8] = -(e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3]);
-  A[0][9] = CL{};
+  A[kStudyRow][8] = -(e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3]);
+  A[kStudyRow][9] = CL{};
   for (int k = 0; k < 4; ++k) {
-    A[0][k] = g[k];
-    A[0][4 + k] = e[k];
+    A[kStudyRow][kE + k] = g[k];
+    A[kStudyRow][kG + k] = e[k];
   }
   // Rows 1..6: the legs, w.w - L^2 e.e with w = g + e p - b e (see leg_terms in
   // all_solutions_internal.hpp), dF/de = 2 (b w - w p - L^2 e), dF/dg = 2 w, and
@@ -136,16 +142,16 @@ void lane_step(const LaneHomotopy& H, const StudyLanes& x, const Lanes& s, LaneS
     const CL w1 = g[1] + e[0] * D[0] + (e[2] * C[2] - e[3] * C[1]);
     const CL w2 = g[2] + e[0] * D[1] + (e[3] * C[0] - e[1] * C[2]);
     const CL w3 = g[3] + e[0] * D[2] + (e[1] * C[1] - e[2] * C[0]);
-    CL* row = A[1 + i];
+    CL* row = A[kLegRow + i];
     row[8] = L * ee - (w0 * w0 + w1 * w1 + w2 * w2 + w3 * w3);
-    row[0] = twice(w1 * D[0] + w2 * D[1] + w3 * D[2] - L * e[0]);
-    row[1] = twice((C[1] * w3 - C[2] * w2) - w0 * D[0] - L * e[1]);
-    row[2] = twice((C[2] * w1 - C[0] * w3) - w0 * D[1] - L * e[2]);
-    row[3] = twice((C[0] * w2 - C[1] * w1) - w0 * D[2] - L * e[3]);
-    row[4] = twice(w0);
-    row[5] = twice(w1);
-    row[6] = twice(w2);
-    row[7] = twice(w3);
+    row[kE + 0] = twice(w1 * D[0] + w2 * D[1] + w3 * D[2] - L * e[0]);
+    row[kE + 1] = twice((C[1] * w3 - C[2] * w2) - w0 * D[0] - L * e[1]);
+    row[kE + 2] = twice((C[2] * w1 - C[0] * w3) - w0 * D[1] - L * e[2]);
+    row[kE + 3] = twice((C[0] * w2 - C[1] * w1) - w0 * D[2] - L * e[3]);
+    row[kG + 0] = twice(w0);
+    row[kG + 1] = twice(w1);
+    row[kG + 2] = twice(w2);
+    row[kG + 3] = twice(w3);
     const double* dr = H.ddr[i];
     const double* di = H.ddi[i];
     const double* cr = H.dcr[i];
@@ -159,11 +165,11 @@ void lane_step(const LaneHomotopy& H, const StudyLanes& x, const Lanes& s, LaneS
   // Row 7: the chart a.x = 1.
   CL chart{splat(-1.0), Lanes{}};
   for (int k = 0; k < 8; ++k) {
-    A[7][k] = CL{splat(H.ar[k]), splat(H.ai[k])};
+    A[kChartRow][column(k)] = CL{splat(H.ar[k]), splat(H.ai[k])};
     chart = chart + times(x[k], H.ar[k], H.ai[k]);
   }
-  A[7][8] = -chart;
-  A[7][9] = CL{};
+  A[kChartRow][8] = -chart;
+  A[kChartRow][9] = CL{};
 
   // Elimination with partial pivoting, each lane choosing its own pivot rows.
   Mask bad{};
@@ -209,9 +215,9 @@ void lane_step(const LaneHomotopy& H, const StudyLanes& x, const Lanes& s, LaneS
   }
   Lanes step_sq{}, next_sq{};
   for (int k = 0; k < 8; ++k) {
-    const CL& dx = A[k][8];
+    const CL& dx = A[column(k)][8];
     out.x_next[k] = x[k] + dx;
-    out.v[k] = A[k][9];
+    out.v[k] = A[column(k)][9];
     step_sq += dx.re * dx.re + dx.im * dx.im;
     next_sq += out.x_next[k].re * out.x_next[k].re + out.x_next[k].im * out.x_next[k].im;
   }
