@@ -117,7 +117,9 @@ TEST_CASE("Dietmaier's platform: 40 distinct real assembly modes") {
 TEST_CASE("random generic geometries: 40 finite complex solutions, every real one found") {
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const int count = samples(20);
+  // 40 instances include number 33, whose paths 2 and 13 jumped onto one end point in the first
+  // round of the eight-lane tracker (December 2026): the retry along the same homotopy separates them.
+  const int count = samples(40);
   int complete = 0;
   for (int s = 0; s < count; ++s) {
     Anchors b = Anchors::NullaryExpr([&] { return u(rng); });

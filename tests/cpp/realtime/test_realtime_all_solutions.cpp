@@ -1,6 +1,9 @@
 // The path tracker of all_solutions allocates nothing (solve_all as a whole may: it returns vectors).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
+
 #include <hexapod/all_solutions/homotopy.hpp>
 
 #include "alloc_counter.hpp"
@@ -24,4 +27,20 @@ TEST_CASE("track_path does not allocate") {
   }
   CHECK(counter.count() == 0);
   CHECK(finite > 0);
+}
+
+TEST_CASE("track_paths does not allocate") {
+  const StartSystem& start = stored_start_system();
+  StudyParameters target;
+  for (int i = 0; i < 6; ++i) {
+    target.base[i] = start.parameters.base[i].real().cast<Complex>();
+    target.platform[i] = (0.5 * start.parameters.platform[i].real()).cast<Complex>();
+    target.length_sq[i] = 1.0 + 0.1 * i;
+  }
+  std::array<PathResult, kGenericSolutionCount> results;
+  hexapod::test::CountAllocations counter;
+  track_paths(start.parameters, target, start.chart, std::polar(1.0, 2.0), start.solutions.data(), results.data(),
+              results.size());
+  CHECK(counter.count() == 0);
+  CHECK(std::count_if(results.begin(), results.end(), [](const PathResult& r) { return r.end == PathEnd::Finite; }) > 0);
 }
