@@ -13,6 +13,18 @@ if(HEXAPOD_HAS_CX_LIMITED_RANGE)
   file(GLOB HEXAPOD_ALL_SOLUTIONS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_*.cpp")
   set_source_files_properties(${HEXAPOD_ALL_SOLUTIONS_SOURCES} PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
 endif()
+# The eight-lane kernels of the all-solutions path tracker are compiled once more for AVX2 and for
+# AVX-512; all_solutions_lanes.cpp picks at run time what the CPU runs. Those two files share no
+# inline code with the rest (no Eigen, no standard headers), so the rule "-march=native on every
+# target or on none" is kept. HEXAPOD_NATIVE compiles the baseline file for the native CPU instead.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
+   AND NOT HEXAPOD_NATIVE)
+  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_avx2.cpp" APPEND PROPERTY
+               COMPILE_OPTIONS -mavx2 -mfma)
+  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_avx512.cpp" APPEND PROPERTY
+               COMPILE_OPTIONS -mavx512f -mavx512dq -mavx2 -mfma)
+  target_compile_definitions(hexapod PRIVATE HEXAPOD_LANES_X86=1)
+endif()
 add_library(hexapod::hexapod ALIAS hexapod)
 target_include_directories(hexapod PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "hexapod/all_solutions/homotopy.hpp"
+#include "all_solutions_lanes.hpp"
 
 namespace hexapod::all_solutions::detail {
 
@@ -68,6 +69,10 @@ struct LuFactor {
   bool factor(SplitMatrix& A) noexcept;  ///< A is overwritten
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b
 };
+
+/// The homotopy from start to target with this gamma, in the layout of the lane kernels.
+LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
+                           Complex gamma) noexcept;
 
 /// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
 double infinity_measure(const StudyVector& x) noexcept;

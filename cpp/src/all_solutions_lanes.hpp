@@ -1,33 +1,36 @@
 #pragma once
 // Eight paths side by side: the layout in which the path tracker (all_solutions_tracker.cpp) runs
-// its numerical kernel (all_solutions_lane_step.cpp). Each double of a `Lanes` vector belongs to one
-// path; the kernel does the same arithmetic on all of them, so that it runs as SIMD instructions
-// (AVX-512: one instruction for all eight paths) and the latency-bound chains of one path's 8x8
-// complex elimination overlap with those of the seven others.
+// its arithmetic. Each double of a `Lanes` belongs to one path; the kernels below do the same
+// arithmetic on all of them, so that it runs as SIMD instructions (AVX-512: one instruction for all
+// eight paths) and the latency-bound chains of one path's 8x8 complex elimination overlap with those
+// of the seven others.
 //
-// GCC / Clang vector extensions: the types are plain data here; only the functions below do
-// arithmetic on them, each compiled for several instruction sets and chosen at run time
-// (all_solutions_lanes.cpp). Lane-wise writes of single doubles are for the rare events (a path
-// starts or ends): a vector load right after them stalls.
-
-#include "hexapod/all_solutions/homotopy.hpp"
+// The kernels (all_solutions_lane_kernels.inc) are compiled once per instruction set — baseline,
+// AVX2 + FMA, AVX-512 — and lane_kernels() picks the best one the CPU runs. This header is plain
+// data (no Eigen, no standard library): the kernel files compiled for wider instruction sets must not
+// share inline code with the rest of the library.
 
 namespace hexapod::all_solutions::detail {
 
 inline constexpr int kLanes = 8;
 inline constexpr int kHistory = 3;  ///< accepted points the tracker's predictor interpolates
-using Lanes = double __attribute__((vector_size(8 * kLanes)));
 
+/// One double per lane.
+struct alignas(64) Lanes {
+  double v[kLanes];
+  double& operator[](int l) noexcept { return v[l]; }
+  double operator[](int l) const noexcept { return v[l]; }
+};
 /// A complex number per lane.
 struct ComplexLanes {
   Lanes re, im;
 };
-/// A Study vector per lane.
+/// A Study vector (e0..e3, g0..g3) per lane.
 using StudyLanes = ComplexLanes[8];
 
-/// The homotopy P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)), as the kernel reads
+/// The homotopy P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)), as the kernels read
 /// it: leg parameters d = p - b, c = p + b and L^2 of the start and their change, split into real and
-/// imaginary parts.
+/// imaginary parts (lane_homotopy in all_solutions_lanes.cpp builds it).
 struct LaneHomotopy {
   double d0r[6][3], d0i[6][3], ddr[6][3], ddi[6][3];  // d at the start, and target - start
   double c0r[6][3], c0i[6][3], dcr[6][3], dci[6][3];
@@ -35,25 +38,42 @@ struct LaneHomotopy {
   double ar[8], ai[8];  // the chart a.x = 1
   double gamma_r, gamma_i;
 };
-LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
-                           Complex gamma) noexcept;
 
-/// One Newton step with tangent for every lane at (x, s): x_next = x + dx with dx = -F_x^-1 F, the
-/// relative step |dx| / (1 + |x_next|), and the tangent v = dx/ds = -F_x^-1 F_s at x, by Gaussian
-/// elimination with partial pivoting (per lane). A lane whose F_x has a vanishing or non-finite pivot
-/// gets relative = +inf (its other outputs are meaningless).
+/// What lane_step returns for every lane.
 struct LaneStep {
-  StudyLanes x_next, v;
-  Lanes relative;
+  StudyLanes x_next, v;  ///< x + dx with dx = -F_x^-1 F; the tangent -F_x^-1 F_s at x
+  Lanes relative;        ///< |dx| / (1 + |x_next|); +inf for a vanishing or non-finite pivot
 };
-void lane_step(const LaneHomotopy& H, const StudyLanes& x, const Lanes& s, LaneStep& out) noexcept;
 
-/// The predictor on every lane with take[l] != 0: x = sum_m alpha_m history_x[m] + beta_m history_v[m]
-/// (the Hermite weights of each lane, over the slots of its history). Other lanes keep x.
-void lane_predict(const StudyLanes (&history_x)[kHistory], const StudyLanes (&history_v)[kHistory],
-                  const Lanes (&alpha)[kHistory], const Lanes (&beta)[kHistory], const Lanes& take, StudyLanes& x) noexcept;
+struct LaneKernels {
+  const char* name;  ///< "avx512", "avx2" or "baseline"
+  /// One Newton step with tangent for every lane at (x, s), by Gaussian elimination with partial
+  /// pivoting per lane. A lane whose F_x has a vanishing or non-finite pivot gets relative = +inf
+  /// (its other outputs are meaningless).
+  void (*step)(const LaneHomotopy& H, const StudyLanes& x, const Lanes& s, LaneStep& out) noexcept;
+  /// The predictor on every lane with take[l] != 0: x = sum_m alpha_m history_x[m] + beta_m
+  /// history_v[m] (the Hermite weights of each lane, over its history slots). Other lanes keep x.
+  void (*predict)(const StudyLanes (&history_x)[kHistory], const StudyLanes (&history_v)[kHistory],
+                  const Lanes (&alpha)[kHistory], const Lanes (&beta)[kHistory], const Lanes& take,
+                  StudyLanes& x) noexcept;
+  /// to = from on every lane with take[l] != 0.
+  void (*copy)(const Lanes& take, const StudyLanes& from, StudyLanes& to) noexcept;
+};
 
-/// to = from on every lane with take[l] != 0.
-void lane_copy(const Lanes& take, const StudyLanes& from, StudyLanes& to) noexcept;
+/// The kernels for this CPU: the widest instruction set it runs, unless the environment variable
+/// HEXAPOD_LANE_KERNELS names another one the CPU runs ("baseline", "avx2", "avx512"). Chosen once.
+const LaneKernels& lane_kernels() noexcept;
+/// The kernels of that name, or null when they are not built in or the CPU cannot run them.
+const LaneKernels* lane_kernels_named(const char* name) noexcept;
+
+namespace baseline {
+extern const LaneKernels kernels;
+}
+namespace avx2 {
+extern const LaneKernels kernels;
+}
+namespace avx512 {
+extern const LaneKernels kernels;
+}
 
 }  // namespace hexapod::all_solutions::detail

@@ -1,5 +1,5 @@
 // Predictor-corrector path tracking for the parameter homotopy (see all_solutions/homotopy.hpp),
-// eight paths at a time: every path owns a lane of the numerical kernel (all_solutions_lanes.hpp),
+// eight paths at a time: every path owns a lane of the numerical kernels (all_solutions_lanes.hpp),
 // and a lane whose path ends takes the next one. The control below runs per lane; all arithmetic on
 // the paths' points runs on all lanes at once.
 //
@@ -113,12 +113,12 @@ class LaneTracker {
       predict();
       Lanes correcting{};
       for (int l = 0; l < kLanes; ++l) correcting[l] = lanes_[l].phase == Phase::Correct;
-      detail::lane_step(H_, x_, s_, step_);
-      detail::lane_copy(correcting, step_.x_next, x_);
+      kernels_.step(H_, x_, s_, step_);
+      kernels_.copy(correcting, step_.x_next, x_);
       for (int l = 0; l < kLanes; ++l) control(l);
       for (int m = 0; m < kHistory; ++m) {  // the accepted points and their tangents
-        detail::lane_copy(push_[m], x_, history_x_[m]);
-        detail::lane_copy(push_[m], step_.v, history_v_[m]);
+        kernels_.copy(push_[m], x_, history_x_[m]);
+        kernels_.copy(push_[m], step_.v, history_v_[m]);
         push_[m] = Lanes{};
       }
     }
@@ -180,7 +180,7 @@ class LaneTracker {
       flag[l] = 1.0;
       any = true;
     }
-    if (any) detail::lane_predict(history_x_, history_v_, alpha, beta, flag, x_);
+    if (any) kernels_.predict(history_x_, history_v_, alpha, beta, flag, x_);
   }
 
   // x_ and the tangent of lane l go to its history (copied after the control of all lanes).
@@ -254,6 +254,7 @@ class LaneTracker {
     c.phase = Phase::Predict;
   }
 
+  const detail::LaneKernels& kernels_ = detail::lane_kernels();
   detail::LaneHomotopy H_;
   StudyParameters target_;
   const StudyVector& chart_;

@@ -1,15 +1,17 @@
-// The path tracker's eight-lane kernel against the scalar Study system, and track_paths against
-// track_path: a path's result must not depend on the lane it ran in or on the paths beside it.
+// The path tracker's eight-lane kernels (every instruction set this CPU runs) against the scalar
+// Study system, and track_paths against track_path: a path's result must not depend on the lane it
+// ran in or on the paths beside it.
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "hexapod/all_solutions/homotopy.hpp"
-#include "../../cpp/src/all_solutions_lanes.hpp"
+#include "../../cpp/src/all_solutions_internal.hpp"
 
 using namespace hexapod::all_solutions;
 
@@ -36,6 +38,14 @@ StudyParameters real_target(const StudyParameters& start) {
     target.length_sq[i] = 1.0 + 0.1 * i;
   }
   return target;
+}
+
+// The kernels of every instruction set built in that this CPU runs.
+std::vector<const detail::LaneKernels*> runnable_kernels() {
+  std::vector<const detail::LaneKernels*> kernels;
+  for (const char* name : {"baseline", "avx2", "avx512"})
+    if (const detail::LaneKernels* k = detail::lane_kernels_named(name)) kernels.push_back(k);
+  return kernels;
 }
 
 StudyVector lane(const detail::StudyLanes& x, int l) {
@@ -72,31 +82,37 @@ TEST_CASE("lane kernel: Newton step and tangent of every lane agree with the sca
     x[4].re[l] = g0.real();
     x[4].im[l] = g0.imag();
   }
-  detail::LaneStep out;
-  detail::lane_step(H, x, s, out);
-  for (int l = 0; l < detail::kLanes; ++l) {
-    CAPTURE(l);
-    const StudyVector xl = lane(x, l);
-    const StudyParameters P = along(S.parameters, target, tau(s[l], gamma));
-    StudyVector F;
-    StudyMatrix J;
-    evaluate_with_jacobian(P, S.chart, xl, F, J);
-    StudyMatrix J2 = J;
-    StudyVector dx = -F;
-    REQUIRE(solve_linear(J2, dx));
-    const StudyVector x_next = lane(out.x_next, l);
-    CHECK((x_next - (xl + dx)).norm() <= 1e-11 * dx.norm());
-    CHECK(out.relative[l] == doctest::Approx(dx.norm() / (1.0 + x_next.norm())).epsilon(1e-10));
-    // dF/ds by central differences in s (tau is analytic in s on [0, 1]).
-    const double h = 1e-6;
-    const double s_minus = s[l] - h, s_plus = s[l] + h;
-    const StudyVector F_s = (evaluate(along(S.parameters, target, tau(s_plus, gamma)), S.chart, xl) -
-                             evaluate(along(S.parameters, target, tau(s_minus, gamma)), S.chart, xl)) /
-                            (s_plus - s_minus);
-    StudyVector v = -F_s;
-    J2 = J;
-    REQUIRE(solve_linear(J2, v));
-    CHECK((lane(out.v, l) - v).norm() <= 1e-7 * (1.0 + v.norm()));
+  const auto kernels = runnable_kernels();
+  REQUIRE(!kernels.empty());
+  CHECK(kernels.front()->name == std::string("baseline"));
+  for (const detail::LaneKernels* kernel : kernels) {
+    CAPTURE(kernel->name);
+    detail::LaneStep out;
+    kernel->step(H, x, s, out);
+    for (int l = 0; l < detail::kLanes; ++l) {
+      CAPTURE(l);
+      const StudyVector xl = lane(x, l);
+      const StudyParameters P = along(S.parameters, target, tau(s[l], gamma));
+      StudyVector F;
+      StudyMatrix J;
+      evaluate_with_jacobian(P, S.chart, xl, F, J);
+      StudyMatrix J2 = J;
+      StudyVector dx = -F;
+      REQUIRE(solve_linear(J2, dx));
+      const StudyVector x_next = lane(out.x_next, l);
+      CHECK((x_next - (xl + dx)).norm() <= 1e-11 * dx.norm());
+      CHECK(out.relative[l] == doctest::Approx(dx.norm() / (1.0 + x_next.norm())).epsilon(1e-10));
+      // dF/ds by central differences in s (tau is analytic in s on [0, 1]).
+      const double h = 1e-6;
+      const double s_minus = s[l] - h, s_plus = s[l] + h;
+      const StudyVector F_s = (evaluate(along(S.parameters, target, tau(s_plus, gamma)), S.chart, xl) -
+                               evaluate(along(S.parameters, target, tau(s_minus, gamma)), S.chart, xl)) /
+                              (s_plus - s_minus);
+      StudyVector v = -F_s;
+      J2 = J;
+      REQUIRE(solve_linear(J2, v));
+      CHECK((lane(out.v, l) - v).norm() <= 1e-7 * (1.0 + v.norm()));
+    }
   }
 }
 
@@ -113,10 +129,13 @@ TEST_CASE("lane kernel: a singular or non-finite lane is flagged and leaves the 
   }
   x[3].re[2] = std::numeric_limits<double>::quiet_NaN();  // lane 2: NaN
   x[5].im[3] = std::numeric_limits<double>::infinity();   // lane 3: Inf
-  detail::LaneStep out;
-  detail::lane_step(H, x, s, out);
-  CHECK(out.relative[0] < 1e-12);  // a solution of the start system: no correction
-  for (int l = 1; l < 4; ++l) CHECK(out.relative[l] == std::numeric_limits<double>::infinity());
+  for (const detail::LaneKernels* kernel : runnable_kernels()) {
+    CAPTURE(kernel->name);
+    detail::LaneStep out;
+    kernel->step(H, x, s, out);
+    CHECK(out.relative[0] < 1e-12);  // a solution of the start system: no correction
+    for (int l = 1; l < 4; ++l) CHECK(out.relative[l] == std::numeric_limits<double>::infinity());
+  }
 }
 
 TEST_CASE("track_paths: each result is the one track_path gives for that path alone") {
