@@ -14,6 +14,7 @@
 
 #include <Eigen/LU>
 
+#include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/presets.hpp"
 #include "../tests/cpp/all_solutions_support.hpp"
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
   const int instances = argc > 1 ? std::atoi(argv[1]) : 1000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 200;
 
+  std::printf("path tracker kernels: %s (HEXAPOD_LANE_KERNELS=baseline|avx2|avx512 chooses)\n\n",
+              all_solutions::path_tracker_kernels());
   const StewartPlatform dietmaier = dietmaier_platform();
   const LegVector L = dietmaier_lengths();
 

@@ -278,6 +278,8 @@ void track_paths(const StudyParameters& start, const StudyParameters& target, co
   LaneTracker(start, target, chart, gamma, x0, results, count, options).run();
 }
 
+const char* path_tracker_kernels() noexcept { return detail::lane_kernels().name; }
+
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                       Complex gamma, const StudyVector& x0, const PathTrackerOptions& options) noexcept {
   PathResult result;

@@ -85,6 +85,8 @@ TEST_CASE("lane kernel: Newton step and tangent of every lane agree with the sca
   const auto kernels = runnable_kernels();
   REQUIRE(!kernels.empty());
   CHECK(kernels.front()->name == std::string("baseline"));
+  CHECK(detail::lane_kernels_named(path_tracker_kernels()) == &detail::lane_kernels());
+  CHECK(detail::lane_kernels_named("sse9") == nullptr);
   for (const detail::LaneKernels* kernel : kernels) {
     CAPTURE(kernel->name);
     detail::LaneStep out;

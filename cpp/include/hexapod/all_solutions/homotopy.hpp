@@ -90,12 +90,16 @@ struct PathTrackerOptions {
 };
 
 /// Tracks `count` start solutions x0[0..count) of one homotopy (see track_path) into results[0..count),
-/// eight paths at a time as the lanes of one SIMD kernel (AVX-512 or AVX2 where the CPU has them,
-/// chosen at load time). Each result is what track_path gives for that start solution; no
+/// eight paths at a time as the lanes of SIMD kernels (AVX-512 or AVX2 where the CPU has them, see
+/// path_tracker_kernels). Each result is what track_path gives for that start solution; no
 /// allocation, no exceptions.
 void track_paths(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart, Complex gamma,
                  const StudyVector* x0, PathResult* results, std::size_t count,
                  const PathTrackerOptions& options = {}) noexcept;
+
+/// The instruction set of the tracker's eight-lane kernels on this CPU: "avx512", "avx2" or
+/// "baseline" (the widest one the CPU runs, or what HEXAPOD_LANE_KERNELS names; chosen once).
+const char* path_tracker_kernels() noexcept;
 
 /// Tracks solutions of F(x; P(s)) = 0 from s = 0 (start) to s = 1 (target) along
 /// P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)) (the gamma trick: the path in
