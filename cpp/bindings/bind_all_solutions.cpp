@@ -6,6 +6,7 @@
 #include <string>
 
 #include "convert.hpp"
+#include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 
 namespace hexapod::bindings {
@@ -105,6 +106,9 @@ void bind_all_solutions(py::module_& m) {
         },
         py::arg("platform"), py::arg("lengths"), py::arg("num_threads") = 0, py::arg("max_attempts") = 3,
         "solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores).");
+  m.def("path_tracker_kernels", &all_solutions::path_tracker_kernels,
+        "The instruction set of solve_all's eight-lane path-tracker kernels on this CPU: 'avx512', 'avx2'\n"
+        "or 'baseline' (the environment variable HEXAPOD_LANE_KERNELS, read once, can choose another).");
   m.def("nearby_assembly_modes",
         [](const StewartPlatform& platform, const py::handle& lengths, const py::handle& current, double max_distance) {
           const LegVector L = legs_from_object(lengths, "lengths");

@@ -48,6 +48,7 @@ from ._core import (  # noqa: F401
     AssemblyMode,
     NearbyAssemblyMode,
     nearby_assembly_modes,
+    path_tracker_kernels,
     solve_all,
     solve_all_batch,
 )

@@ -179,7 +179,8 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
                   "median time (Python call)"],
                  [["Dietmaier 1998", len(result), r.num_finite, "yes" if r.complete else "no", residual,
                    f"{1e3 * float(np.median(times)):.2f} ms"]],
-                 "Dietmaier's platform: expected 40 real solutions [hexapod.solve_all]")
+                 f"Dietmaier's platform: expected 40 real solutions (path tracker kernels: "
+                 f"{_core.path_tracker_kernels()}) [hexapod.solve_all]")
 
     geometry = _core.division_point_hexapod()
     naive = tracking_results["B"][0]

@@ -27,6 +27,10 @@ def test_dietmaier_forty_real(dietmaier):
     np.testing.assert_array_equal(poses[5], result.solutions[5].pose)
 
 
+def test_path_tracker_kernels_named():
+    assert hx.path_tracker_kernels() in ("avx512", "avx2", "baseline")
+
+
 def test_batch_matches_single(dietmaier):
     lengths = np.array([DIETMAIER_LENGTHS] * 3)
     lengths[1] *= 1.01
