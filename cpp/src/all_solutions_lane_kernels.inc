@@ -166,18 +166,22 @@ HEXAPOD_LANE_INLINE CW select(const M& m, const CW& a, const CW& b) noexcept {
 }
 HEXAPOD_LANE_INLINE W norm_sq(const CW& a) noexcept { return a.re * a.re + a.im * a.im; }
 
-constexpr int kRows = 8, kColumns = 10;  // F_x | -F | -F_s
 // Threshold pivoting: the diagonal stays the pivot unless it is below 0.01 x the largest candidate
 // (growth at most 101 per step; the end game refines with full partial pivoting). Rows are swapped
 // only when a lane needs it, and then on all lanes. 0.01 instead of 0.1: 9 % less time per solve,
 // the same 2647 steps on the Dietmaier paths and 1000 / 1000 random instances complete.
 constexpr double kThreshold = 0.01;
-// The order of rows and unknowns in the elimination: legs, chart, Study quadric; g before e. Any
-// order gives the same solution; this one has the largest diagonal entries most often: half the
-// swaps of the natural order on the Dietmaier paths.
-constexpr int kLegRow = 0, kChartRow = 6, kStudyRow = 7;
-constexpr int kG = 0, kE = 4;  // first columns of g and e
-constexpr int column(int k) { return k < 4 ? kE + k : kG + k - 4; }  // column of unknown x_k
+// The system as it is built: the six legs and the Study quadric (the chart row a.dx = -F_chart is
+// eliminated as it is built), columns: the eight unknowns, -F, -F_s. Legs before the Study quadric
+// and g before e: that order has the largest diagonal entries most often (half the swaps of the
+// natural order on the Dietmaier paths).
+constexpr int kRows = 7, kBuilt = 10;
+constexpr int kLegRow = 0, kStudyRow = 6;
+constexpr int kG = 0, kE = 4;                                          // first columns of g and e
+constexpr int column(int k) { return k < 4 ? kE + k : kG + k - 4; }    // column of unknown x_k
+constexpr int unknown(int j) { return j < 4 ? 4 + j : j - 4; }         // unknown of column j
+// After the chart's elimination: seven unknowns (the chart's pivot unknown left out), -F, -F_s.
+constexpr int kColumns = 9, kRhs = 7;
 
 void step(const LaneHomotopy& H, const StudyLanes& x_in, const Lanes& s_in, LaneStep& out) noexcept {
   const W s = load(s_in);
@@ -194,7 +198,7 @@ void step(const LaneHomotopy& H, const StudyLanes& x_in, const Lanes& s_in, Lane
   const CW* e = x;
   const CW* g = x + 4;
   const CW ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
-  CW A[kRows][kColumns];
+  CW A[kRows][kBuilt];
 
   // The Study quadric e.g = 0 (independent of s).
   A[kStudyRow][8] = -(e[0] * g[0] + e[1] * g[1] + e[2] * g[2] + e[3] * g[3]);
@@ -236,14 +240,22 @@ void step(const LaneHomotopy& H, const StudyLanes& x_in, const Lanes& s_in, Lane
     const CW dw3 = times(e[0], dr[2], di[2]) + (times(e[1], cr[1], ci[1]) - times(e[2], cr[0], ci[0]));
     row[9] = dtau * (times(ee, H.dlr[i], H.dli[i]) - twice(w0 * dw0 + w1 * dw1 + w2 * dw2 + w3 * dw3));
   }
-  // The chart a.x = 1.
+  // The chart a.x = 1 gives the constant row a.dx = -(a.x - 1). It is eliminated first, with its
+  // largest entry a_q as the pivot: the multipliers a_k / a_q have modulus <= 1 (growth at most 2,
+  // as with partial pivoting), need no search and no swap, and the system left is 7 x 7.
   CW chart{splat(-1.0), splat(0.0)};
-  for (int k = 0; k < 8; ++k) {
-    A[kChartRow][column(k)] = CW{splat(H.ar[k]), splat(H.ai[k])};
-    chart = chart + times(x[k], H.ar[k], H.ai[k]);
+  for (int k = 0; k < 8; ++k) chart = chart + times(x[k], H.ar[k], H.ai[k]);
+  const int q = H.chart_pivot, p = column(q);
+  const CW chart_rhs = times(-chart, H.chart_inverse_r, H.chart_inverse_i);  // -F_chart / a_q
+  for (int r = 0; r < kRows; ++r) {
+    const CW f = A[r][p];
+    for (int k = 0; k < 8; ++k)
+      if (k != q) A[r][column(k)] = A[r][column(k)] - times(f, H.chart_ratio_r[k], H.chart_ratio_i[k]);
+    A[r][8] = A[r][8] - f * chart_rhs;
+    A[r][p] = A[r][7];  // the freed column takes the last unknown's; the right-hand sides move left
+    A[r][7] = A[r][8];
+    A[r][8] = A[r][9];
   }
-  A[kChartRow][8] = -chart;
-  A[kChartRow][9] = zero();
 
   // Elimination with threshold partial pivoting, each lane choosing its own pivot rows.
   M bad{};
@@ -278,21 +290,33 @@ void step(const LaneHomotopy& H, const StudyLanes& x_in, const Lanes& s_in, Lane
       for (int j = c + 1; j < kColumns; ++j) A[r][j] = A[r][j] - f * A[c][j];
     }
   }
-  // Back substitution for both right-hand sides.
+  // Back substitution for both right-hand sides, then the chart's pivot unknown from the chart row.
   for (int c = kRows - 1; c >= 0; --c) {
-    for (int j = 8; j < kColumns; ++j) {
+    for (int j = kRhs; j < kColumns; ++j) {
       CW y = A[c][j];
       for (int k = c + 1; k < kRows; ++k) y = y - A[c][k] * A[k][j];
       A[c][j] = y * inverse_pivot[c];
     }
   }
+  CW dx[8], v[8];
+  for (int j = 0; j < kRows; ++j) {
+    const int k = unknown(j == p ? 7 : j);
+    dx[k] = A[j][kRhs];
+    v[k] = A[j][kRhs + 1];
+  }
+  dx[q] = chart_rhs;
+  v[q] = zero();
+  for (int k = 0; k < 8; ++k) {
+    if (k == q) continue;
+    dx[q] = dx[q] - times(dx[k], H.chart_ratio_r[k], H.chart_ratio_i[k]);
+    v[q] = v[q] - times(v[k], H.chart_ratio_r[k], H.chart_ratio_i[k]);
+  }
   W step_sq = splat(0.0), next_sq = splat(0.0);
   for (int k = 0; k < 8; ++k) {
-    const CW& dx = A[column(k)][8];
-    const CW next = x[k] + dx;
+    const CW next = x[k] + dx[k];
     store(next, out.x_next[k]);
-    store(A[column(k)][9], out.v[k]);
-    step_sq += norm_sq(dx);
+    store(v[k], out.v[k]);
+    step_sq += norm_sq(dx[k]);
     next_sq += norm_sq(next);
   }
   Lanes step_lanes, next_lanes;

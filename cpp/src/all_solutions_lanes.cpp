@@ -1,6 +1,7 @@
 // The eight-lane layout of the path tracker (all_solutions_lanes.hpp): the homotopy as the kernels
 // read it, and the choice of the kernels for this CPU.
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -33,6 +34,18 @@ LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& 
     H.ar[k] = chart[k].real();
     H.ai[k] = chart[k].imag();
   }
+  int q = 0;
+  for (int k = 1; k < 8; ++k)
+    if (std::abs(chart[k]) > std::abs(chart[q])) q = k;
+  H.chart_pivot = q;
+  for (int k = 0; k < 8; ++k) {
+    const Complex ratio = chart[k] / chart[q];
+    H.chart_ratio_r[k] = ratio.real();
+    H.chart_ratio_i[k] = ratio.imag();
+  }
+  const Complex inverse = 1.0 / chart[q];
+  H.chart_inverse_r = inverse.real();
+  H.chart_inverse_i = inverse.imag();
   H.gamma_r = gamma.real();
   H.gamma_i = gamma.imag();
   return H;

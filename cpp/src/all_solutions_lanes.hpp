@@ -36,6 +36,8 @@ struct LaneHomotopy {
   double c0r[6][3], c0i[6][3], dcr[6][3], dci[6][3];
   double l0r[6], l0i[6], dlr[6], dli[6];
   double ar[8], ai[8];  // the chart a.x = 1
+  int chart_pivot;      // q: the largest |a_q|
+  double chart_ratio_r[8], chart_ratio_i[8], chart_inverse_r, chart_inverse_i;  // a_k / a_q, 1 / a_q
   double gamma_r, gamma_i;
 };
 

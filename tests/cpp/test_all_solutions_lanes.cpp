@@ -73,12 +73,27 @@ TEST_CASE("lane kernel: Newton step and tangent of every lane agree with the sca
       x[k].im[l] = n(rng);
     }
   }
-  {  // lane 3: w_0 = 0 on leg 1, so that the first pivot candidate (dF_1/dg_0 = 2 w_0) vanishes
+  {
+    // Lane 3: the kernel's first pivot candidate vanishes. It eliminates the chart row first (pivot
+    // a_q, the largest chart entry), then takes leg 1's row as the first pivot row and g0 as the first
+    // unknown: that entry, J(leg 1, g0) - J(leg 1, x_q) a_g0 / a_q, is affine in g0; make it zero.
     const int l = 3;
     const StudyParameters P = along(S.parameters, target, tau(s[l], gamma));
-    const ComplexPoint d = P.platform[0] - P.base[0];
-    const StudyVector xl = lane(x, l);
-    const Complex g0 = xl[1] * d[0] + xl[2] * d[1] + xl[3] * d[2];
+    int q = 0;
+    for (int k = 1; k < 8; ++k)
+      if (std::abs(S.chart[k]) > std::abs(S.chart[q])) q = k;
+    REQUIRE(q != 4);
+    StudyVector xl = lane(x, l);
+    auto first_pivot = [&](Complex g0) {
+      xl[4] = g0;
+      StudyVector F;
+      StudyMatrix J;
+      evaluate_with_jacobian(P, S.chart, xl, F, J);
+      return J(1, 4) - J(1, q) * S.chart[4] / S.chart[q];
+    };
+    const Complex at0 = first_pivot(0.0), at1 = first_pivot(1.0);
+    const Complex g0 = -at0 / (at1 - at0);
+    CHECK(std::abs(first_pivot(g0)) < 1e-12);
     x[4].re[l] = g0.real();
     x[4].im[l] = g0.imag();
   }
