@@ -17,8 +17,11 @@ endif()
 # AVX-512; all_solutions_lanes.cpp picks at run time what the CPU runs. Those two files share no
 # inline code with the rest (no Eigen, no standard headers), so the rule "-march=native on every
 # target or on none" is kept. HEXAPOD_NATIVE compiles the baseline file for the native CPU instead.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
-   AND NOT HEXAPOD_NATIVE)
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" OR CMAKE_CXX_COMPILER_FRONTEND_VARIANT STREQUAL "MSVC")
+  message(FATAL_ERROR "hexapod needs GCC or Clang with the GNU command line (the path tracker's lane "
+                      "kernels use vector extensions and builtins); got ${CMAKE_CXX_COMPILER_ID}")
+endif()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT HEXAPOD_NATIVE)
   set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_avx2.cpp" APPEND PROPERTY
                COMPILE_OPTIONS -mavx2 -mfma)
   set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_avx512.cpp" APPEND PROPERTY

@@ -108,7 +108,8 @@ void bind_all_solutions(py::module_& m) {
         "solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores).");
   m.def("path_tracker_kernels", &all_solutions::path_tracker_kernels,
         "The instruction set of solve_all's eight-lane path-tracker kernels on this CPU: 'avx512', 'avx2'\n"
-        "or 'baseline' (the environment variable HEXAPOD_LANE_KERNELS, read once, can choose another).");
+        "or 'sse2' (the environment variable HEXAPOD_LANE_KERNELS=baseline|avx2|avx512, read once, can\n"
+        "choose another).");
   m.def("nearby_assembly_modes",
         [](const StewartPlatform& platform, const py::handle& lengths, const py::handle& current, double max_distance) {
           const LegVector L = legs_from_object(lengths, "lengths");

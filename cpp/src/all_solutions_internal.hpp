@@ -74,6 +74,11 @@ struct LuFactor {
 LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                            Complex gamma) noexcept;
 
+/// Weights of the Hermite predictor through `count` distinct nodes with values and derivatives:
+/// p(t) = sum_j alpha[j] x_j + beta[j] v_j is the polynomial of degree 2 count - 1 with p(s_j) = x_j,
+/// p'(s_j) = v_j (all_solutions_tracker.cpp).
+void hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept;
+
 /// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
 double infinity_measure(const StudyVector& x) noexcept;
 

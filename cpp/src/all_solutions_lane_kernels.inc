@@ -8,7 +8,10 @@
 // lanes are held in packs of the widest vector registers the flags allow (one AVX-512 register,
 // two AVX registers or four SSE2 registers per quantity). Nothing here may come from a header
 // with inline functions (the standard library, Eigen): a copy compiled for AVX-512 could otherwise
-// be the one the linker keeps for the whole program.
+// be the one the linker keeps for the whole program. For the same reason the lanes are read as
+// `.v[l]`, never through the inline Lanes::operator[] (an unoptimised build would emit it here).
+// The results differ between instruction sets in the last bits (FMA contracts products here and
+// not in the baseline): bit-identical lane by lane within one of them, not across machines.
 
 #include "all_solutions_lanes.hpp"
 
@@ -272,7 +275,9 @@ void step(const LaneHomotopy& H, const StudyLanes& x_in, const Lanes& s_in, Lane
     const M keep = diagonal >= best * (kThreshold * kThreshold);
     best = select(keep, diagonal, best);
     pivot = select(keep, splat(c), pivot);
-    bad = bad | ~(best > splat(0.0)) | ~(splat(__builtin_inf()) > best);
+    const M vanishing = ~(best > splat(0.0)) | ~(splat(__builtin_inf()) > best);
+    bad = bad | vanishing;
+    best = select(vanishing, splat(1.0), best);  // such a lane's result is discarded: no 0 / 0
     if (any(~(pivot == splat(c)))) {
       for (int r = c + 1; r < kRows; ++r) {  // swap rows c and pivot, by selection on every lane
         const M swap = pivot == splat(r);
@@ -326,8 +331,8 @@ void step(const LaneHomotopy& H, const StudyLanes& x_in, const Lanes& s_in, Lane
   long long bad_lanes[kLanes];
   __builtin_memcpy(bad_lanes, &bad_copy, sizeof bad_lanes);
   for (int l = 0; l < kLanes; ++l) {
-    out.relative[l] =
-        bad_lanes[l] ? __builtin_inf() : __builtin_sqrt(step_lanes[l]) / (1.0 + __builtin_sqrt(next_lanes[l]));
+    out.relative.v[l] = bad_lanes[l] ? __builtin_inf()
+                                      : __builtin_sqrt(step_lanes.v[l]) / (1.0 + __builtin_sqrt(next_lanes.v[l]));
   }
 }
 
@@ -362,6 +367,18 @@ void copy(const Lanes& take, const StudyLanes& from, StudyLanes& to) noexcept {
 }  // namespace
 
 extern const LaneKernels kernels;
-const LaneKernels kernels = {HEXAPOD_LANE_ISA_NAME, &step, &predict, &copy};
+#if defined(__AVX512F__)
+#define HEXAPOD_LANE_INSTRUCTIONS "avx512"
+#elif defined(__AVX2__)
+#define HEXAPOD_LANE_INSTRUCTIONS "avx2"
+#elif defined(__SSE2__)
+#define HEXAPOD_LANE_INSTRUCTIONS "sse2"
+#elif defined(__ARM_NEON)
+#define HEXAPOD_LANE_INSTRUCTIONS "neon"
+#else
+#define HEXAPOD_LANE_INSTRUCTIONS "generic"
+#endif
+const LaneKernels kernels = {HEXAPOD_LANE_ISA_NAME, HEXAPOD_LANE_INSTRUCTIONS, &step, &predict, &copy};
+#undef HEXAPOD_LANE_INSTRUCTIONS
 
 }  // namespace hexapod::all_solutions::detail::HEXAPOD_LANE_ISA

@@ -6,9 +6,9 @@
 // of the seven others.
 //
 // The kernels (all_solutions_lane_kernels.inc) are compiled once per instruction set — baseline,
-// AVX2 + FMA, AVX-512 — and lane_kernels() picks the best one the CPU runs. This header is plain
-// data (no Eigen, no standard library): the kernel files compiled for wider instruction sets must not
-// share inline code with the rest of the library.
+// AVX2 + FMA, AVX-512 — and lane_kernels() picks the best one the CPU runs. This header has no
+// includes (no Eigen, no standard library): the kernel files compiled for wider instruction sets
+// must not share inline code with the rest of the library (they read Lanes as .v[l]).
 
 namespace hexapod::all_solutions::detail {
 
@@ -48,7 +48,8 @@ struct LaneStep {
 };
 
 struct LaneKernels {
-  const char* name;  ///< "avx512", "avx2" or "baseline"
+  const char* name;          ///< "baseline", "avx2" or "avx512": which file (lane_kernels_named)
+  const char* instructions;  ///< what it was compiled for: "sse2", "avx2", "avx512" (or "neon", ...)
   /// One Newton step with tangent for every lane at (x, s), by Gaussian elimination with partial
   /// pivoting per lane. A lane whose F_x has a vanishing or non-finite pivot gets relative = +inf
   /// (its other outputs are meaningless).

@@ -159,8 +159,9 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
       if (path.end == PathEnd::Finite) {
         if (std::none_of(finite.begin(), finite.end(), [&](const StudyVector& y) { return same_point(path.x, y); }))
           finite.push_back(path.x);
-      } else if (path.end == PathEnd::Singular) {
-        candidates.push_back(path.x);  // may be a real multiple solution: the polish decides
+      } else if (path.end == PathEnd::Singular) {  // may be a real multiple solution: the polish decides
+        if (std::none_of(candidates.begin(), candidates.end(), [&](const StudyVector& y) { return same_point(path.x, y); }))
+          candidates.push_back(path.x);
       }
     }
     if (finite.size() == static_cast<std::size_t>(all_solutions::kGenericSolutionCount)) break;

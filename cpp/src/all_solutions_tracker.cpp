@@ -16,6 +16,24 @@
 #include "all_solutions_lanes.hpp"
 
 namespace hexapod::all_solutions {
+
+void detail::hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept {
+  // The cardinal basis of Hermite interpolation: with the Lagrange basis polynomial l_j of the nodes,
+  // alpha_j = (1 - 2 (t - s_j) l_j'(s_j)) l_j(t)^2 and beta_j = (t - s_j) l_j(t)^2.
+  for (int j = 0; j < count; ++j) {
+    double l = 1.0, dl = 0.0;  // l_j(t) and l_j'(s_j)
+    for (int m = 0; m < count; ++m) {
+      if (m == j) continue;
+      const double inv = 1.0 / (nodes[j] - nodes[m]);
+      l *= (t - nodes[m]) * inv;
+      dl += inv;
+    }
+    const double l2 = l * l;
+    alpha[j] = (1.0 - 2.0 * (t - nodes[j]) * dl) * l2;
+    beta[j] = (t - nodes[j]) * l2;
+  }
+}
+
 namespace {
 
 using detail::kHistory;
@@ -35,28 +53,6 @@ struct LaneControl {
   double history_s[kHistory] = {};
 };
 
-// Weights of the Hermite predictor: x(t) = sum_j alpha_j x_j + beta_j v_j over the history slots j,
-// from the cardinal basis of Hermite interpolation: with the Lagrange basis polynomial l_j of the
-// nodes, alpha_j = (1 - 2 (t - s_j) l_j'(s_j)) l_j(t)^2 and beta_j = (t - s_j) l_j(t)^2.
-void hermite_weights(const LaneControl& lane, double t, double alpha[kHistory], double beta[kHistory]) noexcept {
-  for (int j = 0; j < kHistory; ++j) alpha[j] = beta[j] = 0.0;
-  for (int a = 0; a < lane.count; ++a) {
-    const int j = (lane.newest + kHistory - a) % kHistory;  // newest first
-    const double sj = lane.history_s[j];
-    double l = 1.0, dl = 0.0;  // l_j(t) and l_j'(s_j)
-    for (int b = 0; b < lane.count; ++b) {
-      if (b == a) continue;
-      const double sm = lane.history_s[(lane.newest + kHistory - b) % kHistory];
-      const double inv = 1.0 / (sj - sm);
-      l *= (t - sm) * inv;
-      dl += inv;
-    }
-    const double l2 = l * l;
-    alpha[j] = (1.0 - 2.0 * (t - sj) * dl) * l2;
-    beta[j] = (t - sj) * l2;
-  }
-}
-
 // y^(1/n) for the predictor orders n = 2, 4, 6 without pow (a tenth of the tracker's own time).
 double root(double y, int n) noexcept {
   const double r = std::sqrt(y);
@@ -73,20 +69,6 @@ void set_lane(StudyLanes& x, int l, const StudyVector& y) noexcept {
     x[k].re[l] = y[k].real();
     x[k].im[l] = y[k].imag();
   }
-}
-
-// |e.e| / |x|^2 of lane l (detail::infinity_measure).
-double lane_infinity_measure(const StudyLanes& x, int l) noexcept {
-  double er = 0.0, ei = 0.0, norm_sq = 0.0;
-  for (int k = 0; k < 8; ++k) {
-    const double a = x[k].re[l], b = x[k].im[l];
-    if (k < 4) {
-      er += a * a - b * b;
-      ei += 2.0 * a * b;
-    }
-    norm_sq += a * a + b * b;
-  }
-  return std::hypot(er, ei) / norm_sq;
 }
 
 class LaneTracker {
@@ -117,9 +99,11 @@ class LaneTracker {
       kernels_.copy(correcting, step_.x_next, x_);
       for (int l = 0; l < kLanes; ++l) control(l);
       for (int m = 0; m < kHistory; ++m) {  // the accepted points and their tangents
+        if (!pushed_[m]) continue;
         kernels_.copy(push_[m], x_, history_x_[m]);
         kernels_.copy(push_[m], step_.v, history_v_[m]);
         push_[m] = Lanes{};
+        pushed_[m] = false;
       }
     }
   }
@@ -171,11 +155,17 @@ class LaneTracker {
       c.iteration = 0;
       c.phase = Phase::Correct;
       s_[l] = c.s1;
-      double a[kHistory], b[kHistory];
-      hermite_weights(c, c.s1, a, b);
-      for (int m = 0; m < kHistory; ++m) {
-        alpha[m][l] = a[m];
-        beta[m][l] = b[m];
+      // The predictor's weights for the history slots in use (newest first), zero for the others.
+      double nodes[kHistory], a[kHistory], b[kHistory];
+      int slots[kHistory];
+      for (int j = 0; j < c.count; ++j) {
+        slots[j] = (c.newest + kHistory - j) % kHistory;
+        nodes[j] = c.history_s[slots[j]];
+      }
+      detail::hermite_weights(nodes, c.count, c.s1, a, b);
+      for (int j = 0; j < c.count; ++j) {
+        alpha[slots[j]][l] = a[j];
+        beta[slots[j]][l] = b[j];
       }
       flag[l] = 1.0;
       any = true;
@@ -190,6 +180,7 @@ class LaneTracker {
     c.count = std::min(c.count + 1, kHistory);
     c.history_s[c.newest] = s;
     push_[c.newest][l] = 1.0;
+    pushed_[c.newest] = true;
   }
 
   void control(int l) noexcept {
@@ -237,7 +228,7 @@ class LaneTracker {
     push_history(l, c.s);
     // e.e -> 0 close to the target: the pose runs to infinity. (Earlier on, a complex path may pass
     // close to the null cone e.e = 0 and come back.)
-    if (c.s > 0.999 && lane_infinity_measure(x_, l) < 1e-5 * options_.infinity_ratio) {
+    if (c.s > 0.999 && detail::infinity_measure(lane_point(x_, l)) < 1e-5 * options_.infinity_ratio) {
       PathResult result;
       result.x = lane_point(x_, l);
       result.end = PathEnd::AtInfinity;
@@ -267,6 +258,7 @@ class LaneTracker {
   Lanes s_ = {};
   StudyLanes history_x_[kHistory] = {}, history_v_[kHistory] = {};
   Lanes push_[kHistory] = {};  // lanes whose x_ and tangent go to each history slot this round
+  bool pushed_[kHistory] = {};
   detail::LaneStep step_ = {};
 };
 
@@ -278,7 +270,7 @@ void track_paths(const StudyParameters& start, const StudyParameters& target, co
   LaneTracker(start, target, chart, gamma, x0, results, count, options).run();
 }
 
-const char* path_tracker_kernels() noexcept { return detail::lane_kernels().name; }
+const char* path_tracker_kernels() noexcept { return detail::lane_kernels().instructions; }
 
 PathResult track_path(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                       Complex gamma, const StudyVector& x0, const PathTrackerOptions& options) noexcept {

@@ -100,7 +100,7 @@ TEST_CASE("lane kernel: Newton step and tangent of every lane agree with the sca
   const auto kernels = runnable_kernels();
   REQUIRE(!kernels.empty());
   CHECK(kernels.front()->name == std::string("baseline"));
-  CHECK(detail::lane_kernels_named(path_tracker_kernels()) == &detail::lane_kernels());
+  CHECK(std::string(path_tracker_kernels()) == detail::lane_kernels().instructions);
   CHECK(detail::lane_kernels_named("sse9") == nullptr);
   for (const detail::LaneKernels* kernel : kernels) {
     CAPTURE(kernel->name);
@@ -155,6 +155,70 @@ TEST_CASE("lane kernel: a singular or non-finite lane is flagged and leaves the 
   }
 }
 
+TEST_CASE("Hermite predictor weights: exact for polynomials of degree 2m - 1 through m points") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int count = 1; count <= detail::kHistory; ++count) {
+    CAPTURE(count);
+    for (int trial = 0; trial < 50; ++trial) {
+      double nodes[detail::kHistory], alpha[detail::kHistory], beta[detail::kHistory], c[2 * detail::kHistory];
+      for (int j = 0; j < count; ++j) nodes[j] = 0.3 * j + 0.1 * u(rng);  // distinct, as accepted s are
+      for (int k = 0; k < 2 * count; ++k) c[k] = u(rng);
+      auto p = [&](double t) {
+        double y = 0.0;
+        for (int k = 2 * count - 1; k >= 0; --k) y = y * t + c[k];
+        return y;
+      };
+      auto dp = [&](double t) {
+        double y = 0.0;
+        for (int k = 2 * count - 1; k >= 1; --k) y = y * t + k * c[k];
+        return y;
+      };
+      const double t = nodes[count - 1] + 0.2 * (1.0 + u(rng));  // ahead, as the predictor is used
+      detail::hermite_weights(nodes, count, t, alpha, beta);
+      double predicted = 0.0;
+      for (int j = 0; j < count; ++j) predicted += alpha[j] * p(nodes[j]) + beta[j] * dp(nodes[j]);
+      CHECK(predicted == doctest::Approx(p(t)).epsilon(1e-10).scale(1.0));
+    }
+  }
+}
+
+TEST_CASE("lane kernel: the predictor combines each lane's history with its own weights") {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n;
+  detail::StudyLanes history_x[detail::kHistory], history_v[detail::kHistory], x;
+  detail::Lanes alpha[detail::kHistory], beta[detail::kHistory], take;
+  for (int l = 0; l < detail::kLanes; ++l) {
+    take[l] = l % 3 == 0 ? 0.0 : 1.0;  // lanes 0, 3, 6 keep their point
+    for (int m = 0; m < detail::kHistory; ++m) {
+      alpha[m][l] = n(rng);
+      beta[m][l] = n(rng);
+      for (int k = 0; k < 8; ++k) {
+        history_x[m][k].re[l] = n(rng);
+        history_x[m][k].im[l] = n(rng);
+        history_v[m][k].re[l] = n(rng);
+        history_v[m][k].im[l] = n(rng);
+      }
+    }
+    for (int k = 0; k < 8; ++k) x[k].re[l] = x[k].im[l] = 100.0 + l;
+  }
+  for (const detail::LaneKernels* kernel : runnable_kernels()) {
+    CAPTURE(kernel->name);
+    detail::StudyLanes y;
+    for (int k = 0; k < 8; ++k) y[k] = x[k];
+    kernel->predict(history_x, history_v, alpha, beta, take, y);
+    for (int l = 0; l < detail::kLanes; ++l) {
+      StudyVector expected = lane(x, l);
+      if (take[l] != 0.0) {
+        expected.setZero();
+        for (int m = 0; m < detail::kHistory; ++m)
+          expected += alpha[m][l] * lane(history_x[m], l) + beta[m][l] * lane(history_v[m], l);
+      }
+      CHECK((lane(y, l) - expected).norm() <= 1e-14 * (1.0 + expected.norm()));
+    }
+  }
+}
+
 TEST_CASE("track_paths: each result is the one track_path gives for that path alone") {
   const StartSystem& S = stored_start_system();
   const StudyParameters target = real_target(S.parameters);
@@ -178,4 +242,37 @@ TEST_CASE("track_paths: each result is the one track_path gives for that path al
   for (std::size_t k = 0; k < 3; ++k) CHECK(three[k].x == together[5 + k].x);
   track_paths(S.parameters, target, S.chart, gamma, S.solutions.data(), three.data(), 0);
   CHECK(three[0].x == together[5].x);  // untouched
+}
+
+TEST_CASE("track_paths: lanes refilled after stalled, failed and unusable paths") {
+  const StartSystem& S = stored_start_system();
+  const StudyParameters target = real_target(S.parameters);
+  const Complex gamma = std::polar(1.0, 2.0);
+  // Start points that cannot be tracked (F_x singular at 0, NaN), mixed with real ones, and a step
+  // limit that stops most paths before s = 1: paths end in predict() and in the corrector.
+  std::vector<StudyVector> starts(S.solutions.begin(), S.solutions.begin() + 20);
+  starts[2] = StudyVector::Zero();
+  starts[9] = StudyVector::Constant(Complex(std::numeric_limits<double>::quiet_NaN(), 0.0));
+  for (const int max_steps : {1, 12, 40}) {
+    CAPTURE(max_steps);
+    PathTrackerOptions options;
+    options.max_steps = max_steps;
+    std::vector<PathResult> together(starts.size());
+    track_paths(S.parameters, target, S.chart, gamma, starts.data(), together.data(), starts.size(), options);
+    int failed = 0;
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      CAPTURE(k);
+      const PathResult alone = track_path(S.parameters, target, S.chart, gamma, starts[k], options);
+      CHECK(together[k].end == alone.end);
+      CHECK(together[k].steps == alone.steps);
+      CHECK(together[k].steps <= max_steps);
+      const bool same = together[k].x == alone.x || (together[k].x.hasNaN() && alone.x.hasNaN());
+      CHECK(same);
+      failed += together[k].end == PathEnd::Failed;
+    }
+    CHECK(together[2].end == PathEnd::Failed);
+    CHECK(together[2].steps == 0);
+    CHECK(together[9].end == PathEnd::Failed);
+    if (max_steps == 1) CHECK(failed == static_cast<int>(starts.size()));
+  }
 }

@@ -28,7 +28,7 @@ def test_dietmaier_forty_real(dietmaier):
 
 
 def test_path_tracker_kernels_named():
-    assert hx.path_tracker_kernels() in ("avx512", "avx2", "baseline")
+    assert hx.path_tracker_kernels() in ("avx512", "avx2", "sse2", "neon", "generic")
 
 
 def test_batch_matches_single(dietmaier):

@@ -97,8 +97,9 @@ void track_paths(const StudyParameters& start, const StudyParameters& target, co
                  const StudyVector* x0, PathResult* results, std::size_t count,
                  const PathTrackerOptions& options = {}) noexcept;
 
-/// The instruction set of the tracker's eight-lane kernels on this CPU: "avx512", "avx2" or
-/// "baseline" (the widest one the CPU runs, or what HEXAPOD_LANE_KERNELS names; chosen once).
+/// The instruction set of the tracker's eight-lane kernels on this CPU: "avx512", "avx2", "sse2"
+/// (or "neon", "generic" elsewhere): the widest one the CPU runs, unless the environment variable
+/// HEXAPOD_LANE_KERNELS (baseline | avx2 | avx512) chose another; chosen once.
 const char* path_tracker_kernels() noexcept;
 
 /// Tracks solutions of F(x; P(s)) = 0 from s = 0 (start) to s = 1 (target) along
