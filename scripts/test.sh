@@ -5,14 +5,28 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
 ensure_venv
 build_tree
+# Reliability: C++ and Python tests under ASan + UBSan, and short seeded fuzz runs (docs/reliability.md).
+# HEXAPOD_SKIP_SANITIZE=1 skips it for a quick local run. It starts now, next to the dev tests
+# (pytest is one process: a core would idle), in its own session so that a failed dev test stops
+# all of it; its output is shown once the dev tests are done.
+if [ "${HEXAPOD_SKIP_SANITIZE:-0}" != 1 ]; then
+  sanitize_log="$BUILD/sanitize.log"
+  echo "== sanitizers and fuzzing in the background (log $sanitize_log)"
+  setsid bash "$ROOT/scripts/sanitize.sh" >"$sanitize_log" 2>&1 &
+  sanitize_pid=$!
+  trap '[ -n "${sanitize_pid:-}" ] && kill -- -"$sanitize_pid" 2>/dev/null; true' EXIT
+  trap 'exit 143' TERM INT  # run the EXIT trap when stopped too
+fi
 echo "== ctest"
 (cd "$BUILD" && ctest --output-on-failure -j "$(nproc)")
 echo "== pytest"
 cd "$ROOT"
 PYTHONPATH="$ROOT/python" python -m pytest -q tests/python
-# Reliability: C++ and Python tests under ASan + UBSan, then short seeded fuzz runs (docs/reliability.md).
-# HEXAPOD_SKIP_SANITIZE=1 skips it for a quick local run.
-if [ "${HEXAPOD_SKIP_SANITIZE:-0}" != 1 ]; then
+if [ -n "${sanitize_pid:-}" ]; then
   echo "== sanitizers and fuzzing"
-  bash "$ROOT/scripts/sanitize.sh"
+  tail -n +1 -f --pid="$sanitize_pid" "$sanitize_log"  # what it printed so far, then live
+  sanitize_rc=0
+  wait "$sanitize_pid" || sanitize_rc=$?
+  sanitize_pid=""
+  [ "$sanitize_rc" = 0 ] || { echo "sanitizer + fuzz step FAILED (log: $sanitize_log)"; exit 1; }
 fi

@@ -9,6 +9,13 @@ def sample_count(default: int) -> int:
     return int(os.environ.get("HEXAPOD_TEST_SAMPLES", default))
 
 
+def work_size(full, sanitized):
+    """`full`, or the smaller `sanitized` when scripts/sanitize.sh runs the tests against the
+    ASan-built module (HEXAPOD_SANITIZED=1, several times slower): the same code paths and the
+    same assertions on less work. Only for the few slowest tests."""
+    return sanitized if os.environ.get("HEXAPOD_SANITIZED") == "1" else full
+
+
 @pytest.fixture
 def rng():
     return np.random.default_rng(12345)

@@ -10,6 +10,8 @@ from hexapod.cli import main
 from hexapod.evaluation import (EvaluationSettings, cross_section, evaluate, parse_map, parse_orientations,
                                 plot_section)
 
+from conftest import work_size
+
 COARSE = EvaluationSettings(step=4.0, tilt_levels=2, azimuths=8)
 
 
@@ -32,8 +34,9 @@ def test_result_arrays_and_summary():
 
 
 def test_thread_count_does_not_change_results():
-    one = evaluate(hx.GuidewayHexapod.paper_type2(), COARSE.replace(threads=1)).result
-    two = evaluate(hx.GuidewayHexapod.paper_type2(), COARSE.replace(threads=2)).result
+    settings = COARSE.replace(step=work_size(4.0, 6.0))
+    one = evaluate(hx.GuidewayHexapod.paper_type2(), settings.replace(threads=1)).result
+    two = evaluate(hx.GuidewayHexapod.paper_type2(), settings.replace(threads=2)).result
     np.testing.assert_array_equal(one.limit, two.limit)
     np.testing.assert_array_equal(one.sigma_min, two.sigma_min)
 
@@ -127,7 +130,8 @@ def test_cli_unknown_geometry(capsys):
 def test_study_renders_the_tables(tmp_path):
     from hexapod.evaluation_study import render_markdown, run_study
 
-    results = run_study(step=8.0, map_step=8.0, out=tmp_path, log=open("/dev/null", "w"))
+    step = work_size(8.0, 16.0)
+    results = run_study(step=step, map_step=step, out=tmp_path, log=open("/dev/null", "w"))
     text = render_markdown(results)
     assert "| volume | 16919 |" in text and "| κ | 1.835 |" in text
     assert "no spin search" in text and "raw Jacobian" in text

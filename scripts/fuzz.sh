@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Short seeded fuzz runs (the second half of scripts/sanitize.sh; also runnable on its own):
+# builds the libFuzzer targets (clang + ASan + UBSan, build/fuzz), then runs every target for
+# HEXAPOD_FUZZ_SECONDS (default 5) with -seed=1 from its committed corpus, and the atheris target
+# for the geometry-file loader against the dev module. See docs/reliability.md.
+# libFuzzer's budget is wall time, so each target needs a whole core: HEXAPOD_JOBS targets at a time
+# (default: the core count), only one while the file HEXAPOD_FUZZ_SHARE_WHILE exists (sanitize.sh
+# keeps it while its sanitized tests still use a core).
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+ensure_system_packages
+ensure_venv
+FUZZ_BUILD="${HEXAPOD_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}"
+FUZZ_SECONDS="${HEXAPOD_FUZZ_SECONDS:-5}"
+JOBS="${HEXAPOD_JOBS:-$(nproc)}"
+export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1"
+export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
+
+echo "== fuzz build (clang + libFuzzer, $FUZZ_BUILD, log $FUZZ_BUILD.log)"
+mkdir -p "$FUZZ_BUILD"
+if ! (cmake -S "$ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+        -DCMAKE_CXX_COMPILER=clang++ \
+        -DHEXAPOD_BUILD_FUZZ=ON -DHEXAPOD_BUILD_TESTS=OFF -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=OFF \
+        -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_EXAMPLES=OFF && cmake --build "$FUZZ_BUILD" -j "$JOBS") \
+     >"$FUZZ_BUILD.log" 2>&1; then
+  tail -40 "$FUZZ_BUILD.log"
+  echo "fuzz build FAILED (log: $FUZZ_BUILD.log)"
+  exit 1
+fi
+
+# One target: its own log and result file; new inputs go to build/fuzz/corpus/<name>, the committed
+# seeds in fuzz/corpus/<name> are only read. Arguments: name, then the command to run.
+fuzz_one() {
+  local name="$1"
+  shift
+  local work="$FUZZ_BUILD/corpus/$name" log="$FUZZ_BUILD/$name.log"
+  mkdir -p "$work"
+  if ! (cd "$ROOT" && "$@" -seed=1 -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
+          -print_final_stats=1 -artifact_prefix="$FUZZ_BUILD/crash-$name-" "$work" "$ROOT/fuzz/corpus/$name") \
+       >"$log" 2>&1; then
+    tail -40 "$log"
+    echo "fuzz target $name FAILED (log: $log; reproduce: $* $FUZZ_BUILD/crash-$name-*)"
+    return 1
+  fi
+  echo "fuzz_$name: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*') inputs, no failure"
+}
+
+slots() {
+  if [ -n "${HEXAPOD_FUZZ_SHARE_WHILE:-}" ] && [ -e "$HEXAPOD_FUZZ_SHARE_WHILE" ]; then echo 1; else echo "$JOBS"; fi
+}
+
+declare -A running=()  # pid -> target name
+failed=0
+# Wait for any one target; print its whole report at once (the runs overlap, their reports do not).
+reap() {
+  local pid rc=0
+  wait -n -p pid || rc=$?
+  cat "$FUZZ_BUILD/${running[$pid]}.result"
+  [ "$rc" = 0 ] || failed=1
+  unset "running[$pid]"
+}
+launch() {  # name, command...
+  while [ "${#running[@]}" -ge "$(slots)" ]; do reap; done
+  [ "$failed" = 0 ] || return 0  # after a failure, start nothing new
+  fuzz_one "$@" >"$FUZZ_BUILD/$1.result" 2>&1 &
+  running[$!]="$1"
+}
+
+echo "== short fuzz runs (${FUZZ_SECONDS}s per target, seed 1, up to $JOBS at a time)"
+for target in "$FUZZ_BUILD"/fuzz/fuzz_*; do
+  name="$(basename "$target")"
+  launch "${name#fuzz_}" "$target"
+done
+# Python fuzz target (atheris) for the geometry-file loader (docs/reliability.md): runs against the
+# dev module in python/hexapod (scripts/test.sh builds it first); skipped with a message when
+# atheris (requirements-dev.txt, Linux x86_64 wheels) or the module is missing.
+if ! python -c "import atheris" >/dev/null 2>&1; then
+  echo "fuzz_geometry_file skipped: atheris is not importable (pip install atheris)"
+elif ! ls "$ROOT"/python/hexapod/_core*.so >/dev/null 2>&1; then
+  echo "fuzz_geometry_file skipped: no dev module in python/hexapod (run scripts/test.sh or the dev build first)"
+else
+  launch geometry_file env PYTHONPATH="$ROOT/python" python fuzz/python/fuzz_geometry_file.py
+fi
+while [ "${#running[@]}" -gt 0 ]; do reap; done
+[ "$failed" = 0 ]
