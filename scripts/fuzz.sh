@@ -4,8 +4,8 @@
 # HEXAPOD_FUZZ_SECONDS (default 5) with -seed=1 from its committed corpus, and the atheris target
 # for the geometry-file loader against the dev module. See docs/reliability.md.
 # libFuzzer's budget is wall time, so each target needs a whole core: HEXAPOD_JOBS targets at a time
-# (default: the core count), only one while the file HEXAPOD_FUZZ_SHARE_WHILE exists (sanitize.sh
-# keeps it while its sanitized tests still use a core).
+# (default: the core count), and none while the file HEXAPOD_FUZZ_AFTER exists (sanitize.sh keeps
+# it while its sanitizer build and tests run: the fuzz build goes next to them, the runs after).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
 ensure_venv
@@ -44,10 +44,6 @@ fuzz_one() {
   echo "fuzz_$name: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*') inputs, no failure"
 }
 
-slots() {
-  if [ -n "${HEXAPOD_FUZZ_SHARE_WHILE:-}" ] && [ -e "$HEXAPOD_FUZZ_SHARE_WHILE" ]; then echo 1; else echo "$JOBS"; fi
-}
-
 declare -A running=()  # pid -> target name
 failed=0
 # Wait for any one target; print its whole report at once (the runs overlap, their reports do not).
@@ -59,12 +55,16 @@ reap() {
   unset "running[$pid]"
 }
 launch() {  # name, command...
-  while [ "${#running[@]}" -ge "$(slots)" ]; do reap; done
+  while [ "${#running[@]}" -ge "$JOBS" ]; do reap; done
   [ "$failed" = 0 ] || return 0  # after a failure, start nothing new
   fuzz_one "$@" >"$FUZZ_BUILD/$1.result" 2>&1 &
   running[$!]="$1"
 }
 
+if [ -n "${HEXAPOD_FUZZ_AFTER:-}" ]; then
+  echo "== fuzz build done; the runs wait for the sanitized tests"
+  while [ -e "$HEXAPOD_FUZZ_AFTER" ]; do sleep 1; done
+fi
 echo "== short fuzz runs (${FUZZ_SECONDS}s per target, seed 1, up to $JOBS at a time)"
 for target in "$FUZZ_BUILD"/fuzz/fuzz_*; do
   name="$(basename "$target")"

@@ -18,16 +18,16 @@ export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 start=$(date +%s)
 
 if [ "$FUZZ_SECONDS" != 0 ]; then
-  # The fuzz step (clang build, then the runs) does not need the sanitizer build: it runs next to
-  # it and to the sanitized tests, so that no core idles while single-process steps run; its targets
-  # go one at a time until the tests are done (scripts/fuzz.sh). Own session, so that a failed test
-  # step stops the whole of it (cmake, ninja, the targets).
+  # The fuzz build does not need the sanitizer build: it runs next to it (and to the dev tests and
+  # the sanitized tests), so that no core idles while single-process steps run. The fuzz runs wait
+  # until the sanitized tests are done: libFuzzer's budget is wall time, a target needs a whole core
+  # (scripts/fuzz.sh). Own session, so that a failed test step stops all of it (cmake, ninja, targets).
   mkdir -p "$ASAN_BUILD"
   share="$ASAN_BUILD/.tests-running"
   touch "$share"
   fuzz_log="$ASAN_BUILD/fuzz-step.log"
   echo "== fuzz step in the background (scripts/fuzz.sh, log $fuzz_log)"
-  HEXAPOD_FUZZ_SHARE_WHILE="$share" HEXAPOD_FUZZ_BUILD_DIR="$FUZZ_BUILD" HEXAPOD_JOBS="$JOBS" \
+  HEXAPOD_FUZZ_AFTER="$share" HEXAPOD_FUZZ_BUILD_DIR="$FUZZ_BUILD" HEXAPOD_JOBS="$JOBS" \
     setsid bash "$ROOT/scripts/fuzz.sh" >"$fuzz_log" 2>&1 &
   fuzz_pid=$!
 fi
@@ -72,7 +72,7 @@ if [ -n "${pytest_pid:-}" ]; then
 fi
 
 if [ "$FUZZ_SECONDS" != 0 ]; then
-  rm -f "$share"  # both cores for the remaining targets
+  rm -f "$share"  # the fuzz runs may start
   echo "== waiting for the fuzz step"
   fuzz_rc=0
   wait "$fuzz_pid" || fuzz_rc=$?
