@@ -28,6 +28,14 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT HEXAPOD_NATIVE)
                COMPILE_OPTIONS -mavx512f -mavx512dq -mavx2 -mfma)
   target_compile_definitions(hexapod PRIVATE HEXAPOD_LANES_X86=1)
 endif()
+# The fuzz build leaves the lane kernels uninstrumented: clang's coverage and sanitizer
+# instrumentation of their large straight-line functions took 200-450 s per file (1.7 s without).
+# They only index fixed-size arrays with compile-time constants, and the ASan test build (g++)
+# instruments them.
+if(HEXAPOD_BUILD_FUZZ)
+  file(GLOB HEXAPOD_LANE_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_*.cpp")
+  set_property(SOURCE ${HEXAPOD_LANE_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+endif()
 add_library(hexapod::hexapod ALIAS hexapod)
 target_include_directories(hexapod PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
