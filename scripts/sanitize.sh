@@ -31,6 +31,16 @@ if [ "$FUZZ_SECONDS" != 0 ]; then
     setsid bash "$ROOT/scripts/fuzz.sh" >"$fuzz_log" 2>&1 &
   fuzz_pid=$!
 fi
+# Waits for the background step whose pid is in the variable named $1 (cleared, so that the EXIT
+# trap leaves it alone), shows its log $2, and fails naming it ($3) if it failed.
+await_step() {
+  local -n step_pid="$1"
+  local rc=0
+  wait "$step_pid" || rc=$?
+  step_pid=""
+  cat "$2"
+  [ "$rc" = 0 ] || { echo "$3 FAILED (log: $2)"; exit 1; }
+}
 # A failed step stops what runs in the background.
 trap '[ -n "${fuzz_pid:-}" ] && kill -- -"$fuzz_pid" 2>/dev/null; [ -n "${pytest_pid:-}" ] && kill -- -"$pytest_pid" 2>/dev/null; true' EXIT
 trap 'exit 143' TERM INT  # run the EXIT trap when stopped too
@@ -64,20 +74,12 @@ echo "== ctest under ASan + UBSan"
 (cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS")
 if [ -n "${pytest_pid:-}" ]; then
   echo "== pytest against the sanitizer-built module"
-  pytest_rc=0
-  wait "$pytest_pid" || pytest_rc=$?
-  pytest_pid=""
-  cat "$pytest_log"
-  [ "$pytest_rc" = 0 ] || { echo "sanitized pytest FAILED (log: $pytest_log)"; exit 1; }
+  await_step pytest_pid "$pytest_log" "sanitized pytest"
 fi
 
 if [ "$FUZZ_SECONDS" != 0 ]; then
   rm -f "$share"  # the fuzz runs may start
   echo "== waiting for the fuzz step"
-  fuzz_rc=0
-  wait "$fuzz_pid" || fuzz_rc=$?
-  fuzz_pid=""
-  cat "$fuzz_log"
-  [ "$fuzz_rc" = 0 ] || { echo "fuzz step FAILED (log: $fuzz_log)"; exit 1; }
+  await_step fuzz_pid "$fuzz_log" "fuzz step"
 fi
 echo "== sanitizer + fuzz step took $(( $(date +%s) - start )) s"

@@ -46,6 +46,12 @@ StudyParameters target_parameters(const StewartPlatform& platform, const LegVect
 
 bool same_point(const StudyVector& a, const StudyVector& b) { return (a - b).norm() <= 1e-7 * (1.0 + a.norm()); }
 
+// Appends x unless the same point is already there.
+void add_distinct(std::vector<StudyVector>& points, const StudyVector& x) {
+  if (std::none_of(points.begin(), points.end(), [&](const StudyVector& y) { return same_point(x, y); }))
+    points.push_back(x);
+}
+
 // A real pose from a complex end point, or false when it is not (close to) real.
 bool real_pose(const StudyVector& x, const Normalisation& n, double imaginary_tolerance, Pose& T) {
   int k = 0;
@@ -157,11 +163,9 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
       ends[k] = path.end;
       end_points[k] = path.x;
       if (path.end == PathEnd::Finite) {
-        if (std::none_of(finite.begin(), finite.end(), [&](const StudyVector& y) { return same_point(path.x, y); }))
-          finite.push_back(path.x);
+        add_distinct(finite, path.x);
       } else if (path.end == PathEnd::Singular) {  // may be a real multiple solution: the polish decides
-        if (std::none_of(candidates.begin(), candidates.end(), [&](const StudyVector& y) { return same_point(path.x, y); }))
-          candidates.push_back(path.x);
+        add_distinct(candidates, path.x);
       }
     }
     if (finite.size() == static_cast<std::size_t>(all_solutions::kGenericSolutionCount)) break;

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/pose.hpp"
 #include "hexapod/stewart.hpp"
 
@@ -66,6 +67,18 @@ inline std::vector<Pose> multistart_newton(const StewartPlatform& platform, cons
     if (!seen) found.push_back(T);
   }
   return found;
+}
+
+/// A real target for the path tracker: the start anchors' real parts, the platform shrunk, lengths
+/// of order one.
+inline all_solutions::StudyParameters real_target(const all_solutions::StudyParameters& start) {
+  all_solutions::StudyParameters target;
+  for (int i = 0; i < 6; ++i) {
+    target.base[i] = start.base[i].real().cast<all_solutions::Complex>();
+    target.platform[i] = (0.5 * start.platform[i].real()).cast<all_solutions::Complex>();
+    target.length_sq[i] = 1.0 + 0.1 * i;
+  }
+  return target;
 }
 
 }  // namespace hexapod::test

@@ -12,8 +12,10 @@
 
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "../../cpp/src/all_solutions_internal.hpp"
+#include "all_solutions_support.hpp"
 
 using namespace hexapod::all_solutions;
+using hexapod::test::real_target;
 
 namespace {
 
@@ -28,17 +30,6 @@ StudyParameters along(const StudyParameters& start, const StudyParameters& targe
 }
 
 Complex tau(double s, Complex gamma) { return s / (s + gamma * (1.0 - s)); }
-
-// A real target: the start anchors' real parts, the platform shrunk, lengths of order one.
-StudyParameters real_target(const StudyParameters& start) {
-  StudyParameters target;
-  for (int i = 0; i < 6; ++i) {
-    target.base[i] = start.base[i].real().cast<Complex>();
-    target.platform[i] = (0.5 * start.platform[i].real()).cast<Complex>();
-    target.length_sq[i] = 1.0 + 0.1 * i;
-  }
-  return target;
-}
 
 // The kernels of every instruction set built in that this CPU runs.
 std::vector<const detail::LaneKernels*> runnable_kernels() {

@@ -6,19 +6,14 @@
 
 #include <hexapod/all_solutions/homotopy.hpp>
 
+#include "../all_solutions_support.hpp"
 #include "alloc_counter.hpp"
 
 using namespace hexapod::all_solutions;
 
 TEST_CASE("track_path does not allocate") {
   const StartSystem& start = stored_start_system();  // built once, outside the count
-  // A real target: a slightly moved copy of the start anchors' real parts, lengths from them.
-  StudyParameters target;
-  for (int i = 0; i < 6; ++i) {
-    target.base[i] = start.parameters.base[i].real().cast<Complex>();
-    target.platform[i] = (0.5 * start.parameters.platform[i].real()).cast<Complex>();
-    target.length_sq[i] = 1.0 + 0.1 * i;
-  }
+  const StudyParameters target = hexapod::test::real_target(start.parameters);
   int finite = 0;
   hexapod::test::CountAllocations counter;
   for (const StudyVector& x0 : start.solutions) {
@@ -31,12 +26,7 @@ TEST_CASE("track_path does not allocate") {
 
 TEST_CASE("track_paths does not allocate") {
   const StartSystem& start = stored_start_system();
-  StudyParameters target;
-  for (int i = 0; i < 6; ++i) {
-    target.base[i] = start.parameters.base[i].real().cast<Complex>();
-    target.platform[i] = (0.5 * start.parameters.platform[i].real()).cast<Complex>();
-    target.length_sq[i] = 1.0 + 0.1 * i;
-  }
+  const StudyParameters target = hexapod::test::real_target(start.parameters);
   std::array<PathResult, kGenericSolutionCount> results;
   hexapod::test::CountAllocations counter;
   track_paths(start.parameters, target, start.chart, std::polar(1.0, 2.0), start.solutions.data(), results.data(),
