@@ -3,7 +3,7 @@ file(GLOB HEXAPOD_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/b
 foreach(source ${HEXAPOD_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE hexapod)
+  target_link_libraries(${name} PRIVATE hexapod hexapod_private_headers)
   if(TARGET hexapod_nlopt)
     target_link_libraries(${name} PRIVATE hexapod_nlopt)
     target_compile_definitions(${name} PRIVATE HEXAPOD_WITH_NLOPT=1)

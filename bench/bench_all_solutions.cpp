@@ -17,7 +17,7 @@
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/presets.hpp"
-#include "../tests/cpp/all_solutions_support.hpp"
+#include "all_solutions/reference_solutions.hpp"
 
 using namespace hexapod;
 using Clock = std::chrono::steady_clock;

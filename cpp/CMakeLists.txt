@@ -1,20 +1,30 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# One concept per file: every src/*.cpp belongs to the core library (NLopt code lives in src/nlopt/).
-file(GLOB HEXAPOD_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+# src/ mirrors include/hexapod/: every .cpp under src/ belongs to the core library except src/nlopt/
+# (hexapod::nlopt). Private headers sit next to their sources and are included by their path below
+# src/ ("fk/solvers.hpp"); tests and benchmarks reach them through hexapod_private_headers.
+file(GLOB HEXAPOD_CORE_SOURCES CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/*.cpp")
 add_library(hexapod ${HEXAPOD_CORE_SOURCES})
+target_include_directories(hexapod PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+# Not installed, not exported: the private headers for the project's own tests and benchmarks.
+add_library(hexapod_private_headers INTERFACE)
+target_include_directories(hexapod_private_headers INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 # The homotopy tracker of all_solutions works on complex numbers of order one: textbook complex
 # multiplication and division (no C99 Annex G NaN/overflow recovery via __muldc3) is safe there and
 # several times faster.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-fcx-limited-range HEXAPOD_HAS_CX_LIMITED_RANGE)
 if(HEXAPOD_HAS_CX_LIMITED_RANGE)
-  file(GLOB HEXAPOD_ALL_SOLUTIONS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_*.cpp")
+  file(GLOB HEXAPOD_ALL_SOLUTIONS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/*.cpp")
   set_source_files_properties(${HEXAPOD_ALL_SOLUTIONS_SOURCES} PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
 endif()
 # The eight-lane kernels of the all-solutions path tracker are compiled once more for AVX2 and for
-# AVX-512; all_solutions_lanes.cpp picks at run time what the CPU runs. Those two files share no
+# AVX-512; all_solutions/lanes.cpp picks at run time what the CPU runs. Those two files share no
 # inline code with the rest (no Eigen, no standard headers), so the rule "-march=native on every
 # target or on none" is kept. HEXAPOD_NATIVE compiles the baseline file for the native CPU instead.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" OR CMAKE_CXX_COMPILER_FRONTEND_VARIANT STREQUAL "MSVC")
@@ -22,9 +32,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" OR CMAKE_CXX_COMPILER_FRONTEND_
                       "kernels use vector extensions and builtins); got ${CMAKE_CXX_COMPILER_ID}")
 endif()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT HEXAPOD_NATIVE)
-  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_avx2.cpp" APPEND PROPERTY
+  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/lanes_avx2.cpp" APPEND PROPERTY
                COMPILE_OPTIONS -mavx2 -mfma)
-  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_avx512.cpp" APPEND PROPERTY
+  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/lanes_avx512.cpp" APPEND PROPERTY
                COMPILE_OPTIONS -mavx512f -mavx512dq -mavx2 -mfma)
   target_compile_definitions(hexapod PRIVATE HEXAPOD_LANES_X86=1)
 endif()
@@ -33,7 +43,7 @@ endif()
 # They only index fixed-size arrays with compile-time constants, and the ASan test build (g++)
 # instruments them.
 if(HEXAPOD_BUILD_FUZZ)
-  file(GLOB HEXAPOD_LANE_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions_lanes_*.cpp")
+  file(GLOB HEXAPOD_LANE_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/lanes_*.cpp")
   set_property(SOURCE ${HEXAPOD_LANE_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
 endif()
 add_library(hexapod::hexapod ALIAS hexapod)
@@ -59,6 +69,7 @@ if(HEXAPOD_BUILD_NLOPT AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/nlopt")
   add_library(hexapod::nlopt ALIAS hexapod_nlopt)
   set_target_properties(hexapod_nlopt PROPERTIES EXPORT_NAME nlopt)
   target_link_libraries(hexapod_nlopt PUBLIC hexapod ${HEXAPOD_NLOPT_TARGET})
+  target_include_directories(hexapod_nlopt PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
   hexapod_set_warnings(hexapod_nlopt)
   install(TARGETS hexapod_nlopt EXPORT hexapodNloptTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,4 +1,4 @@
-# Developer tools (not installed). make_start_system regenerates cpp/src/all_solutions_start_data.cpp:
-#   ninja -C build make_start_system && build/tools/make_start_system cpp/src/all_solutions_start_data.cpp
+# Developer tools (not installed). make_start_system regenerates cpp/src/all_solutions/start_system.cpp:
+#   ninja -C build make_start_system && build/tools/make_start_system cpp/src/all_solutions/start_system.cpp
 add_executable(make_start_system make_start_system.cpp)
 target_link_libraries(make_start_system PRIVATE hexapod)

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "hexapod/errors.hpp"
-#include "layout.hpp"
-#include "numeric.hpp"
+#include "paired_layout.hpp"
+#include "safe_norm.hpp"
 
 namespace hexapod {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "numeric.hpp"
+#include "safe_norm.hpp"
 
 namespace hexapod {
 

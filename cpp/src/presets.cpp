@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "layout.hpp"
+#include "paired_layout.hpp"
 
 namespace hexapod {
 

@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "hexapod/errors.hpp"
-#include "layout.hpp"
+#include "paired_layout.hpp"
 #include "workspace_eval.hpp"
 
 namespace hexapod {

@@ -13,7 +13,7 @@
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/presets.hpp"
-#include "all_solutions_support.hpp"
+#include "all_solutions/reference_solutions.hpp"
 
 using namespace hexapod;
 using all_solutions::Complex;

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "hexapod/all_solutions/homotopy.hpp"
-#include "../../cpp/src/all_solutions_internal.hpp"
-#include "all_solutions_support.hpp"
+#include "all_solutions/path_tracker_internal.hpp"
+#include "all_solutions/reference_solutions.hpp"
 
 using namespace hexapod::all_solutions;
 using hexapod::test::real_target;

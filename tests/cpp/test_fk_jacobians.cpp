@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "../../cpp/src/fk_canonical.hpp"
-#include "../../cpp/src/fk_formulations.hpp"
+#include "fk/canonical.hpp"
+#include "fk/formulations.hpp"
 #include "fk_test_util.hpp"
 
 using namespace hexapod;

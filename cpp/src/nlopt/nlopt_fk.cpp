@@ -5,9 +5,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "../fk_canonical.hpp"
-#include "../fk_detail.hpp"
-#include "../fk_formulations.hpp"
+#include "fk/canonical.hpp"
+#include "fk/solve_checks.hpp"
+#include "fk/formulations.hpp"
 
 namespace hexapod::nlopt {
 

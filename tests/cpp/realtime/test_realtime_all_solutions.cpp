@@ -6,7 +6,7 @@
 
 #include <hexapod/all_solutions/homotopy.hpp>
 
-#include "../all_solutions_support.hpp"
+#include "all_solutions/reference_solutions.hpp"
 #include "alloc_counter.hpp"
 
 using namespace hexapod::all_solutions;

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "fk_formulations.hpp"
+#include "fk/formulations.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <utility>
 
-#include "all_solutions_internal.hpp"
+#include "all_solutions/path_tracker_internal.hpp"
 
 namespace hexapod::all_solutions {
 

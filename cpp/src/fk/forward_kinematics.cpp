@@ -4,10 +4,10 @@
 #include <limits>
 #include <string>
 
-#include "fk_canonical.hpp"
-#include "fk_detail.hpp"
-#include "fk_formulations.hpp"
-#include "fk_solvers.hpp"
+#include "fk/canonical.hpp"
+#include "fk/solve_checks.hpp"
+#include "fk/formulations.hpp"
+#include "fk/solvers.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 

@@ -1,9 +1,9 @@
-// The path tracker's arithmetic on eight paths at once (see all_solutions_lanes.hpp): the Study
+// The path tracker's arithmetic on eight paths at once (see all_solutions/lanes.hpp): the Study
 // system F, its Jacobian F_x and F_s = dF/ds at each lane's (x, s), with one Gaussian elimination
 // with partial pivoting per lane for the Newton step and the tangent (step), the predictor and
 // lane-wise copies.
 //
-// Included once per instruction set by all_solutions_lanes_{baseline,avx2,avx512}.cpp, which name
+// Included once per instruction set by all_solutions/lanes_{baseline,avx2,avx512}.cpp, which name
 // the namespace (HEXAPOD_LANE_ISA) and are compiled with that instruction set's flags. The eight
 // lanes are held in packs of the widest vector registers the flags allow (one AVX-512 register,
 // two AVX registers or four SSE2 registers per quantity). Nothing here may come from a header
@@ -13,7 +13,7 @@
 // The results differ between instruction sets in the last bits (FMA contracts products here and
 // not in the baseline): bit-identical lane by lane within one of them, not across machines.
 
-#include "all_solutions_lanes.hpp"
+#include "all_solutions/lanes.hpp"
 
 #ifndef HEXAPOD_LANE_ISA
 #error "define HEXAPOD_LANE_ISA (the namespace of this instruction set's kernels) before including this file"
@@ -210,7 +210,7 @@ void step(const LaneHomotopy& H, const StudyLanes& x_in, const Lanes& s_in, Lane
     A[kStudyRow][kE + k] = g[k];
     A[kStudyRow][kG + k] = e[k];
   }
-  // The legs, w.w - L^2 e.e with w = g + e p - b e (see leg_terms in all_solutions_internal.hpp),
+  // The legs, w.w - L^2 e.e with w = g + e p - b e (see leg_terms in path_tracker_internal.hpp),
   // dF/de = 2 (b w - w p - L^2 e), dF/dg = 2 w, and dF/ds = tau' (2 w.(e dp - db e) - dL^2 e.e).
   for (int i = 0; i < 6; ++i) {
     CW D[3], C[3];

@@ -1,5 +1,5 @@
 // Predictor-corrector path tracking for the parameter homotopy (see all_solutions/homotopy.hpp),
-// eight paths at a time: every path owns a lane of the numerical kernels (all_solutions_lanes.hpp),
+// eight paths at a time: every path owns a lane of the numerical kernels (all_solutions/lanes.hpp),
 // and a lane whose path ends takes the next one. The control below runs per lane; all arithmetic on
 // the paths' points runs on all lanes at once.
 //
@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "all_solutions_internal.hpp"
-#include "all_solutions_lanes.hpp"
+#include "all_solutions/path_tracker_internal.hpp"
+#include "all_solutions/lanes.hpp"
 
 namespace hexapod::all_solutions {
 

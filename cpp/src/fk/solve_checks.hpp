@@ -2,8 +2,8 @@
 // Shared by the hand-written solvers and the NLopt comparators (private header): the input checks
 // before a solve and the judging of its answer after it, so that every solver reports alike.
 
-#include "fk_formulations.hpp"
-#include "fk_solvers.hpp"
+#include "fk/formulations.hpp"
+#include "fk/solvers.hpp"
 #include "hexapod/fk/model.hpp"
 #include "hexapod/fk/options.hpp"
 

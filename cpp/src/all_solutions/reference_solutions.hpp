@@ -1,5 +1,6 @@
 #pragma once
-// Shared by tests/cpp/test_all_solutions.cpp and bench/bench_all_solutions.cpp: test geometries and the
+// Shared by the tests and bench/bench_all_solutions.cpp (reached through the private include
+// directory; not compiled into the library): test geometries and the
 // independent check (dense multi-start Newton) that solve_all is compared against.
 
 #include <Eigen/LU>

@@ -1,11 +1,11 @@
-// The eight-lane layout of the path tracker (all_solutions_lanes.hpp): the homotopy as the kernels
+// The eight-lane layout of the path tracker (all_solutions/lanes.hpp): the homotopy as the kernels
 // read it, and the choice of the kernels for this CPU.
 
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 
-#include "all_solutions_internal.hpp"
+#include "all_solutions/path_tracker_internal.hpp"
 
 namespace hexapod::all_solutions::detail {
 
@@ -55,7 +55,7 @@ const LaneKernels* lane_kernels_named(const char* name) noexcept {
   if (name == nullptr) return nullptr;
   if (std::strcmp(name, "baseline") == 0) return &baseline::kernels;
 #if defined(HEXAPOD_LANES_X86)
-  // The flags of all_solutions_lanes_avx2.cpp / _avx512.cpp (cpp/CMakeLists.txt), checked here.
+  // The flags of all_solutions/lanes_avx2.cpp / lanes_avx512.cpp (cpp/CMakeLists.txt), checked here.
   __builtin_cpu_init();
   const bool has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   if (std::strcmp(name, "avx2") == 0 && has_avx2) return &avx2::kernels;

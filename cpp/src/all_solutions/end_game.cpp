@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "all_solutions_internal.hpp"
+#include "all_solutions/path_tracker_internal.hpp"
 
 namespace hexapod::all_solutions::detail {
 namespace {

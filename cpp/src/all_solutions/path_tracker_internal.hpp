@@ -1,10 +1,10 @@
 #pragma once
-// Private helpers shared by the all_solutions_*.cpp files.
+// Private helpers shared by the path tracker's sources in this folder.
 
 #include <array>
 
 #include "hexapod/all_solutions/homotopy.hpp"
-#include "all_solutions_lanes.hpp"
+#include "all_solutions/lanes.hpp"
 
 namespace hexapod::all_solutions::detail {
 
@@ -76,13 +76,13 @@ LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& 
 
 /// Weights of the Hermite predictor through `count` distinct nodes with values and derivatives:
 /// p(t) = sum_j alpha[j] x_j + beta[j] v_j is the polynomial of degree 2 count - 1 with p(s_j) = x_j,
-/// p'(s_j) = v_j (all_solutions_tracker.cpp).
+/// p'(s_j) = v_j (all_solutions/path_tracker.cpp).
 void hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept;
 
 /// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
 double infinity_measure(const StudyVector& x) noexcept;
 
-/// The end of a path (all_solutions_end_game.cpp): Newton refinement at the target and the
+/// The end of a path (all_solutions/end_game.cpp): Newton refinement at the target and the
 /// classification of the end point. `s` is where the tracker stopped (1: it reached the target).
 PathResult end_path(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
                     const StudyVector& x, double s, int steps) noexcept;

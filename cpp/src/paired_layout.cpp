@@ -1,10 +1,10 @@
-#include "layout.hpp"
+#include "paired_layout.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "hexapod/errors.hpp"
-#include "numeric.hpp"
+#include "safe_norm.hpp"
 
 namespace hexapod::detail {
 

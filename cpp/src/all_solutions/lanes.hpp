@@ -1,11 +1,11 @@
 #pragma once
-// Eight paths side by side: the layout in which the path tracker (all_solutions_tracker.cpp) runs
+// Eight paths side by side: the layout in which the path tracker (all_solutions/path_tracker.cpp) runs
 // its arithmetic. Each double of a `Lanes` belongs to one path; the kernels below do the same
 // arithmetic on all of them, so that it runs as SIMD instructions (AVX-512: one instruction for all
 // eight paths) and the latency-bound chains of one path's 8x8 complex elimination overlap with those
 // of the seven others.
 //
-// The kernels (all_solutions_lane_kernels.inc) are compiled once per instruction set — baseline,
+// The kernels (all_solutions/lane_kernels.inc) are compiled once per instruction set — baseline,
 // AVX2 + FMA, AVX-512 — and lane_kernels() picks the best one the CPU runs. This header has no
 // includes (no Eigen, no standard library): the kernel files compiled for wider instruction sets
 // must not share inline code with the rest of the library (they read Lanes as .v[l]).
@@ -30,7 +30,7 @@ using StudyLanes = ComplexLanes[8];
 
 /// The homotopy P(s) = P0 + tau(s) (P1 - P0), tau(s) = s / (s + gamma (1 - s)), as the kernels read
 /// it: leg parameters d = p - b, c = p + b and L^2 of the start and their change, split into real and
-/// imaginary parts (lane_homotopy in all_solutions_lanes.cpp builds it).
+/// imaginary parts (lane_homotopy in all_solutions/lanes.cpp builds it).
 struct LaneHomotopy {
   double d0r[6][3], d0i[6][3], ddr[6][3], ddi[6][3];  // d at the start, and target - start
   double c0r[6][3], c0i[6][3], dcr[6][3], dci[6][3];

@@ -1,5 +1,5 @@
 #pragma once
-// The hand-written forward-kinematics solvers, generic over a problem (fk_formulations.hpp).
+// The hand-written forward-kinematics solvers, generic over a problem (fk/formulations.hpp).
 // Private header. Newton-type methods (NR, NR with a constant Jacobian, Levenberg-Marquardt) are
 // bounded by max_iterations; the derivative-free and line-search methods (Hooke-Jeeves, steepest
 // descent, Fletcher-Powell) by max_evaluations (and all by both). Fixed-size Eigen only: no solver
