@@ -1,0 +1,224 @@
+"""Design families: which geometry parameters a search may change, within which bounds, and how a
+parameter vector becomes a hexapod.
+
+A family is a small picklable object: it is shipped to the Dask workers with each parameter vector,
+and the worker builds the model there (``family.build(x)``). Three kinds:
+
+- ``ParameterFamily`` over the paper's parametrisations (geometry files in parameter form,
+  docs/geometry_files.md): type 1 (``base_radius`` r1, ``platform_radius`` r2, ``alpha_deg`` α,
+  ``beta_deg`` β, ``min_length``, ``max_length``, ``tool_length``) and type 2 (``outer_radius`` r11,
+  ``inner_radius`` r12, ``height`` h, ``rail_distance`` d, ``platform_radius`` r_b2, ``beta_deg`` β,
+  ``strut_length`` l, ``tool_length``). Parameters not varied keep the start geometry's values;
+  derived constraints: a fixed stroke ratio (``max_length = stroke_ratio * min_length``) and a
+  maximum base radius (an upper bound on r1 / r11).
+- ``FunctionFamily``: a user function ``f(**parameters)`` returning a model or a ``GeometryFile``.
+  The function must be importable by the workers (defined in a module they can import, not in a
+  notebook cell or ``__main__``), or registered with ``cloudpickle.register_pickle_by_value(module)``.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+from ..geometry_io import GeometryFile, GeometryFileError, spec_from_model
+
+__all__ = ["Parameter", "Family", "ParameterFamily", "FunctionFamily", "family_from_geometry", "DEFAULT_VARY"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Parameter:
+    """One free design parameter: its geometry-file name and its bounds (degrees for ``*_deg``)."""
+
+    name: str
+    lower: float
+    upper: float
+
+    def __post_init__(self):
+        if not (math.isfinite(self.lower) and math.isfinite(self.upper)) or not self.lower < self.upper:
+            raise GeometryFileError(f"parameter {self.name}: bounds must be finite with lower < upper "
+                                    f"(got {self.lower:g}:{self.upper:g})")
+
+
+class Family:
+    """Interface of a design family (see the module doc)."""
+
+    parameters: Tuple[Parameter, ...]
+
+    @property
+    def names(self) -> list[str]:
+        return [p.name for p in self.parameters]
+
+    @property
+    def lower(self) -> np.ndarray:
+        return np.array([p.lower for p in self.parameters], dtype=float)
+
+    @property
+    def upper(self) -> np.ndarray:
+        return np.array([p.upper for p in self.parameters], dtype=float)
+
+    @property
+    def start(self) -> np.ndarray:
+        """The start design's parameter vector."""
+        raise NotImplementedError
+
+    def values(self, x: Sequence[float]) -> Dict[str, float]:
+        x = self.check(x)
+        return {p.name: float(v) for p, v in zip(self.parameters, x)}
+
+    def check(self, x: Sequence[float]) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        if x.shape != (len(self.parameters),) or not np.isfinite(x).all():
+            raise GeometryFileError(f"a design vector must hold {len(self.parameters)} finite numbers "
+                                    f"({', '.join(self.names)}); got {x.tolist()!r}")
+        return x
+
+    def geometry(self, x: Sequence[float]) -> GeometryFile:
+        """The design as a geometry file description (what ``best.toml`` holds)."""
+        raise NotImplementedError
+
+    def build(self, x: Sequence[float]):
+        """The C++ model of design ``x``; every command builds the saved file the same way."""
+        return self.geometry(x).build()
+
+    def describe(self) -> dict:
+        """A JSON description (stored with a run; a resumed run must describe the same family)."""
+        raise NotImplementedError
+
+
+# The free parameters (and bounds relative to the start value, or absolute for angles) when a
+# caller names none: the platform's shape and the strut range, the base left as it is.
+DEFAULT_VARY = {
+    "stewart": {"platform_radius": (0.5, 1.5), "alpha_deg": (0.0, 90.0), "beta_deg": (0.0, 90.0),
+                "min_length": (0.7, 1.3), "max_length": (0.7, 1.3)},
+    "guideway": {"platform_radius": (0.5, 1.5), "beta_deg": (0.0, 90.0), "strut_length": (0.7, 1.3),
+                 "height": (0.5, 1.5)},
+}
+_BASE_RADIUS = {"stewart": "base_radius", "guideway": "outer_radius"}
+
+
+@dataclasses.dataclass(frozen=True)
+class ParameterFamily(Family):
+    """The paper's parametrisation of one hexapod type around a start geometry (parameter form)."""
+
+    start_geometry: GeometryFile
+    parameters: Tuple[Parameter, ...]
+    stroke_ratio: Optional[float] = None  #: max_length = stroke_ratio * min_length (type 1 only)
+    max_base_radius: Optional[float] = None  #: r1 (type 1) or r11 (type 2) must not exceed it
+
+    def __post_init__(self):
+        spec = self.start_geometry
+        if spec.form != "parameters":
+            raise GeometryFileError("a parameter family needs a geometry in parameter form "
+                                    "(a [parameters] table or the paper-type1 / paper-type2 presets)")
+        if not self.parameters:
+            raise GeometryFileError("a design family needs at least one free parameter")
+        names = [p.name for p in self.parameters]
+        for name in names:
+            if name not in spec.values or name in ("joint_half_angle_deg", "strut_diameter"):
+                known = [k for k in spec.values if k not in ("joint_half_angle_deg", "strut_diameter")]
+                raise GeometryFileError(f"{spec.type} family: unknown design parameter {name!r} "
+                                        f"(known: {', '.join(known)})")
+        if len(set(names)) != len(names):
+            raise GeometryFileError(f"design parameters named twice: {names}")
+        if self.stroke_ratio is not None:
+            if spec.type != "stewart":
+                raise GeometryFileError("stroke_ratio applies to type 1 (stewart) families only")
+            if not (math.isfinite(self.stroke_ratio) and self.stroke_ratio > 1):
+                raise GeometryFileError(f"stroke_ratio must be > 1 (got {self.stroke_ratio!r})")
+            if "max_length" in names:
+                raise GeometryFileError("max_length cannot vary with a fixed stroke_ratio (it is derived)")
+        if self.max_base_radius is not None:
+            key = _BASE_RADIUS[spec.type]
+            bound = next((p.upper for p in self.parameters if p.name == key), spec.values[key])
+            if not bound <= self.max_base_radius:
+                raise GeometryFileError(f"{key} may reach {bound:g}, above max_base_radius {self.max_base_radius:g}")
+        start = np.array([spec.values[n] for n in names])
+        outside = [f"{n} = {v:g} not in [{p.lower:g}, {p.upper:g}]"
+                   for n, v, p in zip(names, start, self.parameters) if not p.lower <= v <= p.upper]
+        if outside:
+            raise GeometryFileError(f"the start geometry lies outside the design bounds: {'; '.join(outside)}")
+
+    @property
+    def start(self) -> np.ndarray:
+        return np.array([self.start_geometry.values[p.name] for p in self.parameters], dtype=float)
+
+    def geometry(self, x: Sequence[float]) -> GeometryFile:
+        changes = self.values(x)
+        if self.stroke_ratio is not None:
+            changes["max_length"] = self.stroke_ratio * changes.get("min_length", self.start_geometry.values["min_length"])
+        return self.start_geometry.with_values(**changes)
+
+    def describe(self) -> dict:
+        return {"kind": "parameters", "type": self.start_geometry.type, "start": dict(self.start_geometry.values),
+                "name": self.start_geometry.name,
+                "parameters": [dataclasses.asdict(p) for p in self.parameters],
+                "stroke_ratio": self.stroke_ratio, "max_base_radius": self.max_base_radius}
+
+
+def family_from_geometry(spec: GeometryFile, vary: Optional[Mapping[str, Tuple[float, float]]] = None,
+                         stroke_ratio: Optional[float] = None, max_base_radius: Optional[float] = None) -> ParameterFamily:
+    """A family around ``spec``: ``vary`` maps parameter names to absolute (lower, upper) bounds;
+    None = ``DEFAULT_VARY`` (bounds relative to the start value for lengths, absolute for angles;
+    max_length dropped when the stroke ratio is fixed)."""
+    if spec.form != "parameters":
+        raise GeometryFileError("a design family needs a geometry in parameter form "
+                                "(a [parameters] table or the paper-type1 / paper-type2 presets)")
+    if vary is None:
+        vary = {}
+        for name, (lo, hi) in DEFAULT_VARY[spec.type].items():
+            if name == "max_length" and stroke_ratio is not None:
+                continue
+            if name.endswith("_deg"):
+                vary[name] = (lo, hi)
+            else:
+                v = spec.values[name]
+                vary[name] = (lo * v, hi * v)
+        key = _BASE_RADIUS[spec.type]
+        if max_base_radius is not None and key in vary:
+            vary[key] = (vary[key][0], min(vary[key][1], max_base_radius))
+    params = tuple(Parameter(n, float(lo), float(hi)) for n, (lo, hi) in vary.items())
+    return ParameterFamily(spec, params, stroke_ratio, max_base_radius)
+
+
+@dataclasses.dataclass(frozen=True)
+class FunctionFamily(Family):
+    """A user-defined family: ``function(**parameters)`` returns a StewartPlatform, a
+    GuidewayHexapod or a GeometryFile (then ``best.toml`` is exactly that file; a model is saved in
+    the general form, which keeps no joint limits: return a GeometryFile when the model has some)."""
+
+    function: Callable[..., Any]
+    parameters: Tuple[Parameter, ...]
+    start_values: Tuple[float, ...]
+    name: str = ""
+
+    def __post_init__(self):
+        if not callable(self.function):
+            raise TypeError(f"FunctionFamily.function must be callable (got {self.function!r})")
+        if len(self.start_values) != len(self.parameters):
+            raise GeometryFileError(f"start_values must hold one value per parameter ({len(self.parameters)}); "
+                                    f"got {len(self.start_values)}")
+
+    @property
+    def start(self) -> np.ndarray:
+        return np.array(self.start_values, dtype=float)
+
+    def geometry(self, x: Sequence[float]) -> GeometryFile:
+        made = self.function(**self.values(x))
+        if isinstance(made, GeometryFile):
+            return made
+        return spec_from_model(made, self.name)
+
+    def build(self, x: Sequence[float]):
+        made = self.function(**self.values(x))
+        return made.build() if isinstance(made, GeometryFile) else made
+
+    def describe(self) -> dict:
+        fn = self.function
+        qualname = getattr(fn, "__qualname__", type(fn).__qualname__)
+        return {"kind": "function", "function": f"{getattr(fn, '__module__', '?')}.{qualname}",
+                "repr": repr(fn) if dataclasses.is_dataclass(fn) else "", "name": self.name,
+                "parameters": [dataclasses.asdict(p) for p in self.parameters],
+                "start": list(map(float, self.start_values))}
