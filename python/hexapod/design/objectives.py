@@ -210,8 +210,11 @@ def task_coverage(model, task: TaskSpace, settings) -> float:
     from ..evaluation import evaluate
 
     lower, upper = task.bounds()
-    ev = evaluate(model, settings.replace(bounds=(lower, upper), cone_deg=task.cone_deg,
-                                          tilt_levels=settings.tilt_levels if task.cone_deg > 0 else 0))
+    if task.cone_deg > 0:
+        task_settings = settings.replace(bounds=(lower, upper), cone_deg=task.cone_deg)
+    else:  # the vertical tool axis only
+        task_settings = settings.replace(bounds=(lower, upper), tilt_levels=0)
+    ev = evaluate(model, task_settings)
     r = ev.result
     shape = tuple(r.shape)
     idx = np.stack(np.meshgrid(*[np.arange(n) for n in shape], indexing="ij"), axis=-1).reshape(-1, 3)

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import threading
 from pathlib import Path
 from typing import Dict, Iterator, List, Optional
@@ -84,8 +83,7 @@ class RecordLog:
         line = json.dumps(record, allow_nan=False, default=_default)
         with self._lock:
             self._file.write(line + "\n")
-            self._file.flush()
-            os.fsync(self._file.fileno())
+            self._file.flush()  # survives a killed process; no fsync (a power cut may lose the last lines)
             if record.get("status") in ("ok", "invalid"):
                 self._by_key[record["key"]] = record
 

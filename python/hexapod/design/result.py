@@ -26,7 +26,7 @@ def best_record(problem: Problem, records: List[dict], objective: int = 0) -> Op
         s = a.scores[objective]
         return (not a.feasible, a.violation if not a.feasible else 0.0, s if math.isfinite(s) else math.inf)
 
-    ok = [r for r in records if r.get("status") == "ok" and r.get("role") != "start"]
+    ok = [r for r in records if r.get("status") == "ok"]  # the start included: never worse than it
     return min(ok, key=key) if ok else None
 
 
@@ -118,7 +118,8 @@ class DesignResult:
         paths = {"result": out / "result.json"}
         if self.best is not None:
             paths["best"] = out / "best.toml"
-            save_geometry(self.best_geometry, paths["best"])
+            geometry = self.best_geometry
+            save_geometry(dataclasses.replace(geometry, name=f"{geometry.name or 'design'}-best"), paths["best"])
         paths["result"].write_text(json.dumps(self.to_json(), indent=1, allow_nan=False, default=_default),
                                    encoding="utf-8")
         return paths

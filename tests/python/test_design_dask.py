@@ -1,0 +1,133 @@
+"""Design runs on a Dask LocalCluster with two worker processes (one cluster for the module):
+the known optimum of a synthetic family, NSGA-II, the CLI's best_value against hexapod evaluate,
+resume after an interruption, and a worker killed mid-run."""
+import json
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+pytest.importorskip("distributed")
+pytest.importorskip("nlopt")
+
+from hexapod.cli import main  # noqa: E402
+from hexapod.design import DaskRunner, Objective, family_from_geometry, optimize, read_records, sweep  # noqa: E402
+from hexapod.design.synthetic import SquaredDistance  # noqa: E402
+from hexapod.evaluation import EvaluationSettings  # noqa: E402
+from hexapod.geometry_io import preset  # noqa: E402
+
+# The sanitizer step runs pytest with an ASan-preloaded interpreter: worker processes would start
+# under it too (tens of seconds each); the in-process design tests (test_design_families.py) run there.
+pytestmark = pytest.mark.skipif(os.environ.get("HEXAPOD_SANITIZED") == "1",
+                                reason="Dask worker processes under ASan are too slow for the sanitizer step")
+
+TARGET = {"platform_radius": 22.0, "alpha_deg": 17.0}
+
+
+@pytest.fixture(scope="module")
+def runner():
+    with DaskRunner(n_workers=2, timeout=60) as r:
+        yield r
+
+
+@pytest.fixture
+def family():
+    return family_from_geometry(preset("paper-type1"), {"platform_radius": (15, 35), "alpha_deg": (0, 60)})
+
+
+def distance(sleep=0.0):
+    return {"distance": SquaredDistance(TARGET, {"alpha_deg": 3.0}, sleep=sleep)}
+
+
+def test_search_finds_the_known_optimum(runner, family, tmp_path):
+    evaluations = 100  # DIRECT-L, two parallel starts on the two halves of the box
+    result = optimize(family, Objective("distance", "min"), evaluations=evaluations, algorithm="direct-l",
+                      starts=2, custom_measures=distance(), out=tmp_path, runner=runner, progress=False)
+    assert result.best_value < 0.05
+    np.testing.assert_allclose(result.best_x, [22.0, 17.0], atol=1.0)
+    data = json.loads((tmp_path / "result.json").read_text())
+    assert data["evaluations"] == len(data["records"]) == evaluations + 1
+    assert data["scheduler"] == runner.scheduler_address and data["scheduler"].startswith("tcp://127.0.0.1:")
+    ran_on = {r["worker"] for r in data["records"]}
+    assert ran_on <= set(data["workers"]) and len(ran_on) == 2  # both workers took part
+    assert data["settings"] == {**EvaluationSettings().__dict__, "bounds": None}
+
+
+def test_nsga2_front_between_two_targets(runner, family, tmp_path):
+    measures = {"a": SquaredDistance({"platform_radius": 18.0, "alpha_deg": 10.0}, {"alpha_deg": 3.0}),
+                "b": SquaredDistance({"platform_radius": 30.0, "alpha_deg": 40.0}, {"alpha_deg": 3.0})}
+    result = optimize(family, [Objective("a", "min"), Objective("b", "min")], evaluations=200, population=20,
+                      custom_measures=measures, out=tmp_path, runner=runner, progress=False, seed=3)
+    assert result.algorithm == "nsga2" and len(result.records) == 201
+    front = [result.records[i] for i in result.pareto]
+    assert len(front) >= 5
+    scores = np.array([r["scores"] for r in front])
+    for s in scores:  # mutually non-dominated
+        assert not np.any(np.all(scores <= s, axis=1) & np.any(scores < s, axis=1))
+    # the Pareto set of two scaled squared distances is the segment between the targets
+    x = np.array([[r["parameters"]["platform_radius"], r["parameters"]["alpha_deg"] / 3.0] for r in front])
+    a, b = np.array([18.0, 10.0 / 3.0]), np.array([30.0, 40.0 / 3.0])
+    t = np.clip((x - a) @ (b - a) / ((b - a) @ (b - a)), 0, 1)
+    off = np.linalg.norm(x - (a + t[:, None] * (b - a)), axis=1)
+    assert np.median(off) < 1.0 and t.max() - t.min() > 0.5
+
+
+def test_cli_best_value_is_what_evaluate_reports(runner, tmp_path, capsys):
+    out = tmp_path / "run"
+    args = ["optimize", "paper-type1", "--objective", "volume", "--constraint", "kappa<=start", "--evaluations", "12",
+            "--step", "8", "--orientations", "2x8", "--stroke-ratio", "start", "--vary", "platform_radius=15:35",
+            "--vary", "min_length=35:55", "--out", str(out), "--scheduler", runner.scheduler_address, "--quiet"]
+    assert main(args) == 0
+    data = json.loads((out / "result.json").read_text())
+    for key in ("objective", "start_value", "best_value", "evaluations", "scheduler", "workers", "settings", "records"):
+        assert key in data
+    assert data["objective"] == "volume" and data["best_value"] >= data["start_value"]
+    assert data["settings"]["step"] == 8 and data["settings"]["azimuths"] == 8
+    assert (out / "history.png").exists() and (out / "designs.png").exists() and (out / "pareto.png").exists()
+    capsys.readouterr()
+    assert main(["evaluate", str(out / "best.toml"), "--step", "8", "--orientations", "2x8", "--quiet",
+                 "--json", str(tmp_path / "ev.json")]) == 0
+    summary = json.loads((tmp_path / "ev.json").read_text())["summary"]
+    assert summary["volume"] == data["best_value"]
+    assert summary["kappa"]["mean"] == data["best"]["values"]["kappa"]
+    assert summary["kappa"]["mean"] <= data["start"]["values"]["kappa"]
+    # a second run into the same directory without --resume is refused in one line, exit 2
+    assert main(args) == 2
+    assert "give --resume" in capsys.readouterr().err
+
+
+def test_resume_after_an_interrupted_sweep(runner, family, tmp_path):
+    kwargs = dict(objectives=Objective("distance", "min"), evaluations=16, method="sobol",
+                  custom_measures=distance(), out=tmp_path, runner=runner, progress=False)
+    first = sweep(family, **kwargs)
+    lines = (tmp_path / "records.jsonl").read_text().splitlines()
+    assert len(lines) == 17
+    # as if the run had been killed after 7 records, one of them half written
+    (tmp_path / "records.jsonl").write_text("\n".join(lines[:7]) + "\n" + lines[7][:25])
+    second = sweep(family, resume=True, **kwargs)
+    assert sum(1 for r in second.records if r.get("resumed")) == 7
+    assert len(read_records(tmp_path / "records.jsonl")) == 17  # 7 kept + 10 redone, none twice
+    assert second.best_value == first.best_value and second.best["key"] == first.best["key"]
+    with pytest.raises(Exception, match="other settings"):
+        sweep(family, **dict(kwargs, evaluations=8, resume=True))
+
+
+def test_a_worker_killed_mid_run(runner, family, tmp_path):
+    pids = runner.client.run(os.getpid)
+    victim = sorted(pids)[0]
+
+    def kill_soon():
+        time.sleep(1.0)
+        os.kill(pids[victim], signal.SIGKILL)
+
+    killer = threading.Thread(target=kill_soon)
+    killer.start()
+    result = sweep(family, Objective("distance", "min"), evaluations=24, method="lhs", custom_measures=distance(0.15),
+                   out=tmp_path, runner=runner, progress=False)
+    killer.join()
+    assert len(result.records) == 25 and all(r["status"] == "ok" for r in result.records)
+    assert victim in {r["worker"] for r in result.records}  # it ran some before it died
+    runner.client.wait_for_workers(2, timeout=30)  # the nanny restarts it for the tests after
