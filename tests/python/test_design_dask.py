@@ -3,9 +3,7 @@ the known optimum of a synthetic family, NSGA-II, the CLI's best_value against h
 resume after an interruption, and a worker killed mid-run."""
 import json
 import os
-import signal
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -18,6 +16,7 @@ from hexapod.design import DaskRunner, Objective, family_from_geometry, optimize
 from hexapod.design.synthetic import SquaredDistance  # noqa: E402
 from hexapod.evaluation import EvaluationSettings  # noqa: E402
 from hexapod.geometry_io import preset  # noqa: E402
+from design_cluster_support import kill_after_records  # noqa: E402
 
 # The sanitizer step runs pytest with an ASan-preloaded interpreter: worker processes would start
 # under it too (tens of seconds each); the in-process design tests (test_design_families.py) run there.
@@ -119,11 +118,7 @@ def test_a_worker_killed_mid_run(runner, family, tmp_path):
     pids = runner.client.run(os.getpid)
     victim = sorted(pids)[0]
 
-    def kill_soon():
-        time.sleep(1.0)
-        os.kill(pids[victim], signal.SIGKILL)
-
-    killer = threading.Thread(target=kill_soon)
+    killer = threading.Thread(target=kill_after_records, args=(pids[victim], tmp_path / "records.jsonl", 5))
     killer.start()
     result = sweep(family, Objective("distance", "min"), evaluations=24, method="lhs", custom_measures=distance(0.15),
                    out=tmp_path, runner=runner, progress=False)

@@ -49,8 +49,10 @@ def execute(kind: str, algorithm: str, problem: Problem, budget: int, body: Call
                 session.history[0].update(_reassess(problem, start))
             session.set_start(start)
             body(session)
-        finally:
-            session.close()
+        except BaseException:
+            session.close(finished=False)
+            raise
+        session.close()
         records = session.history
         result = DesignResult(kind=kind, algorithm=algorithm, problem=problem, records=records, start=records[0],
                               best=best_record(problem, records), scheduler=runner.scheduler_address,

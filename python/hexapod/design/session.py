@@ -110,9 +110,12 @@ class Session:
             return self.undefined + self.penalty * a.violation
         return s + self.penalty * a.violation
 
-    def close(self) -> None:
+    def close(self, finished: bool = True) -> None:
         if self.bar is not None:
-            self.bar.close()
+            if finished:
+                self.bar.close()
+            else:  # leave the bar where the run stopped
+                self.bar.__exit__(RuntimeError, None, None)
 
     @property
     def elapsed(self) -> float:
