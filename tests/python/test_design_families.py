@@ -58,7 +58,7 @@ def test_constraints_parse_and_measure_violation():
     for bad in ("kappa<start", "foo<=1", "kappa<=abc"):
         with pytest.raises(hx.HexapodError, match="constraint"):
             parse_constraint(bad)
-    with pytest.raises(hx.HexapodError, match="custom measure needs sense"):
+    with pytest.raises(hx.HexapodError, match="unknown measure 'mine'"):
         Objective("mine")
 
 
@@ -149,3 +149,32 @@ def test_sweep_samples():
     assert sob.shape == (12, 2) and np.array_equal(sob, sample_unit("sobol", 2, 12, seed=1))
     with pytest.raises(hx.HexapodError, match="unknown sweep method"):
         sample_unit("random", 2, 4)
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["optimize", "paper-type1", "--vary", "foo=1:2"], "unknown design parameter 'foo'"),
+    (["optimize", "paper-type1", "--vary", "platform_radius=a:2"], "--vary must look like NAME=LO:HI"),
+    (["optimize", "paper-type1", "--objective", "nope"], "unknown measure 'nope'"),
+    (["optimize", "paper-type1", "--constraint", "kappa<3"], "--constraint must look like"),
+    (["optimize", "paper-type1", "--stroke-ratio", "x"], "--stroke-ratio must be a number or 'start'"),
+    (["optimize", "paper-type1", "--objective", "volume", "--objective", "kappa", "--algorithm", "isres"],
+     "several objectives need algorithm nsga2"),
+    (["optimize", "paper-type1", "--objective", "task_coverage"], "needs a task space"),
+    (["sweep", "industrial"], "needs a geometry in parameter form"),
+    (["sweep", "paper-type1", "--task-box", "0", "0", "0", "1", "1", "1", "--task-cylinder", "0", "0", "1", "0", "1"],
+     "either --task-box or --task-cylinder"),
+])
+def test_cli_errors_are_one_line_and_exit_2(argv, message, capsys, tmp_path):
+    from hexapod.cli import main
+
+    assert main(argv + ["--out", str(tmp_path / "o"), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("hexapod: error: ") and message in err and "\n" not in err
+
+
+def test_cli_resume_without_a_run_is_an_error(capsys, tmp_path):
+    from hexapod.cli import main
+
+    pytest.importorskip("distributed")
+    assert main(["optimize", "paper-type1", "--resume", "--out", str(tmp_path), "--quiet"]) == 2
+    assert "holds no run to resume" in capsys.readouterr().err

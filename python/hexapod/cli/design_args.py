@@ -81,7 +81,7 @@ def _parse_vary(items):
 
 def build(args):
     """(family, problem keyword arguments, runner) from the parsed arguments."""
-    from ..design import DaskRunner, family_from_geometry
+    from ..design import DaskRunner, Problem, family_from_geometry
     from ..design.objectives import parse_task_space
     from ..evaluation import EvaluationSettings, parse_orientations
     from ..geometry_io import resolve_geometry
@@ -105,9 +105,11 @@ def build(args):
                                   spin_step_deg=args.spin_step_deg, characteristic_length=args.characteristic_length,
                                   max_condition_number=args.max_kappa)
     task = parse_task_space(args.task_box, args.task_cylinder, args.task_cone_deg)
-    runner = DaskRunner(args.scheduler, n_workers=args.workers, retries=args.retries, timeout=args.timeout)
     problem = {"objectives": args.objective or ["volume"], "constraints": args.constraint, "settings": settings,
                "task_space": task}
+    Problem.make(family, **problem)  # every argument checked before a cluster starts
+    runner = DaskRunner(args.scheduler, n_workers=args.workers, retries=args.retries, timeout=args.timeout,
+                        connect_timeout=min(30.0, args.timeout))
     return family, problem, runner
 
 

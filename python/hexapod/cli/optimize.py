@@ -32,7 +32,7 @@ def run(args) -> int:
         result = optimize(family, problem["objectives"], problem["constraints"], args.evaluations,
                           settings=problem["settings"], algorithm=args.algorithm, starts=args.starts, seed=args.seed,
                           task_space=problem["task_space"], out=args.out, resume=args.resume,
-                          progress=not args.quiet, runner=runner.start(), population=args.population)
+                          progress=not args.quiet, runner=runner, population=args.population)
     except KeyboardInterrupt:
         return design_args.interrupted(args)
     finally:

@@ -25,7 +25,7 @@ def run(args) -> int:
     try:
         result = sweep(family, problem["objectives"], problem["constraints"], args.evaluations, method=args.method,
                        settings=problem["settings"], seed=args.seed, task_space=problem["task_space"], out=args.out,
-                       resume=args.resume, progress=not args.quiet, runner=runner.start())
+                       resume=args.resume, progress=not args.quiet, runner=runner)
     except KeyboardInterrupt:
         return design_args.interrupted(args)
     finally:

@@ -53,8 +53,8 @@ class Objective:
     def __post_init__(self):
         if self.sense is None:
             if self.measure not in MEASURES:
-                raise HexapodError(f"objective {self.measure!r}: a custom measure needs sense='min' or 'max' "
-                                   f"(built-in: {', '.join(MEASURES)})")
+                raise HexapodError(f"unknown measure {self.measure!r} (built-in: {', '.join(MEASURES)}; a custom "
+                                   f"measure needs Objective(name, sense='min' or 'max'))")
             object.__setattr__(self, "sense", MEASURES[self.measure])
         if self.sense not in ("min", "max"):
             raise HexapodError(f"objective {self.measure!r}: sense must be 'min' or 'max' (got {self.sense!r})")

@@ -51,9 +51,10 @@ def plot_history(result, path) -> str:
     return str(path)
 
 
-def plot_pareto(result, path, x: Optional[str] = None, y: Optional[str] = None) -> str:
+def plot_pareto(result, path, x: Optional[str] = None, y: Optional[str] = None, y_limit: Optional[float] = None) -> str:
     """Every evaluated design in the plane of two measures (default: the first two objectives, or
-    the objective and the first constraint), the non-dominated feasible ones joined."""
+    the objective and the first constraint), the non-dominated ones joined; ``y_limit`` draws a
+    constraint's limit."""
     plt = _plt()
     names = [o.measure for o in result.problem.objectives] + [c.measure for c in result.problem.constraints]
     x = x or names[0]
@@ -83,6 +84,8 @@ def plot_pareto(result, path, x: Optional[str] = None, y: Optional[str] = None) 
         if result.best is not None:
             bv = result.best["values"]
             ax.scatter([bv[x]], [bv[y]], marker="P", s=120, color="tab:green", label="best", zorder=5)
+    if y_limit is not None:
+        ax.axhline(y_limit, color="tab:red", linestyle=":", label=f"{y} limit {y_limit:.4g}")
     ax.set_xlabel(f"{x} ({sense(x)})")
     ax.set_ylabel(f"{y} ({sense(y)})")
     ax.set_title(f"{x} vs {y}: {len(pts)} designs")

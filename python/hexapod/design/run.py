@@ -26,14 +26,16 @@ def execute(kind: str, algorithm: str, problem: Problem, budget: int, body: Call
             runner: Optional[DaskRunner] = None, header_extra: Optional[dict] = None,
             overwrite: bool = False) -> DesignResult:
     """Runs ``body(session)`` (which asks the session for evaluations) and returns the result,
-    written to ``out`` (result.json, best.toml, records.jsonl, run.json)."""
+    written to ``out`` (result.json, best.toml, records.jsonl, run.json). ``runner``: a started
+    DaskRunner is used as it is (several runs may share one); an unstarted one (or None: a local
+    cluster, or ``scheduler``) is started after the output directory was checked, and closed."""
     if budget < 1:
         raise HexapodError(f"evaluations must be >= 1 (got {budget})")
     out = Path(out) if out is not None else DEFAULT_OUT / kind
     header = dict(problem.header(), kind=kind, algorithm=algorithm, budget=budget, **(header_extra or {}))
     log = RecordLog(out, header, resume=resume, overwrite=overwrite)
-    own_runner = runner is None
     runner = runner or DaskRunner(scheduler)
+    own_runner = runner.client is None  # started (and closed) here unless the caller did
     try:
         if own_runner:
             runner.start()
