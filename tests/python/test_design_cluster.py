@@ -64,3 +64,11 @@ def test_the_only_worker_killed_then_resume(cluster, family, tmp_path):
         result = sweep(family, runner=runner, resume=True, **kwargs)
     assert len(result.records) == 31 and all(r["status"] == "ok" for r in result.records)
     assert sum(1 for r in result.records if r.get("resumed")) == len(done)
+
+
+def test_no_scheduler_at_the_address_is_a_clear_error():
+    from design_cluster_support import _free_port
+
+    address = f"tcp://127.0.0.1:{_free_port()}"
+    with pytest.raises(Exception, match=f"cannot connect to the Dask scheduler at {address}"):
+        DaskRunner(address, connect_timeout=2).start()

@@ -78,6 +78,9 @@ def plot_pareto(result, path, x: Optional[str] = None, y: Optional[str] = None, 
                  if not np.any(np.all(score <= score[i], axis=1) & np.any(score < score[i], axis=1))]
         front = sorted(set(front), key=lambda i: a[i, 0])
         ax.plot(a[front, 0], a[front, 1], "o-", color="tab:orange", markersize=4, label=f"non-dominated ({len(front)})")
+        for values, set_scale in ((a[:, 0], ax.set_xscale), (a[:, 1], ax.set_yscale)):
+            if values.min() > 0 and values.max() / values.min() > 20:  # e.g. kappa of near-singular designs
+                set_scale("log")
         s = [p for p in pts if p[3]]
         if s:
             ax.scatter([s[0][0]], [s[0][1]], marker="*", s=160, color="black", label="start design", zorder=5)

@@ -63,6 +63,7 @@ class DesignResult:
     budget: int
     seconds: float
     pareto: List[int] = dataclasses.field(default_factory=list)
+    out: Optional[Path] = None  #: the directory written
 
     @property
     def objective(self):
@@ -115,6 +116,7 @@ class DesignResult:
         """Writes ``result.json`` and ``best.toml`` into ``out``; returns the paths written."""
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
+        self.out = out
         paths = {"result": out / "result.json"}
         if self.best is not None:
             paths["best"] = out / "best.toml"

@@ -65,7 +65,6 @@ def execute(kind: str, algorithm: str, problem: Problem, budget: int, body: Call
         if own_runner:
             runner.close()
     result.write(out)
-    result.out = out  # type: ignore[attr-defined]
     return result
 
 

@@ -102,8 +102,12 @@ def _multistart(session: Session, algorithm: str, budget: int, k: int, seed: int
     threads = [threading.Thread(target=one, args=(i,), name=f"design-start-{i}", daemon=True) for i in range(k)]
     for t in threads:
         t.start()
-    for t in threads:
-        t.join()
+    try:
+        for t in threads:
+            t.join()
+    except BaseException:  # e.g. Ctrl-C: the other starts stop at their next evaluation
+        session.stop()
+        raise
     if errors:
         raise errors[0]
 

@@ -31,7 +31,7 @@ class Session:
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self.started = time.perf_counter()
-        self.threads = runner.worker_threads()
+        self.threads = 1  # one evaluation thread per task: a worker with N threads runs N tasks at once
         self.scheduler = runner.scheduler_address
         self.bar = None
         if progress:
@@ -109,6 +109,10 @@ class Session:
         if not math.isfinite(s):
             return self.undefined + self.penalty * a.violation
         return s + self.penalty * a.violation
+
+    def stop(self) -> None:
+        """Makes every further evaluation request fail (the parallel starts end)."""
+        self._stop.set()
 
     def close(self, finished: bool = True) -> None:
         if self.bar is not None:

@@ -94,11 +94,6 @@ class DaskRunner:
     def worker_addresses(self) -> List[str]:
         return sorted(self.client.scheduler_info().get("workers", {}))
 
-    def worker_threads(self) -> int:
-        """Threads per worker (the evaluation threads a task may use without oversubscribing)."""
-        workers = self.client.scheduler_info().get("workers", {})
-        return max(1, min((w.get("nthreads", 1) for w in workers.values()), default=1))
-
     # -- running ---------------------------------------------------------------------------------
     def run(self, function: Callable, jobs: Iterable, on_failure: Callable) -> Iterator[Tuple[object, dict]]:
         """Submits ``function(job)`` for every job and yields ``(job, record)`` as they finish; a task
