@@ -98,6 +98,24 @@ def test_cli_best_value_is_what_evaluate_reports(runner, tmp_path, capsys):
     assert "give --resume" in capsys.readouterr().err
 
 
+def test_cli_sweep_with_two_objectives_and_a_task_space(runner, tmp_path, capsys):
+    out = tmp_path / "sweep"
+    assert main(["sweep", "paper-type1", "--method", "grid", "--evaluations", "5", "--vary", "platform_radius=20:30",
+                 "--objective", "volume", "--objective", "gci", "--task-cylinder", "0", "0", "4", "50", "54",
+                 "--step", "8", "--orientations", "1", "--out", str(out), "--scheduler", runner.scheduler_address,
+                 "--quiet"]) == 0
+    data = json.loads((out / "result.json").read_text())
+    assert data["kind"] == "sweep" and data["algorithm"] == "grid" and data["evaluations"] == 6
+    assert data["objective"] == ["volume", "gci"] and data["constraints"] == ["task_coverage>=1"]
+    assert sorted(r["parameters"]["platform_radius"] for r in data["records"][1:]) == [20, 22.5, 25, 27.5, 30]
+    assert all(0 < r["values"]["gci"] <= 1 and r["values"]["task_coverage"] == 1 for r in data["records"])
+    assert data["pareto_front"] and (out / "pareto.png").exists()
+    capsys.readouterr()
+    assert main(["evaluate", str(out / "best.toml"), "--step", "8", "--orientations", "1", "--quiet",
+                 "--json", str(tmp_path / "ev.json")]) == 0
+    assert json.loads((tmp_path / "ev.json").read_text())["summary"]["volume"] == data["best_value"][0]
+
+
 def test_resume_after_an_interrupted_sweep(runner, family, tmp_path):
     kwargs = dict(objectives=Objective("distance", "min"), evaluations=16, method="sobol",
                   custom_measures=distance(), out=tmp_path, runner=runner, progress=False)

@@ -1,12 +1,11 @@
 """Design families, measures and constraints, records, sweeps' samples: in-process (no Dask)."""
 import json
-import math
 
 import numpy as np
 import pytest
 
 import hexapod as hx
-from hexapod.design import Constraint, Objective, Problem, TaskSpace, family_from_geometry, parse_constraint
+from hexapod.design import Objective, Problem, TaskSpace, family_from_geometry, parse_constraint
 from hexapod.design.objectives import from_summary, gci, task_coverage
 from hexapod.design.records import RecordLog, read_records
 from hexapod.design.sweep import sample_unit

@@ -137,7 +137,7 @@ class TaskSpace:
     """Positions that must all be inside the working area, for every tool axis in a cone of
     half-angle ``cone_deg``: a box ``lower``..``upper`` or an upright cylinder (``shape="cylinder"``:
     centre ``(lower.x, lower.y)``, radius ``radius``, heights ``lower.z``..``upper.z``). Sampled on
-    the run's grid step from ``lower`` (a box's corners are grid points)."""
+    the run's grid step from ``lower`` (a box's lower corner and a cylinder's axis are grid points)."""
 
     shape: str
     lower: Tuple[float, float, float]
@@ -158,11 +158,14 @@ class TaskSpace:
         if self.shape == "cylinder" and not self.radius > 0:
             raise HexapodError(f"task space: a cylinder needs radius > 0 (got {self.radius!r})")
 
-    def bounds(self):
+    def bounds(self, step: float):
+        """The grid box: a box's own corners; a cylinder's axis on grid points (so that a radius
+        below the step still samples the axis)."""
         if self.shape == "box":
             return np.array(self.lower, float), np.array(self.upper, float)
         cx, cy, z0 = self.lower
-        return np.array([cx - self.radius, cy - self.radius, z0]), np.array([cx + self.radius, cy + self.radius, self.upper[2]])
+        half = step * math.floor(self.radius / step + 1e-9)
+        return np.array([cx - half, cy - half, z0]), np.array([cx + half, cy + half, self.upper[2]])
 
     def mask(self, points: np.ndarray, step: float) -> np.ndarray:
         """Which grid points (N, 3) belong to the task space."""
@@ -209,7 +212,7 @@ def task_coverage(model, task: TaskSpace, settings) -> float:
     """Fraction of the task space's grid points inside the working area of ``task.cone_deg``."""
     from ..evaluation import evaluate
 
-    lower, upper = task.bounds()
+    lower, upper = task.bounds(settings.step)
     if task.cone_deg > 0:
         task_settings = settings.replace(bounds=(lower, upper), cone_deg=task.cone_deg)
     else:  # the vertical tool axis only

@@ -10,7 +10,6 @@ seeded, and a resumed run asks for the same designs.
 """
 from __future__ import annotations
 
-import math
 from typing import Optional
 
 import numpy as np

@@ -4,7 +4,6 @@ resolve ``start`` constraint limits, run the algorithm's body, and write the res
 """
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 from typing import Callable, Optional
 
@@ -80,6 +79,3 @@ def unit_to_design(problem: Problem, u):
     f = problem.family
     return f.lower + np.asarray(u, dtype=float) * (f.upper - f.lower)
 
-
-def replace_settings(problem: Problem, **changes) -> Problem:
-    return dataclasses.replace(problem, settings=problem.settings.replace(**changes))

@@ -10,8 +10,6 @@ import threading
 import time
 from typing import List, Optional, Sequence
 
-import numpy as np
-
 from .._core import HexapodError
 from .problem import Assessment, Problem
 from .records import RecordLog
@@ -125,6 +123,3 @@ class Session:
     def elapsed(self) -> float:
         return time.perf_counter() - self.started
 
-
-def as_array(records: Sequence[dict]) -> np.ndarray:
-    return np.array([r["x"] for r in records], dtype=float)
