@@ -12,7 +12,7 @@ pytest.importorskip("distributed")
 pytest.importorskip("nlopt")
 
 from hexapod.cli import main  # noqa: E402
-from hexapod.design import DaskRunner, Objective, family_from_geometry, optimize, read_records, sweep  # noqa: E402
+from hexapod.design import Constraint, DaskRunner, Objective, family_from_geometry, optimize, read_records, sweep  # noqa: E402
 from hexapod.design.synthetic import SquaredDistance  # noqa: E402
 from hexapod.evaluation import EvaluationSettings  # noqa: E402
 from hexapod.geometry_io import preset  # noqa: E402
@@ -55,6 +55,20 @@ def test_search_finds_the_known_optimum(runner, family, tmp_path):
     assert data["settings"] == {**EvaluationSettings().__dict__, "bounds": None}
 
 
+@pytest.mark.parametrize("algorithm", ["crs2", "isres", "mlsl", "direct"])
+def test_every_nlopt_algorithm_improves_under_a_constraint(runner, family, tmp_path, algorithm):
+    """ISRES gets the constraint natively, the others as a penalty; each must end feasible and no
+    worse than the start, within its budget."""
+    measures = {"distance": SquaredDistance(TARGET, {"alpha_deg": 3.0}),
+                "radius_gap": SquaredDistance({"platform_radius": 25.0})}
+    result = optimize(family, Objective("distance", "min"), [Constraint("radius_gap", "<=", 4.0)], evaluations=30,
+                      algorithm=algorithm, starts=1, custom_measures=measures, out=tmp_path, runner=runner,
+                      progress=False, seed=1)
+    assert 2 <= len(result.records) <= 31 and result.best["feasible"]  # the budget holds
+    assert result.best_value < result.start_value
+    assert abs(result.best["parameters"]["platform_radius"] - 25.0) <= 2.0 + 1e-9
+
+
 def test_nsga2_front_between_two_targets(runner, family, tmp_path):
     measures = {"a": SquaredDistance({"platform_radius": 18.0, "alpha_deg": 10.0}, {"alpha_deg": 3.0}),
                 "b": SquaredDistance({"platform_radius": 30.0, "alpha_deg": 40.0}, {"alpha_deg": 3.0})}
@@ -78,14 +92,14 @@ def test_cli_best_value_is_what_evaluate_reports(runner, tmp_path, capsys):
     out = tmp_path / "run"
     args = ["optimize", "paper-type1", "--objective", "volume", "--constraint", "kappa<=start", "--evaluations", "12",
             "--step", "8", "--orientations", "2x8", "--stroke-ratio", "start", "--vary", "platform_radius=15:35",
-            "--vary", "min_length=35:55", "--out", str(out), "--scheduler", runner.scheduler_address, "--quiet"]
+            "--vary", "min_length=35:55", "--out", str(out), "--scheduler", runner.scheduler_address, "--quiet",
+            "--no-plots"]
     assert main(args) == 0
     data = json.loads((out / "result.json").read_text())
     for key in ("objective", "start_value", "best_value", "evaluations", "scheduler", "workers", "settings", "records"):
         assert key in data
     assert data["objective"] == "volume" and data["best_value"] >= data["start_value"]
     assert data["settings"]["step"] == 8 and data["settings"]["azimuths"] == 8
-    assert (out / "history.png").exists() and (out / "designs.png").exists() and (out / "pareto.png").exists()
     capsys.readouterr()
     assert main(["evaluate", str(out / "best.toml"), "--step", "8", "--orientations", "2x8", "--quiet",
                  "--json", str(tmp_path / "ev.json")]) == 0
@@ -109,7 +123,8 @@ def test_cli_sweep_with_two_objectives_and_a_task_space(runner, tmp_path, capsys
     assert data["objective"] == ["volume", "gci"] and data["constraints"] == ["task_coverage>=1"]
     assert sorted(r["parameters"]["platform_radius"] for r in data["records"][1:]) == [20, 22.5, 25, 27.5, 30]
     assert all(0 < r["values"]["gci"] <= 1 and r["values"]["task_coverage"] == 1 for r in data["records"])
-    assert data["pareto_front"] and (out / "pareto.png").exists()
+    assert data["pareto_front"]
+    assert (out / "history.png").exists() and (out / "designs.png").exists() and (out / "pareto.png").exists()
     capsys.readouterr()
     assert main(["evaluate", str(out / "best.toml"), "--step", "8", "--orientations", "1", "--quiet",
                  "--json", str(tmp_path / "ev.json")]) == 0

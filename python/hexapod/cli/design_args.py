@@ -24,7 +24,7 @@ def add_arguments(p, kind: str) -> None:
                         "default: the platform radius and angles and the strut range around the start")
     g.add_argument("--stroke-ratio", metavar="R|start", default=None,
                    help="fix max_length = R * min_length (type 1); 'start' keeps the start geometry's ratio")
-    g.add_argument("--max-base-radius", type=float, default=None,
+    g.add_argument("--max-base-radius", type=float, default=None, metavar="R",
                    help="upper bound on the base radius (r1; r11 of type 2)")
     g = p.add_argument_group("objectives and constraints")
     g.add_argument("--objective", action="append", metavar="MEASURE", default=None,
@@ -39,7 +39,7 @@ def add_arguments(p, kind: str) -> None:
     g.add_argument("--task-cone-deg", type=float, default=0.0,
                    help="tool axes the task space needs, half-angle in degrees (default 0: vertical only)")
     g = p.add_argument_group("evaluation settings (as hexapod evaluate)")
-    g.add_argument("--step", type=float, default=d.step, help=f"grid step (default {d.step:g})")
+    g.add_argument("--step", type=float, default=d.step, metavar="S", help=f"grid step (default {d.step:g})")
     g.add_argument("--cone-deg", type=float, default=d.cone_deg, help=f"cone of tool axes (default {d.cone_deg:g})")
     g.add_argument("--orientations", default=f"{d.tilt_levels}x{d.azimuths}", help="RINGSxAZIMUTHS or a count")
     g.add_argument("--no-spin", action="store_true", help="no search about the tool axis")
@@ -49,9 +49,9 @@ def add_arguments(p, kind: str) -> None:
                    help="divides the rotational Jacobian columns; 0 = each design's own (unit-invariant), 1 = raw J")
     g.add_argument("--max-kappa", type=float, default=d.max_condition_number)
     g = p.add_argument_group("run")
-    g.add_argument("--evaluations", type=int, default=100, help="evaluation budget (default 100; plus the start design)")
+    g.add_argument("--evaluations", type=int, default=100, metavar="N", help="evaluation budget (default 100; plus the start design)")
     g.add_argument("--seed", type=int, default=0)
-    g.add_argument("--out", default=f"hexapod-out/{kind}", help=f"output directory (default hexapod-out/{kind})")
+    g.add_argument("--out", default=f"hexapod-out/{kind}", metavar="DIR", help=f"output directory (default hexapod-out/{kind})")
     g.add_argument("--resume", action="store_true", help="continue the run in --out, skipping recorded evaluations")
     g.add_argument("--scheduler", metavar="ADDR", default=None,
                    help="tcp://HOST:PORT of an existing Dask scheduler (default: a local cluster)")

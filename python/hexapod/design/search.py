@@ -131,10 +131,14 @@ def _single(session: Session, algorithm: str, i: int, k: int, x0: np.ndarray, bu
         local.set_maxeval(max(10, budget // 10))
         opt.set_local_optimizer(local)
     last: dict = {}
+    used = [0]
 
     def record_at(u) -> dict:
         key = u.tobytes()
         if key not in last:
+            if used[0] >= budget:  # some algorithms (CRS2) overshoot maxeval: the budget is exact here
+                raise nlopt.ForcedStop("evaluation budget used")
+            used[0] += 1
             last.clear()
             last[key] = session.evaluate(unit_to_design(problem, u))
         return last[key]
