@@ -174,6 +174,5 @@ def test_cli_errors_are_one_line_and_exit_2(argv, message, capsys, tmp_path):
 def test_cli_resume_without_a_run_is_an_error(capsys, tmp_path):
     from hexapod.cli import main
 
-    pytest.importorskip("distributed")
     assert main(["optimize", "paper-type1", "--resume", "--out", str(tmp_path), "--quiet"]) == 2
     assert "holds no run to resume" in capsys.readouterr().err
