@@ -50,11 +50,15 @@ class Cluster:
                 proc.kill()
                 proc.wait()
 
-def kill_after_records(pid: int, path: Path, n: int, limit: float = 60.0) -> None:
-    """SIGKILL ``pid`` once ``path`` holds ``n`` records (mid-run, after the start design)."""
+def kill_after_records(pid, path: Path, n: int, limit: float = 60.0) -> None:
+    """SIGKILL a worker once ``path`` holds ``n`` records (mid-run, after the start design).
+    ``pid``: a process id, or a function of the JSON lines so far that picks one."""
     deadline = time.monotonic() + limit
+    lines = []
     while time.monotonic() < deadline:
-        if path.exists() and len(path.read_text().splitlines()) >= n:
-            break
+        if path.exists():
+            lines = [line for line in path.read_text().splitlines() if line.endswith("}")]
+            if len(lines) >= n:
+                break
         time.sleep(0.02)
-    os.kill(pid, signal.SIGKILL)
+    os.kill(pid(lines) if callable(pid) else pid, signal.SIGKILL)

@@ -149,13 +149,18 @@ def test_resume_after_an_interrupted_sweep(runner, family, tmp_path):
 
 def test_a_worker_killed_mid_run(runner, family, tmp_path):
     pids = runner.client.run(os.getpid)
-    victim = sorted(pids)[0]
+    victim = []
 
-    killer = threading.Thread(target=kill_after_records, args=(pids[victim], tmp_path / "records.jsonl", 5))
+    def pick(lines):  # a worker that has already finished evaluations of this run
+        worker = next(json.loads(line)["worker"] for line in reversed(lines) if json.loads(line).get("worker"))
+        victim.append(worker)
+        return pids[worker]
+
+    killer = threading.Thread(target=kill_after_records, args=(pick, tmp_path / "records.jsonl", 5))
     killer.start()
     result = sweep(family, Objective("distance", "min"), evaluations=24, method="lhs", custom_measures=distance(0.15),
                    out=tmp_path, runner=runner, progress=False)
     killer.join()
     assert len(result.records) == 25 and all(r["status"] == "ok" for r in result.records)
-    assert victim in {r["worker"] for r in result.records}  # it ran some before it died
+    assert victim and victim[0] in {r["worker"] for r in result.records}  # it ran some before it died
     runner.client.wait_for_workers(2, timeout=30)  # the nanny restarts it for the tests after
