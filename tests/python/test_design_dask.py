@@ -53,6 +53,16 @@ def test_search_finds_the_known_optimum(runner, family, tmp_path):
     ran_on = {r["worker"] for r in data["records"]}
     assert ran_on <= set(data["workers"]) and len(ran_on) == 2  # both workers took part
     assert data["settings"] == {**EvaluationSettings().__dict__, "bounds": None}
+    # the seeded parallel starts retrace the same designs: a resumed run finds them all in the log
+    lines = (tmp_path / "records.jsonl").read_text()
+    again = optimize(family, Objective("distance", "min"), evaluations=evaluations, algorithm="direct-l",
+                     starts=2, custom_measures=distance(), out=tmp_path, runner=runner, progress=False, resume=True)
+    assert again.to_json()["resumed"] == evaluations + 1 and again.best_value == result.best_value
+    assert (tmp_path / "records.jsonl").read_text() == lines
+    with pytest.raises(Exception, match="differing: custom_measures"):
+        optimize(family, Objective("distance", "min"), evaluations=evaluations, algorithm="direct-l", starts=2,
+                 custom_measures={"distance": SquaredDistance({"alpha_deg": 1.0})}, out=tmp_path, runner=runner,
+                 progress=False, resume=True)
 
 
 @pytest.mark.parametrize("algorithm", ["crs2", "isres", "mlsl", "direct"])

@@ -90,9 +90,15 @@ class Problem:
         return {"family": self.family.describe(), "objectives": [dataclasses.asdict(o) for o in self.objectives],
                 "constraints": [c.text() for c in self.constraints], "settings": dataclasses.asdict(self.settings),
                 "task_space": dataclasses.asdict(self.task_space) if self.task_space else None,
-                "custom_measures": {k: f"{getattr(v, '__module__', '?')}.{getattr(v, '__qualname__', type(v).__qualname__)}"
-                                    for k, v in self.custom_measures.items()}}
+                "custom_measures": {k: _describe(v) for k, v in self.custom_measures.items()}}
 
 
 def _nan(value) -> float:
     return math.nan if value is None else float(value)
+
+
+def _describe(function) -> str:
+    """A callable's import path, and its fields when it is a dataclass (so a resumed run notices a
+    changed target)."""
+    name = f"{getattr(function, '__module__', '?')}.{getattr(function, '__qualname__', type(function).__qualname__)}"
+    return f"{name} {function!r}" if dataclasses.is_dataclass(function) else name
