@@ -27,6 +27,12 @@ def test_parameter_family_builds_what_its_geometry_file_builds(tmp_path):
     np.testing.assert_array_equal(family.start, [25.0, 45.0])
 
 
+def test_fixed_values_change_the_start_geometry():
+    family = family_from_geometry(preset("paper-type1"), {"platform_radius": (15, 35)},
+                                  fixed={"tool_length": 10.0, "platform_radius": 30.0})
+    assert family.geometry([20.0]).values["tool_length"] == 10.0 and family.start.tolist() == [30.0]
+
+
 def test_default_family_type2_and_max_base_radius():
     family = family_from_geometry(preset("paper-type2"))
     assert family.names == ["platform_radius", "beta_deg", "strut_length", "height"]
@@ -160,6 +166,8 @@ def test_sweep_samples():
      "several objectives need algorithm nsga2"),
     (["optimize", "paper-type1", "--objective", "task_coverage"], "needs a task space"),
     (["sweep", "industrial"], "needs a geometry in parameter form"),
+    (["sweep", "paper-type1", "--fix", "tool_length"], "--fix must look like NAME=VALUE"),
+    (["sweep", "paper-type1", "--fix", "tool_lenght=3"], "unknown field 'tool_lenght'"),
     (["sweep", "paper-type1", "--task-box", "0", "0", "0", "1", "1", "1", "--task-cylinder", "0", "0", "1", "0", "1"],
      "either --task-box or --task-cylinder"),
 ])

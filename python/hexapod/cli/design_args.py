@@ -22,6 +22,8 @@ def add_arguments(p, kind: str) -> None:
     g.add_argument("--vary", action="append", metavar="NAME=LO:HI", default=None,
                    help="a free parameter and its bounds (repeat; geometry-file names, degrees for *_deg); "
                         "default: the platform radius and angles and the strut range around the start")
+    g.add_argument("--fix", action="append", metavar="NAME=VALUE", default=None,
+                   help="set a parameter of the start geometry (repeat); it stays fixed unless also in --vary")
     g.add_argument("--stroke-ratio", metavar="R|start", default=None,
                    help="fix max_length = R * min_length (type 1); 'start' keeps the start geometry's ratio")
     g.add_argument("--max-base-radius", type=float, default=None, metavar="R",
@@ -79,6 +81,19 @@ def _parse_vary(items):
     return vary
 
 
+def _parse_fix(items):
+    fixed = {}
+    for text in items or ():
+        name, sep, value = text.partition("=")
+        try:
+            fixed[name.strip()] = float(value) if sep else None
+        except ValueError:
+            fixed[name.strip()] = None
+        if fixed[name.strip()] is None or not name.strip():
+            raise HexapodError(f"--fix must look like NAME=VALUE with a number (got {text!r})")
+    return fixed
+
+
 def build(args):
     """(family, problem keyword arguments, runner) from the parsed arguments."""
     from ..design import DaskRunner, Problem, family_from_geometry
@@ -87,6 +102,9 @@ def build(args):
     from ..geometry_io import resolve_geometry
 
     spec = resolve_geometry(args.geometry)
+    fixed = _parse_fix(args.fix)
+    if fixed and spec.form == "parameters":
+        spec = spec.with_values(**fixed)
     ratio = args.stroke_ratio
     if ratio is not None:
         if ratio == "start":

@@ -159,13 +159,17 @@ class ParameterFamily(Family):
 
 
 def family_from_geometry(spec: GeometryFile, vary: Optional[Mapping[str, Tuple[float, float]]] = None,
-                         stroke_ratio: Optional[float] = None, max_base_radius: Optional[float] = None) -> ParameterFamily:
+                         stroke_ratio: Optional[float] = None, max_base_radius: Optional[float] = None,
+                         fixed: Optional[Mapping[str, float]] = None) -> ParameterFamily:
     """A family around ``spec``: ``vary`` maps parameter names to absolute (lower, upper) bounds;
     None = ``DEFAULT_VARY`` (bounds relative to the start value for lengths, absolute for angles;
-    max_length dropped when the stroke ratio is fixed)."""
+    max_length dropped when the stroke ratio is fixed). ``fixed`` sets values of the start geometry
+    first (e.g. ``{"tool_length": 10}``); they stay fixed unless also in ``vary``."""
     if spec.form != "parameters":
         raise GeometryFileError("a design family needs a geometry in parameter form "
                                 "(a [parameters] table or the paper-type1 / paper-type2 presets)")
+    if fixed:
+        spec = spec.with_values(**fixed)
     if vary is None:
         vary = {}
         for name, (lo, hi) in DEFAULT_VARY[spec.type].items():
