@@ -9,6 +9,7 @@ import time
 import pytest
 
 pytest.importorskip("distributed")
+pytest.importorskip("nlopt")
 
 from hexapod.design import DaskRunner, Objective, RunTimeout, family_from_geometry, optimize, sweep  # noqa: E402
 from hexapod.design.synthetic import SquaredDistance  # noqa: E402

@@ -80,6 +80,7 @@ def test_every_nlopt_algorithm_improves_under_a_constraint(runner, family, tmp_p
 
 
 def test_nsga2_front_between_two_targets(runner, family, tmp_path):
+    pytest.importorskip("pymoo")
     measures = {"a": SquaredDistance({"platform_radius": 18.0, "alpha_deg": 10.0}, {"alpha_deg": 3.0}),
                 "b": SquaredDistance({"platform_radius": 30.0, "alpha_deg": 40.0}, {"alpha_deg": 3.0})}
     result = optimize(family, [Objective("a", "min"), Objective("b", "min")], evaluations=200, population=20,
