@@ -12,7 +12,8 @@ pytest.importorskip("distributed")
 pytest.importorskip("nlopt")
 
 from hexapod.cli import main  # noqa: E402
-from hexapod.design import Constraint, DaskRunner, Objective, family_from_geometry, optimize, read_records, sweep  # noqa: E402
+from hexapod.design import (Constraint, DaskRunner, FunctionFamily, Objective, Parameter,  # noqa: E402
+                            family_from_geometry, optimize, read_records, sweep)
 from hexapod.design.synthetic import SquaredDistance  # noqa: E402
 from hexapod.evaluation import EvaluationSettings  # noqa: E402
 from hexapod.geometry_io import preset  # noqa: E402
@@ -140,6 +141,26 @@ def test_cli_sweep_with_two_objectives_and_a_task_space(runner, tmp_path, capsys
     assert main(["evaluate", str(out / "best.toml"), "--step", "8", "--orientations", "1", "--quiet",
                  "--json", str(tmp_path / "ev.json")]) == 0
     assert json.loads((tmp_path / "ev.json").read_text())["summary"]["volume"] == data["best_value"][0]
+
+
+def scaled_type1(scale: float):
+    """A user-defined family: the paper's type 1 scaled as a whole (module level: the workers import it)."""
+    spec = preset("paper-type1")
+    return spec.with_values(**{k: scale * spec.values[k] for k in ("base_radius", "platform_radius", "min_length",
+                                                                   "max_length")})
+
+
+def test_a_user_defined_family(runner, tmp_path, capsys):
+    family = FunctionFamily(scaled_type1, (Parameter("scale", 0.5, 1.5),), (1.0,), name="scaled")
+    result = sweep(family, "volume", evaluations=3, method="grid", settings=EvaluationSettings(step=8, tilt_levels=0),
+                   out=tmp_path, runner=runner, progress=False)
+    volumes = {r["parameters"]["scale"]: r["values"]["volume"] for r in result.records}
+    assert sorted(volumes) == [0.5, 1.0, 1.5] and volumes[0.5] < volumes[1.0] < volumes[1.5]
+    assert result.best["parameters"]["scale"] == 1.5
+    capsys.readouterr()
+    assert main(["evaluate", str(tmp_path / "best.toml"), "--step", "8", "--orientations", "1", "--quiet",
+                 "--json", str(tmp_path / "ev.json")]) == 0
+    assert json.loads((tmp_path / "ev.json").read_text())["summary"]["volume"] == result.best_value
 
 
 def test_resume_after_an_interrupted_sweep(runner, family, tmp_path):
