@@ -175,8 +175,11 @@ def test_resume_after_an_interrupted_sweep(runner, family, tmp_path):
     assert sum(1 for r in second.records if r.get("resumed")) == 7
     assert len(read_records(tmp_path / "records.jsonl")) == 17  # 7 kept + 10 redone, none twice
     assert second.best_value == first.best_value and second.best["key"] == first.best["key"]
-    with pytest.raises(Exception, match="other settings"):
-        sweep(family, **dict(kwargs, evaluations=8, resume=True))
+    with pytest.raises(Exception, match="other settings .differing: seed"):
+        sweep(family, seed=1, **dict(kwargs, resume=True))
+    # a larger budget reuses the records (the Sobol points are a prefix of a longer sequence)
+    more = sweep(family, **dict(kwargs, evaluations=24, resume=True))
+    assert len(more.records) == 25 and sum(1 for r in more.records if r.get("resumed")) == 17
 
 
 def test_a_worker_killed_mid_run(runner, family, tmp_path):

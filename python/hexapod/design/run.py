@@ -31,7 +31,9 @@ def execute(kind: str, algorithm: str, problem: Problem, budget: int, body: Call
     if budget < 1:
         raise HexapodError(f"evaluations must be >= 1 (got {budget})")
     out = Path(out) if out is not None else DEFAULT_OUT / kind
-    header = dict(problem.header(), kind=kind, algorithm=algorithm, budget=budget, **(header_extra or {}))
+    # what the records depend on; not the budget: a resumed run may ask for more (the seeded
+    # algorithms retrace their first designs, so the old records are reused)
+    header = dict(problem.header(), kind=kind, algorithm=algorithm, **(header_extra or {}))
     log = RecordLog(out, header, resume=resume, overwrite=overwrite)
     runner = runner or DaskRunner(scheduler)
     own_runner = runner.client is None  # started (and closed) here unless the caller did
