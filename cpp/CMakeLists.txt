@@ -94,6 +94,7 @@ if(HEXAPOD_BUILD_PYTHON)
   # bindings as two unity batches (one per core) instead of a dozen files.
   set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
   target_link_libraries(_core PRIVATE hexapod)
+  target_link_libraries(_core PRIVATE hexapod_private_headers)  # default_bounds(step=): detail::snap_bounds
   if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     # The core library is linked in statically with default visibility: bind its calls inside the
     # module directly instead of through the PLT (measurable in the per-pose batch loops).

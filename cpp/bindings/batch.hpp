@@ -77,7 +77,7 @@ py::array_t<double> batch_inverse_kinematics(const Model& model, const py::handl
       false, "inverse_kinematics");
 }
 
-/// Metrics at poses: KinematicMetrics for one pose, a dict of arrays for a batch.
+/// Metrics at poses: KinematicMetrics for one pose, a KinematicMetricsBatch (same fields, arrays) for a batch.
 template <class Model>
 py::object batch_metrics(const Model& model, const py::handle& poses, py::object characteristic_length) {
   double length = model.characteristic_length();
@@ -118,10 +118,8 @@ py::object batch_metrics(const Model& model, const py::handle& poses, py::object
     kappa.mutable_at(k) = all(k, 6), smin.mutable_at(k) = all(k, 7), smax.mutable_at(k) = all(k, 8),
     manip.mutable_at(k) = all(k, 9);
   }
-  py::dict out;
-  out["singular_values"] = sv, out["condition_number"] = kappa, out["sigma_min"] = smin, out["sigma_max"] = smax;
-  out["manipulability"] = manip;
-  return std::move(out);
+  // One result with KinematicMetrics' attribute names (arrays) for a batch: hexapod.metrics_batch.
+  return py::module_::import("hexapod.metrics_batch").attr("KinematicMetricsBatch")(sv, kappa, smin, smax, manip);
 }
 
 /// check_constraints at poses: a Constraint for one pose, an int array of Constraint codes for a batch.

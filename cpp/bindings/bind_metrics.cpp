@@ -48,12 +48,10 @@ void bind_metrics(py::module_& m) {
             smax.mutable_data()[k] = r.sigma_max, manip.mutable_data()[k] = r.manipulability;
           }
         }
-        py::dict out;
-        out["singular_values"] = sv, out["condition_number"] = kappa, out["sigma_min"] = smin, out["sigma_max"] = smax;
-        out["manipulability"] = manip;
-        return std::move(out);
+        // One result with KinematicMetrics' attribute names (arrays) for a batch: hexapod.metrics_batch.
+        return py::module_::import("hexapod.metrics_batch").attr("KinematicMetricsBatch")(sv, kappa, smin, smax, manip);
       }, py::arg("jacobian"), py::arg("characteristic_length") = 1.0,
-      "Metrics of a (6,6) Jacobian, or a dict of arrays for (N,6,6). The rotational columns are divided by\n"
+      "Metrics of a (6,6) Jacobian, or a KinematicMetricsBatch (the same fields as arrays) for (N,6,6). The rotational columns are divided by\n"
       "characteristic_length first (1.0 = raw Jacobian); non-finite rows of a batch give NaN.");
 
   py::class_<JointLimits>(m, "JointLimits", "Joint cones (half-angles in radians, axes (6,3)) and strut diameter.")

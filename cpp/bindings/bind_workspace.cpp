@@ -13,6 +13,9 @@
 #include <thread>
 
 #include "hexapod/workspace.hpp"
+#include "hexapod/errors.hpp"
+#include "paired_layout.hpp"   // detail::number
+#include "workspace_eval.hpp"  // detail::snap_bounds: the automatic box of the evaluation
 
 namespace hexapod::bindings {
 
@@ -84,7 +87,7 @@ void bind_workspace(py::module_& m) {
 
   py::class_<WorkspaceOptions>(m, "WorkspaceOptions",
                                "Grid, orientation sampling, spin rule and Jacobian normalisation of the "
-                               "kinematic evaluation (angles in radians). See docs/evaluation/README.md.")
+                               "kinematic evaluation (angles in radians). See docs/results/evaluation/README.md.")
       .def(py::init<>())
       .def_readwrite("auto_bounds", &WorkspaceOptions::auto_bounds)
       .def_readwrite("lower", &WorkspaceOptions::lower)
@@ -143,8 +146,19 @@ void bind_workspace(py::module_& m) {
 
   m.def("orientation_samples", [](const WorkspaceOptions& o) { return orientation_samples(o); },
         "Tool-axis rotations R_tilt (vertical first, then ring by ring), a list of 3x3 arrays.");
-  m.def("default_bounds", [](const StewartPlatform& h) { return default_bounds(h); }, py::arg("hexapod"));
-  m.def("default_bounds", [](const GuidewayHexapod& h) { return default_bounds(h); }, py::arg("hexapod"));
+  // With a step: the box the evaluation's auto_bounds uses (snapped outwards to multiples of step,
+  // with the evaluation's slack), so that Python slices the same grid as the C++ run.
+  const auto bounds = [](const auto& h, const py::object& step) {
+    if (step.is_none()) return default_bounds(h);
+    const double s = step.cast<double>();
+    if (!(s > 0.0) || !std::isfinite(s)) throw InvalidOptions("step must be finite and > 0 (got " + detail::number(s) + ")");
+    return detail::snap_bounds(default_bounds(h), s);
+  };
+  m.def("default_bounds", [bounds](const StewartPlatform& h, const py::object& step) { return bounds(h, step); },
+        py::arg("hexapod"), py::arg("step") = py::none(),
+        "The automatic evaluation box (lower, upper); with step, snapped outwards as auto_bounds does.");
+  m.def("default_bounds", [bounds](const GuidewayHexapod& h, const py::object& step) { return bounds(h, step); },
+        py::arg("hexapod"), py::arg("step") = py::none());
   m.def("evaluate_workspace", &evaluate<StewartPlatform>, py::arg("hexapod"), py::arg("options"),
         py::arg("progress") = py::none(),
         "Working area and averaged metrics. progress(done, total) is called about every 50 ms from the "

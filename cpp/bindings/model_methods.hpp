@@ -16,7 +16,7 @@ void add_pose_methods(PyClass& cls, const char* ik_doc) {
       .def("metrics",
            [](const Model& m, const py::handle& poses, py::object length) { return batch_metrics(m, poses, length); },
            py::arg("poses"), py::arg("characteristic_length") = py::none(),
-           "KinematicMetrics of the Jacobian at one pose, or a dict of arrays for N poses. The rotational\n"
+           "KinematicMetrics of the Jacobian at one pose, or a KinematicMetricsBatch (the same fields as arrays) for N poses. The rotational\n"
            "columns are divided by characteristic_length (default: the platform's characteristic_length).")
       .def("check_constraints", [](const Model& m, const py::handle& poses) { return batch_constraints(m, poses); },
            py::arg("poses"), "First violated Constraint at one pose, or an int array of Constraint codes for N poses.")

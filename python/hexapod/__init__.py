@@ -80,7 +80,19 @@ try:  # the NLopt comparators are optional (built with HEXAPOD_BUILD_NLOPT)
     from ._core import NloptAlgorithm, solve_nlopt_batch  # noqa: F401
 except ImportError:  # pragma: no cover
     pass
-from .poses import pose_from_scipy, scipy_rotation  # noqa: F401
+# pose helpers for one pose or a batch (N, ...), scipy interchange, poses from files (hexapod.poses)
+from .poses import (  # noqa: F401
+    load_poses,
+    nearest_rotation,
+    orthonormalize_poses,
+    pose_from_rpy,
+    pose_from_scipy,
+    pose_from_xyz_rpy,
+    rotation_defect,
+    rpy_from_pose,
+    scipy_rotation,
+)
+from .metrics_batch import KinematicMetricsBatch  # noqa: F401  (metrics of N poses)
 from .presets import PRESETS, preset  # noqa: F401
 
 

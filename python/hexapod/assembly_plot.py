@@ -7,6 +7,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .files import atomic_path
+
 
 def draw_assembly_modes(platform, poses: Sequence[np.ndarray], path: str, max_plots: int = 40, titles=None) -> str:
     """Saves a PNG grid with a 3-D view of the platform at each pose (base in grey, legs, platform in
@@ -45,6 +47,7 @@ def draw_assembly_modes(platform, poses: Sequence[np.ndarray], path: str, max_pl
     if not poses:
         fig.text(0.5, 0.5, "no real solution", ha="center")
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    with atomic_path(path) as tmp:  # no half-written PNG on Ctrl-C
+        fig.savefig(tmp, dpi=90)
     plt.close(fig)
     return path

@@ -1,8 +1,9 @@
 """Kinematic evaluation (paper section III): working area over an orientation cone, averaged metrics,
-cross-section maps, and the reproduction / sensitivity study of TABLE I / TABLE II.
+cross-section maps.
 
 The computation is C++ (``hexapod.evaluate_workspace``); this module chooses settings, slices
-planes, summarises, and writes the study (``python -m hexapod.evaluation docs/evaluation``).
+planes and summarises. The command is ``hexapod evaluate``; the paper's reproduction and sensitivity
+study (TABLE I / TABLE II, Fig. 5) is ``hexapod evaluate --sensitivity`` (``hexapod.studies.evaluation_study``).
 Angles are degrees here (settings named ``*_deg``), radians in the C++ options.
 """
 from __future__ import annotations
@@ -13,6 +14,8 @@ import re
 from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
+
+from .files import atomic_path
 
 from . import _core
 
@@ -43,6 +46,10 @@ class EvaluationSettings:
     spin_step_deg: float = 5.0
     characteristic_length: float = 0.0  #: divides the rotational Jacobian columns; 0 = the hexapod's own
     max_condition_number: float = 1000.0  #: poses above this count as singular (not feasible)
+    #: strut diameter of the collision check for a model that has none (joint_limits.strut_diameter
+    #: 0, as the paper presets: TABLE I gives none); 0 = no collision check for such a model. A model
+    #: with its own strut diameter keeps it. The default 1 stays below the type-2 rail distance 3.5.
+    assumed_strut_diameter: float = 1.0
     bounds: Optional[Sequence[Sequence[float]]] = None  #: ((x0, y0, z0), (x1, y1, z1)); None = automatic
     threads: int = 0                  #: 0 = all cores
 
@@ -51,6 +58,9 @@ class EvaluationSettings:
         return 1 + self.tilt_levels * self.azimuths
 
     def options(self) -> "_core.WorkspaceOptions":
+        d = self.assumed_strut_diameter
+        if isinstance(d, bool) or not isinstance(d, (int, float)) or not (math.isfinite(d) and d >= 0):
+            raise _core.HexapodError(f"assumed_strut_diameter must be finite and >= 0 (got {d!r})")
         o = _core.WorkspaceOptions()
         o.step = float(self.step)
         o.cone_half_angle = math.radians(self.cone_deg)
@@ -71,6 +81,27 @@ class EvaluationSettings:
 
     def replace(self, **changes: Any) -> "EvaluationSettings":
         return dataclasses.replace(self, **changes)
+
+    def model_for(self, model):
+        """The model the evaluation runs on: ``model`` itself, or, when it has no strut diameter,
+        the same model with ``assumed_strut_diameter``."""
+        if self.assumed_strut_diameter == 0 or model.joint_limits.strut_diameter > 0:
+            return model
+        return _with_strut_diameter(model, float(self.assumed_strut_diameter))
+
+
+def _with_strut_diameter(model, diameter: float):
+    """The same model with another strut diameter (every other field passed through unchanged, in
+    radians; the constructors take the platform anchors in the plate frame)."""
+    l = model.joint_limits
+    limits = _core.JointLimits(base_half_angle=l.base_half_angle, platform_half_angle=l.platform_half_angle,
+                               base_axes=l.base_axes, platform_axes=l.platform_axes, strut_diameter=diameter)
+    plate = np.asarray(model.platform_anchors) + np.asarray(model.tool_offset)
+    if isinstance(model, _core.StewartPlatform):
+        return _core.StewartPlatform(model.base_anchors, plate, min_length=model.min_length,
+                                     max_length=model.max_length, tool_offset=model.tool_offset, joint_limits=limits)
+    return _core.GuidewayHexapod(model.guide_start, model.guide_end, plate, strut_length=model.strut_length,
+                                 tool_offset=model.tool_offset, branch=model.branch, joint_limits=limits)
 
 
 @dataclasses.dataclass
@@ -113,8 +144,10 @@ def _summary(s) -> dict:
 
 
 def evaluate(model, settings: EvaluationSettings = EvaluationSettings(), progress: Optional[Progress] = None) -> Evaluation:
-    """Working area and averaged metrics of a StewartPlatform or GuidewayHexapod."""
-    return Evaluation(_core.evaluate_workspace(model, settings.options(), progress), settings)
+    """Working area and averaged metrics of a StewartPlatform or GuidewayHexapod (with
+    ``settings.assumed_strut_diameter`` when the model has no strut diameter)."""
+    options = settings.options()
+    return Evaluation(_core.evaluate_workspace(settings.model_for(model), options, progress), settings)
 
 
 @dataclasses.dataclass
@@ -190,9 +223,8 @@ def cross_section(model, settings: EvaluationSettings, axis: str = "z", value: f
     if settings.bounds is not None:
         lower, upper = (np.array(b, dtype=float) for b in settings.bounds)
     else:
-        lower, upper = (np.array(b, dtype=float) for b in _core.default_bounds(model))
-        lower = settings.step * np.floor(lower / settings.step)
-        upper = settings.step * np.ceil(upper / settings.step)
+        # the automatic box of a 3-D run at this step (C++ snaps it), so the plane is a slice of that grid
+        lower, upper = (np.array(b, dtype=float) for b in _core.default_bounds(model, step=settings.step))
     k = _AXES[axis]
     lower[k] = upper[k] = value
     evaluation = evaluate(model, settings.replace(bounds=(lower, upper)), progress)
@@ -233,5 +265,6 @@ def plot_section(section: Section, path, title: str = "") -> None:
             ax.set_xlim(section.u[cols[0]] - margin, section.u[cols[-1]] + margin)
             ax.set_ylim(section.v[rows[0]] - margin, section.v[rows[-1]] + margin)
     fig.suptitle(title or f"cross-section {section.axis} = {section.value:g} (area {section.area:g})")
-    fig.savefig(path, dpi=110)
+    with atomic_path(path) as tmp:  # no half-written PNG on Ctrl-C
+        fig.savefig(tmp, dpi=110)
     plt.close(fig)

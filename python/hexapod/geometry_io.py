@@ -273,51 +273,60 @@ def save_geometry(spec: GeometryFile, path: str | Path) -> None:
     Path(path).write_text(to_toml(spec), encoding="utf-8")
 
 
-# --- presets -----------------------------------------------------------------------------------
-
-_PRESETS: dict[str, dict[str, Any]] = {
-    # TABLE I plus the evaluation's assumptions: no joint-cone limit (gamma is not given) and a
-    # strut diameter of 1 (it must stay below the type-2 rail distance d = 3.5). See docs/evaluation.
-    "paper-type1": {"type": "stewart", "name": "paper-type1",
-                    "parameters": {"joint_half_angle_deg": 180.0, "strut_diameter": 1.0}},
-    "paper-type2": {"type": "guideway", "name": "paper-type2",
-                    "parameters": {"joint_half_angle_deg": 180.0, "strut_diameter": 1.0}},
-}
-
+# --- presets (the registry is hexapod.presets) ------------------------------------------------
 
 def preset_names() -> list[str]:
-    from .presets import PRESETS
+    from .presets import preset_names as names
 
-    return sorted(set(_PRESETS) | set(PRESETS))
+    return names()
 
 
 def preset(name: str) -> GeometryFile:
-    """A named geometry as a file description: the paper presets in parameter form (with the
-    evaluation's assumptions), the other ``hexapod.PRESETS`` in the general form."""
-    if name in _PRESETS:
-        return parse_geometry(_PRESETS[name], source=f"preset {name}")
-    from .presets import PRESETS
+    """A named geometry (``hexapod.presets``) as a file description: the paper presets in the parameter
+    form (TABLE I as published: no joint-cone limit, no strut diameter), the others in the general
+    form. ``preset(name).build()`` is the same model as ``hexapod.preset(name)``."""
+    from .presets import PARAMETER_FORM, PRESETS
 
+    if name in PARAMETER_FORM:
+        return parse_geometry({"type": PARAMETER_FORM[name], "name": name, "parameters": {}}, source=f"preset {name}")
     if name not in PRESETS:
         raise GeometryFileError(f"unknown preset {name!r} (known: {', '.join(preset_names())})")
     return spec_from_model(PRESETS[name](), name)
 
 
 def spec_from_model(model, name: str = "") -> GeometryFile:
-    """The general-form description of a built model (platform anchors in the tool frame, so the
-    tool offset is zero; joint limits are not recoverable from the model and are left at none)."""
-    rows = lambda a: [[float(x) for x in row] for row in a]  # noqa: E731
-    if hasattr(model, "base_anchors"):
-        raw = {"type": "stewart", "geometry": {
-            "base_anchors": rows(model.base_anchors), "platform_anchors": rows(model.platform_anchors),
-            "min_length": float(model.min_length), "max_length": float(model.max_length)}}
-    else:
-        from . import _core
+    """The general-form description of a built model: every field, the tool offset and the joint
+    limits included, so that ``spec_from_model(m).build()`` has the same properties and the same IK
+    as ``m`` (angles pass through degrees, so a limit may differ from ``m``'s in the last bit).
 
+    The file's ``platform_anchors`` are in the plate frame (the frame the constructor takes, before
+    ``tool_offset`` moves the pose to the tool); the model's ``platform_anchors`` are in the tool frame."""
+    import numpy as np
+
+    from . import _core
+
+    rows = lambda a: [[float(x) for x in row] for row in np.asarray(a)]  # noqa: E731
+    offset = np.asarray(model.tool_offset, dtype=float)
+    plate_anchors = rows(np.asarray(model.platform_anchors) + offset)
+    if hasattr(model, "base_anchors"):
+        raw: dict[str, Any] = {"type": "stewart", "geometry": {
+            "base_anchors": rows(model.base_anchors), "platform_anchors": plate_anchors,
+            "min_length": float(model.min_length), "max_length": float(model.max_length),
+            "tool_offset": offset.tolist()}}
+    else:
         raw = {"type": "guideway", "geometry": {
             "guide_start": rows(model.guide_start), "guide_end": rows(model.guide_end),
-            "platform_anchors": rows(model.platform_anchors), "strut_length": float(model.strut_length),
+            "platform_anchors": plate_anchors, "strut_length": float(model.strut_length),
+            "tool_offset": offset.tolist(),
             "branch": "near_start" if model.branch == _core.SliderBranch.NEAR_START else "near_end"}}
+    limits, default = model.joint_limits, _core.JointLimits()
+    raw["joint_limits"] = {"base_half_angle_deg": math.degrees(limits.base_half_angle),
+                           "platform_half_angle_deg": math.degrees(limits.platform_half_angle),
+                           "strut_diameter": float(limits.strut_diameter)}
+    for key in ("base_axes", "platform_axes"):  # written only when they are not the library default
+        axes = np.asarray(getattr(limits, key))
+        if not np.array_equal(axes, np.asarray(getattr(default, key))):
+            raw["joint_limits"][key] = rows(axes)
     if name:
         raw["name"] = name
     return parse_geometry(raw, source=f"model {name}")

@@ -230,7 +230,7 @@ def test_bad_sliders():
 # ------------------------------------------------------------------ pose helpers
 
 def test_bad_pose_helper_arguments():
-    with pytest.raises(hx.HexapodError, match=r"^translation: expected shape \(3,\); got \(2,\)"):
+    with pytest.raises(hx.HexapodError, match=r"^translation: expected shape \(3,\) or \(N, 3\); got \(2,\)"):
         hx.pose_from_rpy([0, 0], [0, 0, 0])
     with pytest.raises(hx.HexapodError, match=r"^rotation: not a rotation matrix"):
         hx.so3_log(np.zeros((3, 3)))

@@ -115,7 +115,7 @@ def test_cli_evaluate_geometry_file_and_overrides(tmp_path, capsys):
 @pytest.mark.parametrize("argv, message", [
     (["--step", "-1"], "step must be finite and > 0"),
     (["--cone-deg", "95"], "cone_half_angle"),
-    (["--map", "q=1"], "--map must look like"),
+    (["--map", "q=1"], "argument --map: must look like"),
 ])
 def test_cli_errors_are_clear(capsys, argv, message):
     assert main(["evaluate", "paper-type1", "--quiet", "--step", "6"] + argv) == 2
@@ -128,7 +128,7 @@ def test_cli_unknown_geometry(capsys):
 
 
 def test_study_renders_the_tables(tmp_path):
-    from hexapod.evaluation_study import render_markdown, run_study
+    from hexapod.studies.evaluation_study import render_markdown, run_study
 
     step = work_size(8.0, 16.0)
     results = run_study(step=step, map_step=step, out=tmp_path, log=open("/dev/null", "w"))

@@ -3,12 +3,12 @@
 import numpy as np
 
 import hexapod as hx
-from hexapod import tracking
+from hexapod.studies import tracking
 from hexapod.cli import main
 from hexapod.evaluation import EvaluationSettings, evaluate
 from hexapod.geometry_io import resolve_geometry
 from hexapod.presets import DIETMAIER_LENGTHS, dietmaier_platform
-from hexapod.reproduce import Plan, reproduce
+from hexapod.studies.reproduce import Plan, reproduce
 
 
 def test_reproduce_quick_report_matches_the_api(tmp_path):
@@ -36,8 +36,5 @@ def test_reproduce_quick_report_matches_the_api(tmp_path):
 
 
 def test_reproduce_is_a_cli_command(capsys):
-    import pytest
-
-    with pytest.raises(SystemExit) as exit_info:
-        main(["reproduce", "--help"])
-    assert exit_info.value.code == 0 and "--quick" in capsys.readouterr().out
+    assert main(["reproduce", "--help"]) == 0  # main returns the exit code of --help, it does not raise
+    assert "--quick" in capsys.readouterr().out

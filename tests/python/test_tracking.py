@@ -6,7 +6,7 @@ import pytest
 import hexapod as hx
 from hexapod import _core
 from hexapod.cli import main
-from hexapod.tracking import Variant, run_study, trajectory_poses, window_max
+from hexapod.studies.tracking import Variant, run_study, trajectory_poses, window_max
 
 
 def test_trajectory_shapes_and_degrees():

@@ -25,7 +25,7 @@
 namespace hexapod {
 
 /// What the evaluation samples. Angles in radians. Defaults are the project's documented choices
-/// (docs/evaluation/README.md shows how each one moves the paper's numbers).
+/// (docs/results/evaluation/README.md shows how each one moves the paper's numbers).
 struct WorkspaceOptions {
   /// Grid of tool-tip positions: lower + step * (i, j, k), every point <= upper (+1e-9 step).
   /// With auto_bounds the box is default_bounds() of the hexapod, snapped outwards to multiples of

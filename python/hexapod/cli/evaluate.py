@@ -1,4 +1,5 @@
-"""``hexapod evaluate``: working area, averaged κ / σ_min / |det J|, and Fig. 5-style maps."""
+"""``hexapod evaluate``: working area, averaged κ / σ_min / |det J|, and Fig. 5-style maps; with
+``--sensitivity``, the paper's reproduction and sensitivity study (TABLE I / TABLE II, Fig. 5)."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import json
 import math
 
 from .._core import HexapodError
+from . import _common as c
 
 
 def register(subparsers) -> None:
@@ -15,8 +17,9 @@ def register(subparsers) -> None:
     p = subparsers.add_parser(
         "evaluate", help="kinematic evaluation: working area over an orientation cone, averaged metrics, maps",
         description="Working area (every tool axis in the cone feasible) and the averages of the condition "
-                    "number, smallest singular value and |det J| over it (paper TABLE I/II, Fig. 5).")
-    p.add_argument("geometry", metavar="GEOMETRY", help="a preset name (paper-type1, paper-type2, ...) or a TOML file")
+                    "number, smallest singular value and |det J| over it (paper TABLE I/II, Fig. 5). With "
+                    "--sensitivity: the paper's reproduction with every assumption varied (docs/results/evaluation).")
+    c.add_geometry_argument(p, nargs="?", help=c.geometry_help() + " (not with --sensitivity)")
     p.add_argument("--step", type=float, default=d.step, help=f"grid step in length units (default {d.step:g})")
     p.add_argument("--cone-deg", type=float, default=d.cone_deg,
                    help=f"half-angle of the cone of tool axes, degrees (default {d.cone_deg:g})")
@@ -33,37 +36,25 @@ def register(subparsers) -> None:
     p.add_argument("--max-kappa", type=float, default=d.max_condition_number,
                    help=f"poses with a larger condition number count as singular (default {d.max_condition_number:g})")
     p.add_argument("--strut-diameter", type=float, default=None,
-                   help="override the geometry's strut diameter (collision check)")
+                   help="strut diameter of the collision check (default: the geometry's own, or "
+                        f"{d.assumed_strut_diameter:g} when it has none; 0 = no check)")
     p.add_argument("--joint-limit-deg", type=float, default=None,
                    help="override the geometry's joint-cone half-angle (parameter-form geometries)")
-    p.add_argument("--threads", type=int, default=0, help="worker threads (0 = all cores)")
-    p.add_argument("--map", metavar="AXIS=VALUE", help="also compute a cross-section map, e.g. z=48")
-    p.add_argument("--json", metavar="OUT", help="write the summary (and the map) as JSON")
-    p.add_argument("--plot", metavar="OUT.png", help="draw the map (at --map, default: the working area's centroid z)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--threads", type=c.nonnegative_int, default=0, help="worker threads (0 = all cores)")
+    p.add_argument("--map", metavar="AXIS=VALUE", type=c.map_plane, help="also compute a cross-section map, e.g. z=48")
+    c.add_output_argument(p, "--json", help="write the summary (and the map) as JSON", optional_value=True)
+    c.add_output_argument(p, "--plot", metavar="OUT.png",
+                          help="draw the map (at --map, default: the working area's centroid z)")
+    g = p.add_argument_group("the paper's sensitivity study")
+    g.add_argument("--sensitivity", action="store_true",
+                   help="reproduce TABLE I/II and Fig. 5 with one assumption changed at a time (README.md, "
+                        "results.json and maps in --out)")
+    c.add_out_dir_argument(g, "evaluation", "study (with --sensitivity)")
+    g.add_argument("--quick", action="store_true", help="with --sensitivity: grid step 2 everywhere (a smoke run)")
+    g.add_argument("--render-only", action="store_true", help="with --sensitivity: rewrite README.md from "
+                   "--out/results.json")
+    c.add_quiet(p)
     p.set_defaults(func=run)
-
-
-class ProgressBar:
-    """Adapts the evaluation's progress(done, total) callback to the shared bar (hexapod.progress)."""
-
-    def __init__(self, label: str, enabled: bool = True, stream=None):
-        self.label, self.enabled, self.stream = label, enabled, stream
-        self.bar = None
-        self.closed = False
-
-    def __call__(self, done: int, total: int) -> None:
-        if not self.enabled or total <= 0 or self.closed:
-            return
-        if self.bar is None:
-            from ..progress import ProgressBar as Bar
-
-            self.bar = Bar(total, self.label, stream=self.stream)
-        if done >= total:
-            self.bar.close()
-            self.closed = True
-        else:
-            self.bar.update(done)
 
 
 def _apply_overrides(spec, args):
@@ -92,38 +83,84 @@ def format_summary(name: str, summary: dict) -> str:
 
 
 def run(args) -> int:
-    from ..evaluation import EvaluationSettings, cross_section, evaluate, parse_map, parse_orientations, plot_section
-    from ..geometry_io import resolve_geometry
+    if args.sensitivity:
+        return run_sensitivity(args)
+    if args.geometry is None:
+        raise c.UsageError("evaluate: give a GEOMETRY (a preset or a TOML file), or --sensitivity")
+    if args.quick or args.render_only or args.out:
+        raise c.UsageError("--out, --quick and --render-only belong to --sensitivity")
+    from ..evaluation import EvaluationSettings, cross_section, evaluate, parse_orientations, plot_section
 
-    spec = _apply_overrides(resolve_geometry(args.geometry), args)
+    # everything is checked before the work starts
+    c.check_output(args.json, "--json")
+    c.check_output(args.plot, "--plot")
+    if args.json == c.STDOUT and args.plot == c.STDOUT:
+        raise c.UsageError("--json and --plot cannot both go to stdout")
+    if args.plot:
+        c.require_module("matplotlib", "--plot")
+    spec = _apply_overrides(c.load_geometry_arg(args.geometry), args)
     model = spec.build()
     rings, azimuths = parse_orientations(args.orientations)
     settings = EvaluationSettings(step=args.step, cone_deg=args.cone_deg, tilt_levels=rings, azimuths=azimuths,
                                   spin_search=not args.no_spin, spin_range_deg=args.spin_range_deg,
                                   spin_step_deg=args.spin_step_deg, characteristic_length=args.characteristic_length,
                                   max_condition_number=args.max_kappa, threads=args.threads)
-    show = not args.quiet
-    evaluation = evaluate(model, settings, ProgressBar("working area", show))
+    if args.strut_diameter is not None:
+        settings = settings.replace(assumed_strut_diameter=args.strut_diameter)
+    settings.options()  # validates every setting
+    piped = c.uses_stdout(args.json, args.plot)
+    name = c.geometry_label(args.geometry, spec)
+
+    with c.progress(args, 1, "working area") as bar:
+        evaluation = evaluate(model, settings, bar.callback())
     summary = evaluation.summary()
-    print(format_summary(spec.name or str(args.geometry), summary))
-    output = {"geometry": spec.name or str(args.geometry), "settings": vars(settings), "summary": summary}
+    c.result(format_summary(name, summary), piped)
+    output = {"geometry": name, "settings": vars(settings), "summary": summary}
 
     section = None
     if args.map or args.plot:
-        axis, value = parse_map(args.map) if args.map else ("z", evaluation.centroid_z())
+        axis, value = args.map if args.map else ("z", evaluation.centroid_z())
         if not math.isfinite(value):
             raise HexapodError("the working area is empty: give the map plane with --map AXIS=VALUE")
-        section = cross_section(model, settings, axis, value, ProgressBar("map", show))
-        print(f"map {axis} = {value:g}: area {section.area:g}, kappa mean "
-              f"{_nanmean(section.kappa):.4g}, sigma_min mean {_nanmean(section.sigma_min):.4g}")
+        with c.progress(args, 1, "map") as bar:
+            section = cross_section(model, settings, axis, value, bar.callback())
+        c.result(f"map {axis} = {value:g}: area {section.area:g}, kappa mean "
+                 f"{_nanmean(section.kappa):.4g}, sigma_min mean {_nanmean(section.sigma_min):.4g}", piped)
         output["map"] = section.to_json()
     if args.plot:
-        plot_section(section, args.plot, f"{spec.name or args.geometry}: {section.axis} = {section.value:g}")
-        print(f"wrote {args.plot}")
+        with c.output_path(args.plot, ".png") as path:
+            plot_section(section, path, f"{name}: {section.axis} = {section.value:g}")
+        c.message(args, f"wrote {args.plot}" if args.plot != c.STDOUT else "wrote the map to stdout", True)
     if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(output, f, indent=1, default=_json_default)
-        print(f"wrote {args.json}")
+        c.write_output(args.json, json.dumps(output, indent=1, default=_json_default) + "\n")
+        if args.json != c.STDOUT:
+            c.message(args, f"wrote {args.json}", True)
+    return 0
+
+
+def run_sensitivity(args) -> int:
+    """The paper's reproduction and sensitivity study into --out (docs/results/evaluation)."""
+    from ..files import write_text
+
+    if args.geometry is not None:
+        raise c.UsageError("--sensitivity runs on the two paper presets; it takes no GEOMETRY")
+    out = c.prepare_out_dir(c.default_out("evaluation", args.out))
+    from ..studies.evaluation_study import render_markdown, run_study, variant_count
+
+    if args.render_only:
+        source = out / "results.json"
+        c.check_input(str(source), "--render-only: results")
+        results = json.loads(source.read_text(encoding="utf-8"))
+        write_text(out / "README.md", render_markdown(results))
+        c.message(args, f"wrote {out / 'README.md'}")
+        return 0
+    c.require_module("matplotlib", "--sensitivity (the Fig. 5 maps)")
+    step, map_step = (2.0, 2.0) if args.quick else (1.0, 0.5)
+    with c.progress(args, variant_count(), "sensitivity study") as bar:
+        results = run_study(step=step, map_step=map_step, out=out, progress=bar.advance)
+    write_text(out / "results.json", json.dumps(results, indent=1, default=float) + "\n")
+    write_text(out / "README.md", render_markdown(results))
+    c.message(args, f"wrote {out / 'README.md'}, results.json and the maps")
     return 0
 
 

@@ -4,17 +4,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..presets import PRESETS, preset
+from . import _common as c
 
 
 def register(subparsers) -> None:
-    p = subparsers.add_parser("info", help="geometry, IK and metrics at the home pose of presets")
-    p.add_argument("presets", nargs="*", default=["paper-type1", "paper-type2"], help=f"of {sorted(PRESETS)}")
+    p = subparsers.add_parser("info", help="geometry, IK and metrics at the home pose of presets or geometry files")
+    c.add_geometry_argument(p, "geometries", nargs="*", default=["paper-type1", "paper-type2"],
+                            help=c.geometry_help("geometries") + "; default: paper-type1 paper-type2")
+    c.add_quiet(p)
     p.set_defaults(func=run)
 
 
-def describe(name: str) -> str:
-    model = preset(name)
+def describe(name: str, model=None) -> str:
+    model = c.build_model(name) if model is None else model
     home = model.home_pose()
     lines = [f"== {name}: {model!r}"]
     if hasattr(model, "base_anchors"):
@@ -44,7 +46,8 @@ def describe(name: str) -> str:
 
 
 def run(args) -> int:
-    for name in args.presets:
-        print(describe(name))
+    models = [(name, c.build_model(name)) for name in args.geometries]  # every argument checked first
+    for name, model in models:
+        print(describe(name, model))
         print()
     return 0

@@ -6,28 +6,32 @@ import json
 
 import numpy as np
 
-from ..presets import PRESETS
+from . import _common as c
 
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("solutions", help="all assembly modes (real FK solutions) for strut lengths")
-    p.add_argument("geometry", help=f"a preset ({', '.join(sorted(PRESETS))}) or a geometry TOML file "
-                   "(docs/geometry_files.md)")
+    c.add_geometry_argument(p)
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--lengths", nargs=6, type=float, metavar="L", help="the six strut lengths")
     src.add_argument("--from-pose", nargs=6, type=float, metavar=("X", "Y", "Z", "ROLL", "PITCH", "YAW"),
                      help="use the lengths of this pose (angles in degrees)")
-    p.add_argument("--plot", metavar="FILE.png", help="draw a 3-D view of each assembly mode")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    c.add_output_argument(p, "--plot", metavar="FILE.png", help="draw a 3-D view of each assembly mode")
+    c.add_output_argument(p, "--json", help="the result as JSON (to stdout when no OUT)", optional_value=True)
+    c.add_quiet(p)
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from .. import _core as hx
 
-    from ..geometry_io import resolve_geometry
-
-    platform = resolve_geometry(args.geometry).build()
+    c.check_output(args.json, "--json")
+    c.check_output(args.plot, "--plot")
+    if args.json == c.STDOUT and args.plot == c.STDOUT:
+        raise c.UsageError("--json and --plot cannot both go to stdout")
+    if args.plot:
+        c.require_module("matplotlib", "--plot")
+    platform = c.build_model(args.geometry)
     if not isinstance(platform, hx.StewartPlatform):
         raise hx.HexapodError(f"{args.geometry!r} is not a Stewart platform (solutions needs extensible struts)")
     if args.lengths is not None:
@@ -45,18 +49,19 @@ def run(args) -> int:
         rows.append({"mode": k, "xyz": xyz_rpy[:3].tolist(), "rpy_deg": np.degrees(xyz_rpy[3:]).tolist(),
                      "residual": mode.residual_norm, "sigma_min": mode.sigma_min, "feasible": mode.feasible})
     if args.json:
-        print(json.dumps({"lengths": lengths.tolist(), "solutions": rows,
-                          "report": {k: getattr(r, k) for k in ("num_paths", "num_finite", "num_real", "num_at_infinity",
-                                                                "num_singular", "num_failed", "attempts", "complete")}},
-                         indent=2))
-    else:
+        c.write_output(args.json, json.dumps({
+            "lengths": lengths.tolist(), "solutions": rows,
+            "report": {k: getattr(r, k) for k in ("num_paths", "num_finite", "num_real", "num_at_infinity",
+                                                  "num_singular", "num_failed", "attempts", "complete")}},
+            indent=2) + "\n")
+    if args.json != c.STDOUT and args.plot != c.STDOUT:
         print("lengths: " + " ".join(f"{v:.6g}" for v in lengths))
         print(f"{'mode':>4} {'x':>10} {'y':>10} {'z':>10} {'roll':>8} {'pitch':>8} {'yaw':>8} "
               f"{'residual':>9} {'sigma_min':>9} feasible")
         for row in rows:
             x, y, z = row["xyz"]
-            a, b, c = row["rpy_deg"]
-            print(f"{row['mode']:>4} {x:>10.5f} {y:>10.5f} {z:>10.5f} {a:>8.2f} {b:>8.2f} {c:>8.2f} "
+            roll, pitch, yaw = row["rpy_deg"]
+            print(f"{row['mode']:>4} {x:>10.5f} {y:>10.5f} {z:>10.5f} {roll:>8.2f} {pitch:>8.2f} {yaw:>8.2f} "
                   f"{row['residual']:>9.1e} {row['sigma_min']:>9.3g} {'yes' if row['feasible'] else 'no'}")
         print(f"{r.num_real} real of {r.num_finite} finite complex solutions; {r.num_at_infinity} paths at "
               f"infinity, {r.num_singular} singular, {r.num_failed} failed; "
@@ -64,7 +69,11 @@ def run(args) -> int:
     if args.plot:
         from ..assembly_plot import draw_assembly_modes
 
-        draw_assembly_modes(platform, result.poses, args.plot,
-                            titles=[f"mode {k}: z={m.pose[2, 3]:.3g}" for k, m in enumerate(result.solutions)])
-        print(f"wrote {args.plot}")
+        with c.output_path(args.plot, ".png") as path:
+            draw_assembly_modes(platform, result.poses, str(path),
+                                titles=[f"mode {k}: z={m.pose[2, 3]:.3g}" for k, m in enumerate(result.solutions)])
+        if args.plot != c.STDOUT:
+            c.message(args, f"wrote {args.plot}", c.uses_stdout(args.json))
+    if args.json and args.json != c.STDOUT:
+        c.message(args, f"wrote {args.json}", c.uses_stdout(args.plot))
     return 0

@@ -18,8 +18,9 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
-from . import _core
-from .presets import preset
+from .. import _core
+from ..files import atomic_path
+from ..presets import preset
 
 SUCCESS_ERROR = 1e-6
 #: The ranking lists the combinations with at least this success rate (all distances) fastest first.
@@ -52,6 +53,19 @@ def solvers(include_nlopt: bool = True) -> List[Solver]:
             for a in _core.NloptAlgorithm.__members__.values():
                 out.append(Solver(f"{f} + {a}", f, a, True))
     return out
+
+
+def _model(geometry):
+    if not isinstance(geometry, str):
+        return geometry, ""
+    from ..presets import PRESETS
+
+    if geometry in PRESETS:
+        return preset(geometry), geometry
+    from ..geometry_io import resolve_geometry
+
+    spec = resolve_geometry(geometry)
+    return spec.build(), spec.name
 
 
 def draw_cases(model, poses: int, seed: int, half_width: float, half_angle: float):
@@ -88,7 +102,7 @@ def _pose_error(P: np.ndarray, T: np.ndarray) -> float:
 
 
 def run_study(
-    preset_name: str = "industrial",
+    geometry="industrial",
     poses: int = 200,
     seed: int = 1,
     max_evaluations: int = 20000,
@@ -98,9 +112,11 @@ def run_study(
 ) -> List[dict]:
     """Runs the grid. The solves are deterministic; only their times vary, so the whole grid is timed
     `repeats` times, interleaved, and each case keeps its fastest time (the machine is shared: this
-    removes preemption from the medians without favouring the combinations that ran first)."""
-    model = preset(preset_name)
-    half_width, half_angle = WORKING_AREA.get(preset_name, (0.1, math.radians(15.0)))
+    removes preemption from the medians without favouring the combinations that ran first).
+    ``geometry``: a preset name, a TOML file or a StewartPlatform (the working area of a preset is
+    WORKING_AREA's, otherwise 0.1 length units and 15 degrees around home)."""
+    model, name = _model(geometry)
+    half_width, half_angle = WORKING_AREA.get(name, (0.1, math.radians(15.0)))
     truths, lengths, rng = draw_cases(model, poses, seed, half_width, half_angle)
     guesses = {name: guesses_at(truths, rng, frac * half_width, deg) for name, frac, deg in DISTANCES}
     fk = _core.ForwardKinematics(model)
@@ -181,12 +197,12 @@ def summary(rows: List[dict]) -> List[dict]:
 
 
 def _cell(v):
+    from .report import format_number
+
     if isinstance(v, bool):
         return "yes" if v else "no"
     if isinstance(v, float):
-        if math.isnan(v):
-            return "-"
-        return f"{v:.3g}" if abs(v) >= 1e-3 or v == 0 else f"{v:.1e}"
+        return format_number(v)
     return v
 
 
@@ -201,7 +217,7 @@ def write_outputs(rows: List[dict], out_dir: pathlib.Path, title: str, command: 
 
     report = Report(out_dir, title)
     csv_path = report.out_dir / "fk_study.csv"
-    with csv_path.open("w", newline="") as f:
+    with atomic_path(csv_path) as tmp, tmp.open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         writer.writeheader()
         writer.writerows(rows)
@@ -228,29 +244,38 @@ def write_outputs(rows: List[dict], out_dir: pathlib.Path, title: str, command: 
 
 
 def plot_study(rows: List[dict], best: List[dict], path: pathlib.Path, title: str) -> pathlib.Path:
+    """Success rate and median time per solve of every combination (one row each, in ranking
+    order, labels horizontal) for each initial-guess distance."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    names = [f"{r['formulation']}\n{r['algorithm']}" for r in best]
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(max(10, 0.45 * len(names)), 8), sharex=True)
-    x = np.arange(len(names))
-    width = 0.8 / len(DISTANCES)
+    names = [f"{r['formulation']} + {r['algorithm']}" for r in best]
+    y = np.arange(len(names))
+    height = 0.8 / len(DISTANCES)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 1.2 + 0.36 * len(names)), sharey=True,
+                                   gridspec_kw={"width_ratios": [1, 1.2]})
     for k, (distance, _, _) in enumerate(DISTANCES):
         lookup = {(r["formulation"], r["algorithm"]): r for r in rows if r["distance"] == distance}
         rates = [lookup[(b["formulation"], b["algorithm"])]["success_rate"] for b in best]
         times = [lookup[(b["formulation"], b["algorithm"])]["median_time_us"] for b in best]
-        ax1.bar(x + (k - 1.5) * width, rates, width, label=distance)
-        ax2.bar(x + (k - 1.5) * width, times, width, label=distance)
-    ax1.set_ylabel("success rate")
-    ax1.legend(title="initial guess")
-    ax1.set_title(title)
-    ax2.set_yscale("log")
-    ax2.set_ylabel("median time per solve [us]")
-    ax2.set_xticks(x)
-    ax2.set_xticklabels(names, rotation=90, fontsize=7)
+        offset = (k - (len(DISTANCES) - 1) / 2) * height
+        ax1.barh(y + offset, rates, height, label=distance)
+        ax2.barh(y + offset, times, height, label=distance)
+    ax1.set_yticks(y)
+    ax1.set_yticklabels(names, fontsize=9)
+    ax1.invert_yaxis()  # the best combination at the top
+    ax1.set_xlim(0, 1)
+    ax1.set_xlabel("success rate")
+    ax2.set_xscale("log")
+    ax2.set_xlabel("median time per solve [µs]")
+    for ax in (ax1, ax2):
+        ax.grid(True, axis="x", alpha=0.3)
+    ax2.legend(title="initial guess", fontsize=8, loc="lower right")
+    fig.suptitle(title, fontsize=11)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    with atomic_path(path) as tmp:  # no half-written PNG on Ctrl-C
+        fig.savefig(tmp, dpi=100)
     plt.close(fig)
     return path

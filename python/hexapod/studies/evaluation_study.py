@@ -1,26 +1,24 @@
 """The reproduction of the paper's TABLE I / TABLE II and Fig. 5, and the sensitivity study.
 
-Regenerate everything in docs/evaluation/ (README.md, results.json, the maps) with::
+Regenerate everything in docs/results/evaluation/ (README.md, results.json, the maps) with::
 
-    PYTHONPATH=python python3 -m hexapod.evaluation_study docs/evaluation
+    hexapod evaluate --sensitivity --out docs/results/evaluation
 
-``--quick`` uses step 2 everywhere (a smoke run, not the committed numbers).
+``--quick`` uses step 2 everywhere (a smoke run, not the committed numbers); ``--render-only``
+rewrites README.md from results.json.
 """
 from __future__ import annotations
 
-import argparse
-import json
 import math
-import sys
 import time
 from pathlib import Path
-from typing import Any, Callable, Optional
+from typing import Any, Callable, Optional, TextIO
 
 import numpy as np
 
-from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
-from .geometry_io import preset
-from .machine import machine_description
+from ..evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
+from ..geometry_io import preset
+from ..machine import machine_description
 
 PRESETS = ("paper-type1", "paper-type2")
 MEASURES = (("volume", "volume"), ("kappa", "κ"), ("sigma_min", "σ_min"), ("det_j", "\\|det J\\|"))
@@ -46,8 +44,9 @@ def _variants(step: float) -> list[tuple[str, str, Callable[[EvaluationSettings,
               lambda s, m: s.replace(characteristic_length=m.characteristic_length * 2), {}))
     v.append(("singularity cut", "max κ 100", lambda s, m: s.replace(max_condition_number=100.0), {}))
     v.append(("singularity cut", "no κ limit", lambda s, m: s.replace(max_condition_number=math.inf), {}))
-    v.append(("strut diameter", "strut diameter 0 (no collision check)", same, {"strut_diameter": 0.0}))
-    v.append(("strut diameter", "strut diameter 3", same, {"strut_diameter": 3.0}))
+    v.append(("strut diameter", "strut diameter 0 (no collision check)",
+              lambda s, m: s.replace(assumed_strut_diameter=0.0), {}))
+    v.append(("strut diameter", "strut diameter 3", lambda s, m: s.replace(assumed_strut_diameter=3.0), {}))
     v.append(("joint cones", "joint cones γ = 80° (axes ±z)", same, {"joint_half_angle_deg": 80.0}))
     v.append(("joint cones", "joint cones γ = 60° (axes ±z)", same, {"joint_half_angle_deg": 60.0}))
     for gamma in (60.0, 75.0):
@@ -58,8 +57,8 @@ def _variants(step: float) -> list[tuple[str, str, Callable[[EvaluationSettings,
 
 def home_axis_cones(spec, model, gamma_deg: float):
     """The geometry in the general form with every joint cone (half-angle gamma) centred on the
-    strut direction at the home pose, keeping the strut diameter."""
-    from .geometry_io import spec_from_model
+    strut direction at the home pose (the strut diameter is the evaluation's assumption)."""
+    from ..geometry_io import spec_from_model
 
     T = model.home_pose()
     lower = model.base_anchors if hasattr(model, "base_anchors") else model.slider_points(model.inverse_kinematics(T))
@@ -67,10 +66,18 @@ def home_axis_cones(spec, model, gamma_deg: float):
     w /= np.linalg.norm(w, axis=1)[:, None]
     return spec_from_model(model, spec.name).with_values(
         base_axes=w.tolist(), platform_axes=(-w).tolist(), base_half_angle_deg=gamma_deg,
-        platform_half_angle_deg=gamma_deg, strut_diameter=spec.values["strut_diameter"])
+        platform_half_angle_deg=gamma_deg)
 
 
-def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = None, log=sys.stderr) -> dict:
+def variant_count() -> int:
+    """Progress steps of run_study with an output folder: every variant of both presets, then the maps."""
+    return (len(_variants(1.0)) + 1) * len(PRESETS)
+
+
+def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = None, log: Optional[TextIO] = None,
+              progress: Optional[Callable[[], None]] = None) -> dict:
+    """Every variant on both paper presets (``progress()`` after each evaluation; ``log``, when
+    given, gets one line per variant), and with ``out`` the Fig. 5 maps written there."""
     base = EvaluationSettings(step=step)
     results: dict[str, Any] = {"settings": vars(base).copy(), "presets": {}, "machine": machine_description()}
     for name in PRESETS:
@@ -87,8 +94,11 @@ def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = No
             summary = evaluate(variant_model, settings).summary()
             seconds = time.perf_counter() - start
             rows.append({"group": group, "label": label, "seconds": seconds, "summary": summary})
-            print(f"{name:12s} {label:42s} V={summary['volume']:9.1f} κ={summary['kappa']['mean']:.3f} "
-                  f"({seconds:.1f} s)", file=log, flush=True)
+            if log is not None:
+                print(f"{name:12s} {label:42s} V={summary['volume']:9.1f} κ={summary['kappa']['mean']:.3f} "
+                      f"({seconds:.1f} s)", file=log, flush=True)
+            if progress:
+                progress()
         default = rows[0]["summary"]
         results["presets"][name] = {"geometry": spec.values, "rows": rows, "default": default,
                                     "characteristic_length": model.characteristic_length}
@@ -98,6 +108,8 @@ def run_study(step: float = 1.0, map_step: float = 0.5, out: Optional[Path] = No
             path = out / f"fig5_{name}.png"
             plot_section(section, path, f"{name}: κ and σ_min over z = {z:g} (step {map_step:g}, "
                                         f"{base.orientations} tool axes, cone {base.cone_deg:g}°)")
+            if progress:
+                progress()
             results["presets"][name]["map"] = {"file": path.name, "z": z, "area": section.area,
                                                "kappa_mean": float(np.nanmean(section.kappa)),
                                                "sigma_min_mean": float(np.nanmean(section.sigma_min))}
@@ -131,7 +143,7 @@ def render_markdown(results: dict) -> str:
     lines = [
         "# Kinematic evaluation: reproduction of TABLE I / TABLE II and Fig. 5",
         "",
-        "Generated by `PYTHONPATH=python python3 -m hexapod.evaluation_study docs/evaluation` "
+        "Generated by `hexapod evaluate --sensitivity --out docs/results/evaluation` "
         f"(machine: {results['machine']['cpu']}, {results['machine']['cores']} cores). Do not edit by hand.",
         "",
         "## Reproduction (defaults)",
@@ -174,8 +186,9 @@ def render_markdown(results: dict) -> str:
         "on; otherwise the point is outside) | `--max-kappa` |",
         "| joint limits γ | none (γ is not in TABLE I; cones around ±z with the platform tilted 45° leave nothing; "
         "cones about the home strut directions are in the sensitivity table) | geometry file |",
-        "| strut diameter | 1 (collisions: segment distance < diameter; the type-2 rails of a pair are only "
-        "d = 3.5 apart) | geometry file, `--strut-diameter` |",
+        f"| strut diameter | {s['assumed_strut_diameter'] if 'assumed_strut_diameter' in s else 1:g} (collisions: "
+        "segment distance < diameter; the type-2 rails of a pair are only d = 3.5 apart) | "
+        "`EvaluationSettings.assumed_strut_diameter`, `--strut-diameter` |",
         "| guideway branch | the slider root nearer the guideway start (outer end) | geometry file |",
         "| averages | κ, σ_min, \\|det J\\| averaged over the axes at each point, then over the working area; "
         "min / max over the per-point averages | C++ |",
@@ -253,26 +266,3 @@ def _discussion(results: dict) -> list[str]:
         "",
     ]
     return out
-
-
-def main(argv: Optional[list[str]] = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("out", type=Path, help="output directory (docs/evaluation)")
-    parser.add_argument("--quick", action="store_true", help="step 2 everywhere (smoke run)")
-    parser.add_argument("--render-only", action="store_true", help="rewrite README.md from OUT/results.json")
-    args = parser.parse_args(argv)
-    args.out.mkdir(parents=True, exist_ok=True)
-    if args.render_only:
-        results = json.loads((args.out / "results.json").read_text(encoding="utf-8"))
-        (args.out / "README.md").write_text(render_markdown(results), encoding="utf-8")
-        return 0
-    step, map_step = (2.0, 2.0) if args.quick else (1.0, 0.5)
-    results = run_study(step=step, map_step=map_step, out=args.out)
-    (args.out / "results.json").write_text(json.dumps(results, indent=1, default=float) + "\n", encoding="utf-8")
-    (args.out / "README.md").write_text(render_markdown(results), encoding="utf-8")
-    print(f"wrote {args.out / 'README.md'}, results.json and the maps")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

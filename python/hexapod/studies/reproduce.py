@@ -15,12 +15,13 @@ from typing import Callable, Dict, List
 
 import numpy as np
 
-from . import _core, fk_study, tracking
-from .evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
-from .geometry_io import resolve_geometry
-from .machine import machine_line
-from .presets import DIETMAIER_LENGTHS, dietmaier_platform, preset
-from .progress import ProgressBar
+from .. import _core
+from . import fk_study, tracking
+from ..evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
+from ..geometry_io import resolve_geometry
+from ..machine import machine_line
+from ..presets import DIETMAIER_LENGTHS, dietmaier_platform, preset
+from ..progress import ProgressBar
 from .report import Report
 
 
@@ -34,12 +35,18 @@ class Plan:
     fk_repeats: int  # timing passes of the FK grid (each case keeps its fastest)
     tracking_plots: str  # "key" (two variants per movement) or "all"
     all_solutions_repeats: int
+    quiet: bool = False  # no progress bars
 
     @staticmethod
-    def make(quick: bool) -> "Plan":
+    def make(quick: bool, quiet: bool = False) -> "Plan":
         if quick:
-            return Plan(evaluation_step=4.0, map_step=2.0, fk_poses=20, fk_repeats=1, tracking_plots="key", all_solutions_repeats=3)
-        return Plan(evaluation_step=1.0, map_step=0.5, fk_poses=200, fk_repeats=3, tracking_plots="all", all_solutions_repeats=20)
+            return Plan(evaluation_step=4.0, map_step=2.0, fk_poses=20, fk_repeats=1, tracking_plots="key",
+                        all_solutions_repeats=3, quiet=quiet)
+        return Plan(evaluation_step=1.0, map_step=0.5, fk_poses=200, fk_repeats=3, tracking_plots="all",
+                    all_solutions_repeats=20, quiet=quiet)
+
+    def bar(self, total: int, label: str) -> ProgressBar:
+        return ProgressBar(total, label, enabled=not self.quiet)
 
 
 def _pct(ours: float, paper: float) -> str:
@@ -54,21 +61,22 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
     for name in ("paper-type1", "paper-type2"):
         spec = resolve_geometry(name)  # the same geometry as `hexapod evaluate paper-type1`
         model = spec.build()
-        diameters[name] = spec.values["strut_diameter"]
-        with ProgressBar(1, f"evaluate {name}") as bar:
+        diameters[name] = settings.model_for(model).joint_limits.strut_diameter
+        with plan.bar(1, f"evaluate {name}") as bar:
             start = time.perf_counter()
             evaluation = evaluate(model, settings, bar.callback())
             timings[name] = time.perf_counter() - start
         summaries[name] = evaluation.summary()
         z = evaluation.centroid_z()
         if math.isfinite(z):
-            with ProgressBar(1, f"map {name} z={z:g}") as bar:
+            with plan.bar(1, f"map {name} z={z:g}") as bar:
                 section = cross_section(model, settings.replace(step=plan.map_step), "z", z, bar.callback())
             path = report.figure_path(f"fig5_{name}.png")
             plot_section(section, path, f"{name}: κ and σ_min over z = {z:g}")
-            report.figure(path, f"Fig. 5 analogue, {name}: κ and σ_min over the plane z = {z:g} "
-                                f"(grid step {plan.map_step:g}); black line: working-area boundary "
-                                f"[hexapod.evaluation.cross_section + plot_section]")
+            report.figure(path, f"Fig. 5 analogue, {name}: condition number κ and smallest singular value "
+                                f"σ_min over the horizontal plane z = {z:g} (grid step {plan.map_step:g}); the "
+                                f"black line is the boundary of the working area.",
+                          source="hexapod.evaluation.cross_section, plot_section")
     rows = []
     for key, label in (("volume", "working-area volume"), ("kappa", "mean κ"), ("sigma_min", "mean σ_min"),
                        ("det_j", "mean |det J|")):
@@ -80,7 +88,8 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
             row += [paper, ours, _pct(ours, paper)]
         rows.append(row)
     report.table(["quantity", "paper type 1", "ours type 1", "Δ", "paper type 2", "ours type 2", "Δ"], rows,
-                 "TABLE I/II side by side (ours: this run) [hexapod.evaluation.evaluate(...).summary()]")
+                 "The paper's TABLE I and TABLE II beside this run's numbers; Δ is our value relative to the paper's.",
+                 source="hexapod.evaluation.evaluate(...).summary()")
     report.paragraph(
         f"Assumptions (the paper leaves them open; each is a parameter of EvaluationSettings): grid step "
         f"{settings.step:g} length units (volume = points × step³); tool axes: the vertical plus "
@@ -92,7 +101,7 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
         f"{summaries['paper-type2']['characteristic_length']:g}); poses with κ > {settings.max_condition_number:g} "
         f"count as singular; no joint-cone limit and strut diameter {diameters['paper-type1']:g} / "
         f"{diameters['paper-type2']:g} (TABLE I gives neither). "
-        f"How each assumption moves each number: docs/evaluation/README.md (sensitivity table).")
+        f"How each assumption moves each number: docs/results/evaluation/README.md (sensitivity table).")
     return {"summaries": summaries, "seconds": timings}
 
 
@@ -101,20 +110,23 @@ def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
     report.heading("2. Forward kinematics: formulations × algorithms (paper §V)")
     fk = _core.ForwardKinematics(preset("industrial"))
     cases = sum(fk.supports(s.formulation) for s in fk_study.solvers()) * len(fk_study.DISTANCES)
-    with ProgressBar(cases * plan.fk_repeats, "fk study") as bar:
+    with plan.bar(cases * plan.fk_repeats, "fk study") as bar:
         rows = fk_study.run_study("industrial", poses=plan.fk_poses, progress=bar.advance, repeats=plan.fk_repeats)
     ranking = fk_study.summary(rows)
     report.table(["formulation", "algorithm", "real-time", "success rate", "median µs / solve",
                   "median evaluations", "max pose error"],
                  [[r["formulation"], r["algorithm"], "yes" if r["real_time"] else "no (NLopt)", r["success_rate"],
                    r["median_time_us"], r["median_evaluations"], r["max_error"]] for r in ranking],
-                 f"Ranking over initial guesses near … very far ({plan.fk_poses} seeded poses of the industrial "
-                 f"hexapod each; success = status ok and pose error ≤ {fk_study.SUCCESS_ERROR:g}) "
-                 f"[hexapod.fk_study.run_study + summary]")
+                 f"Every formulation and algorithm, ranked over four initial-guess distances (near to very far; "
+                 f"{plan.fk_poses} seeded poses of the industrial hexapod at each). A solve succeeds when it "
+                 f"converges to the true pose within {fk_study.SUCCESS_ERROR:g}. Combinations succeeding at least "
+                 f"{fk_study.RANK_SUCCESS:.0%} of the time come first, fastest first.",
+                 source="hexapod.studies.fk_study.run_study, summary", show=10)
     path = report.figure_path("fk_study.png")
     fk_study.plot_study(rows, ranking, path, "FK static study: success rate and time per solve")
-    report.figure(path, "Success rate and median time per solve, by initial-guess distance "
-                        "[hexapod.fk_study.plot_study]")
+    report.figure(path, "Success rate (left) and median time per solve (right, log scale) of each combination, "
+                        "by distance of the initial guess from the true pose.",
+                  source="hexapod.studies.fk_study.plot_study")
 
     def place(formulation: str, algorithm: str) -> str:
         for k, r in enumerate(ranking, 1):
@@ -128,7 +140,7 @@ def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
         f"{best['algorithm']} on {best['formulation']} ({best['success_rate']:.0%} success, "
         f"{best['median_time_us']:.3g} µs median); NR on F2 (canonical) ranks "
         f"{place('canonical', 'newton_raphson')}; Hooke–Jeeves on F1 {place('squared_rpy', 'hooke_jeeves')}; "
-        f"Fletcher–Powell on F1 {place('squared_rpy', 'fletcher_powell')}. Full tables: docs/fk_study/.")
+        f"Fletcher–Powell on F1 {place('squared_rpy', 'fletcher_powell')}. Full tables: docs/results/fk_study/.")
     return {"ranking": ranking}
 
 
@@ -146,19 +158,22 @@ def stage_tracking(report: Report, plan: Plan) -> Dict:
                      "movement B crosses the singular surface, movement A does not).")
     out: Dict[str, List[Dict]] = {}
     for name in ("A", "B"):
-        with ProgressBar(1, f"track movement {name}") as bar:
-            results = tracking.run_study(name)
+        with plan.bar(len(tracking.default_variants()), f"track movement {name}") as bar:
+            results = tracking.run_study(name, progress=bar.advance)
         out[name] = results
         report.table(["variant", "stayed on true branch", "max error", "cycles error > 1e-6",
                       "silent wrong (error > 1e-6, status ok)", "flagged cycles", "worst iterations / cycle"],
                      [[r["variant"].name, "yes" if r["stayed_on_branch"] else "NO", r["max_error"], r["wrong"],
                        r["silent_wrong"], r["flagged"], r["max_iterations"]] for r in results],
-                     f"Movement {name}: 4000 cycles, T = 1 ms [hexapod.tracking.run_study]")
+                     f"Movement {name}: 4000 control cycles at T = 1 ms, one row per tracker configuration. "
+                     f"A silent wrong cycle is an error above 1e-6 that the tracker reported as ok.",
+                     source="hexapod.studies.tracking.run_study")
         for r in _plot_selection(results, plan):
             path = report.figure_path(f"track_{name}_{tracking.slug(r['variant'].name)}.png")
             tracking.plot_errors(r, path, f"movement {name}: {r['variant'].name}")
-            report.figure(path, f"Movement {name}, {r['variant'].name}: worst absolute error per 100-ms window "
-                                f"(ticks at the bottom: flagged cycles) [hexapod.tracking.plot_errors]")
+            report.figure(path, f"Movement {name}, {r['variant'].name}: the worst absolute error in each 100-ms "
+                                f"window, positions (left) and angles (right); ticks at the bottom mark the cycles "
+                                f"the tracker flagged.", source="hexapod.studies.tracking.plot_errors")
     return out
 
 
@@ -167,7 +182,7 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
     report.heading("4. All assembly modes (beyond the paper)")
     platform = dietmaier_platform()
     times = []
-    with ProgressBar(plan.all_solutions_repeats, "solve_all dietmaier") as bar:
+    with plan.bar(plan.all_solutions_repeats, "solve_all dietmaier") as bar:
         for _ in range(plan.all_solutions_repeats):
             start = time.perf_counter()
             result = _core.solve_all(platform, DIETMAIER_LENGTHS)
@@ -179,8 +194,9 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
                   "median time (Python call)"],
                  [["Dietmaier 1998", len(result), r.num_finite, "yes" if r.complete else "no", residual,
                    f"{1e3 * float(np.median(times)):.2f} ms"]],
-                 f"Dietmaier's platform: expected 40 real solutions (path tracker kernels: "
-                 f"{_core.path_tracker_kernels()}) [hexapod.solve_all]")
+                 f"Dietmaier's platform, whose lengths have 40 real assembly modes (the most a 6-6 platform "
+                 f"can have): found, finite complex solutions and the worst leg-length residual "
+                 f"(path-tracker kernels: {_core.path_tracker_kernels()}).", source="hexapod.solve_all")
 
     geometry = _core.division_point_hexapod()
     naive = tracking_results["B"][0]
@@ -191,9 +207,9 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
     report.table(["mode", "z", "roll°", "pitch°", "yaw°", "distance to the true pose", "σ_min"],
                  [[i + 1, m.pose[2, 3], *np.degrees(_core.rpy_from_pose(m.pose)[1]), m.distance, m.mode.sigma_min]
                   for i, m in enumerate(modes)],
-                 f"Trajectory B at t = {naive['time'][k]:.3f} s (smallest σ_min along B, "
-                 f"{naive['sigma_min'][k]:.3g}): the real assembly modes for the same six lengths "
-                 f"[hexapod.nearby_assembly_modes]")
+                 f"Trajectory B at t = {naive['time'][k]:.3f} s, where σ_min along B is smallest "
+                 f"({naive['sigma_min'][k]:.3g}): the real assembly modes of the same six lengths, nearest first.",
+                 source="hexapod.nearby_assembly_modes")
     report.paragraph("At a division point two of these modes merge with the true pose: that is the "
                      "'equivalent trajectory' a tracker can jump to with a residual of 1e-30.")
     return {"dietmaier_real": len(result), "dietmaier_ms": 1e3 * float(np.median(times)),
@@ -203,9 +219,10 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
 STAGES: List[Callable] = [stage_evaluation, stage_forward_kinematics, stage_tracking, stage_all_solutions]
 
 
-def reproduce(out_dir: Path, quick: bool = False) -> Dict:
-    """Runs every stage into `out_dir`; returns what each stage measured plus the report paths."""
-    plan = Plan.make(quick)
+def reproduce(out_dir: Path, quick: bool = False, quiet: bool = False) -> Dict:
+    """Runs every stage into `out_dir`; returns what each stage measured plus the report paths.
+    Progress bars on stderr unless ``quiet``."""
+    plan = Plan.make(quick, quiet)
     report = Report(Path(out_dir), "hexapod: the paper's study, reproduced")
     report.paragraph(f"Machine: {machine_line()}. Mode: {'--quick' if quick else 'default'}. "
                      f"Command: hexapod reproduce{' --quick' if quick else ''} --out {out_dir}")

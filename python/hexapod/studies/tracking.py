@@ -14,7 +14,9 @@ from typing import Callable, Dict, List, Optional, Sequence, Union
 
 import numpy as np
 
-from ._core import (
+from ..files import atomic_path, write_text
+
+from .._core import (
     Predictor,
     StewartPlatform,
     TrackerOptions,
@@ -107,9 +109,10 @@ def run_study(
     variants: Optional[Sequence[Variant]] = None,
     period: float = 1e-3,
     duration: float = 4.0,
+    progress: Optional[Callable[[], None]] = None,
 ) -> List[Dict]:
-    """Runs every variant along the trajectory; each result is simulate_tracking's dict plus
-    'variant', 'window_max' and 'flagged_ranges'."""
+    """Runs every variant along the trajectory (``progress()`` after each); each result is
+    simulate_tracking's dict plus 'variant', 'window_max' and 'flagged_ranges'."""
     platform = platform or division_point_hexapod()
     poses = trajectory_poses(trajectory, period, duration)
     results = []
@@ -120,6 +123,8 @@ def run_study(
         run["flagged_ranges"] = flagged_ranges(run, period)
         run["stayed_on_branch"] = run["wrong"] == 0
         results.append(run)
+        if progress:
+            progress()
     return results
 
 
@@ -178,7 +183,8 @@ def plot_errors(result: Dict, path: Path, title: str) -> None:
             ax.plot(flagged, np.full(len(flagged), floor * 10), "|", color="black", ms=8)
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    with atomic_path(path) as tmp:  # no half-written PNG on Ctrl-C
+        fig.savefig(tmp, dpi=90)
     plt.close(fig)
 
 
@@ -188,12 +194,13 @@ def slug(text: str) -> str:
 
 
 def write_report(out: Path, trajectories: Sequence[str] = ("A", "B"), plots: bool = True,
-                 period: float = 1e-3, duration: float = 4.0) -> str:
-    """Runs the study, writes docs-ready tables (results.md) and PNGs into `out`; returns the markdown."""
+                 period: float = 1e-3, duration: float = 4.0, progress: Optional[Callable[[], None]] = None) -> str:
+    """Runs the study, writes docs-ready tables (results.md) and PNGs into `out`; returns the markdown.
+    ``progress()`` is called after each variant's run (len(default_variants()) per trajectory)."""
     out.mkdir(parents=True, exist_ok=True)
     parts = []
     for name in trajectories:
-        results = run_study(name, period=period, duration=duration)
+        results = run_study(name, period=period, duration=duration, progress=progress)
         parts.append(table(results, f"Movement {name}"))
         if name != "A" or any(r["flagged"] for r in results):
             parts.append(flagged_table(results, f"Movement {name}: flagged cycles"))
@@ -202,5 +209,5 @@ def write_report(out: Path, trajectories: Sequence[str] = ("A", "B"), plots: boo
                 file = f"{name}_{slug(r['variant'].name)}.png"
                 plot_errors(r, out / file, f"movement {name}: {r['variant'].name}")
     text = "\n".join(parts)
-    (out / "results.md").write_text(text)
+    write_text(out / "results.md", text)
     return text
