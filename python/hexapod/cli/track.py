@@ -13,8 +13,11 @@ def register(subparsers) -> None:
     p.add_argument("--period-ms", type=c.positive_float, default=1.0, help="sampling period T in ms (paper: 1)")
     p.add_argument("--duration", type=c.positive_float, default=4.0, help="run length in s (paper: 4)")
     p.add_argument("--no-plots", action="store_true", help="tables only")
-    p.add_argument("--poses", help="a user trajectory instead: .npy file of (N, 4, 4) poses sampled at --period-ms, "
-                   "run on --geometry")
+    p.add_argument("--poses", help="a user trajectory instead: poses sampled at --period-ms, run on --geometry; a .npy "
+                   "file of (N, 4, 4) or a CSV of 16 (or 12) values per row, each pose row-major (hexapod.load_poses)")
+    p.add_argument("--orthonormalize", action="store_true",
+                   help="project each --poses rotation onto the nearest rotation (rotations rounded in a file "
+                        "fail the 1e-6 rigidity check)")
     c.add_geometry_argument(p, "--geometry", "--preset", dest="geometry", default="division-point",
                             help=c.geometry_help("geometry for --poses") + "; default: division-point")
     c.add_quiet(p)
@@ -32,7 +35,8 @@ def run(args) -> int:
     if not args.no_plots:
         c.require_module("matplotlib", "track's plots (or --no-plots)")
     out = c.prepare_out_dir(c.default_out("track", args.out))
-    with c.progress(args, len(default_variants()) * len(args.trajectories), "track") as bar:
+    steps = len(default_variants()) * len(args.trajectories) * (1 if args.no_plots else 2)  # runs, plots
+    with c.progress(args, steps, "track") as bar:
         text = write_report(out, args.trajectories, plots=not args.no_plots,
                             period=args.period_ms * 1e-3, duration=args.duration, progress=bar.advance)
     print(text)
@@ -41,9 +45,8 @@ def run(args) -> int:
 
 
 def run_user(args) -> int:
-    import numpy as np
-
     from .._core import HexapodError
+    from ..poses import load_poses
     from ..studies.tracking import default_variants, flagged_table, plot_errors, run_study, slug, table
 
     c.check_input(args.poses, "--poses")
@@ -51,17 +54,15 @@ def run_user(args) -> int:
     if not args.no_plots:
         c.require_module("matplotlib", "track's plots (or --no-plots)")
     out = c.prepare_out_dir(c.default_out("track", args.out))
-    try:
-        poses = np.load(args.poses, allow_pickle=False)
-    except (ValueError, OSError) as error:
-        raise c.CommandError(f"--poses {args.poses}: not a .npy array file ({error})") from None
-    if poses.ndim != 3 or poses.shape[1:] != (4, 4):
-        raise HexapodError(f"--poses {args.poses}: expected an (N, 4, 4) array of poses, got shape {poses.shape}")
-    with c.progress(args, len(default_variants()), "track") as bar:
+    poses = load_poses(args.poses, orthonormalize=args.orthonormalize)
+    if len(poses) < 2:
+        raise HexapodError(f"--poses {args.poses}: a trajectory needs at least 2 poses (got {len(poses)})")
+    with c.progress(args, len(default_variants()) * (1 if args.no_plots else 2), "track") as bar:
         results = run_study(poses, model, period=args.period_ms * 1e-3, progress=bar.advance)
+        if not args.no_plots:
+            for r in results:
+                plot_errors(r, out / f"user_{slug(r['variant'].name)}.png", f"{args.poses}: {r['variant'].name}")
+                bar.advance()
     text = table(results, f"User trajectory {args.poses} on {args.geometry}") + "\n" + flagged_table(results, "Flagged cycles")
-    if not args.no_plots:
-        for r in results:
-            plot_errors(r, out / f"user_{slug(r['variant'].name)}.png", f"{args.poses}: {r['variant'].name}")
     print(text)
     return 0

@@ -50,8 +50,8 @@ _NUMERIC_TEXT = re.compile(r"^\s*[-+\u2212\u00d7]?\d[\d.,]*(\s*(%|ms|s|µs|us|×
 
 
 def format_number(value: float) -> str:
-    """A float for reading: 4 significant digits, fixed notation from 1e-3 to 1e5 (integers in full
-    below 1e7), otherwise ``1.23×10⁻⁶`` (one token: it cannot break across lines)."""
+    """A float for reading: 4 significant digits in fixed notation from 1e-3 to 1e5 (integers in full
+    below 1e7), otherwise 3 as ``1.23×10⁻⁶`` (one token: it cannot break across lines)."""
     if math.isnan(value):
         return "–"
     if math.isinf(value):
@@ -65,7 +65,7 @@ def format_number(value: float) -> str:
         digits = max(0, 3 - int(math.floor(math.log10(magnitude))))
         text = f"{value:.{digits}f}"
         return text.rstrip("0").rstrip(".") if "." in text else text
-    mantissa, exponent = f"{value:.3e}".split("e")
+    mantissa, exponent = f"{value:.2e}".split("e")
     mantissa = mantissa.rstrip("0").rstrip(".")
     return f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}"
 
@@ -141,8 +141,9 @@ class Report:
             f"<title>{html.escape(self.title)}</title>",
             "<style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em;line-height:1.4}"
             "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
-            "text-align:left;vertical-align:top}th{background:#eee}td.n,th.n{text-align:right;"
-            "white-space:nowrap;font-variant-numeric:tabular-nums}caption{caption-side:top;text-align:left;"
+            "text-align:left;vertical-align:top}th{background:#eee}td.n{text-align:right;"
+            "white-space:nowrap;font-variant-numeric:tabular-nums}th.n{text-align:right;max-width:8em}"
+            "td:first-child{white-space:nowrap}caption{caption-side:top;text-align:left;"
             "padding:4px 0}img{max-width:100%}figcaption{font-style:italic}.src{display:block;font-size:75%;"
             "color:#666;font-style:normal}.src code{font-size:100%}details summary{cursor:pointer;color:#246}</style>",
             "</head><body>",

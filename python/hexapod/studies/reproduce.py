@@ -115,7 +115,8 @@ def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
     ranking = fk_study.summary(rows)
     report.table(["formulation", "algorithm", "real-time", "success rate", "median µs / solve",
                   "median evaluations", "max pose error"],
-                 [[r["formulation"], r["algorithm"], "yes" if r["real_time"] else "no (NLopt)", r["success_rate"],
+                 [[r["formulation"], r["algorithm"], "yes" if r["real_time"] else "no (NLopt)",
+                   f"{100 * r['success_rate']:.1f}%",
                    r["median_time_us"], r["median_evaluations"], r["max_error"]] for r in ranking],
                  f"Every formulation and algorithm, ranked over four initial-guess distances (near to very far; "
                  f"{plan.fk_poses} seeded poses of the industrial hexapod at each). A solve succeeds when it "

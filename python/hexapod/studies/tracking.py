@@ -196,7 +196,8 @@ def slug(text: str) -> str:
 def write_report(out: Path, trajectories: Sequence[str] = ("A", "B"), plots: bool = True,
                  period: float = 1e-3, duration: float = 4.0, progress: Optional[Callable[[], None]] = None) -> str:
     """Runs the study, writes docs-ready tables (results.md) and PNGs into `out`; returns the markdown.
-    ``progress()`` is called after each variant's run (len(default_variants()) per trajectory)."""
+    ``progress()`` is called after each variant's run and after each plot (len(default_variants()) per
+    trajectory, twice that with plots)."""
     out.mkdir(parents=True, exist_ok=True)
     parts = []
     for name in trajectories:
@@ -208,6 +209,8 @@ def write_report(out: Path, trajectories: Sequence[str] = ("A", "B"), plots: boo
             for r in results:
                 file = f"{name}_{slug(r['variant'].name)}.png"
                 plot_errors(r, out / file, f"movement {name}: {r['variant'].name}")
+                if progress:
+                    progress()
     text = "\n".join(parts)
     write_text(out / "results.md", text)
     return text
