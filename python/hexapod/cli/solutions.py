@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
+import sys
 
 import numpy as np
 
@@ -54,18 +56,9 @@ def run(args) -> int:
             "report": {k: getattr(r, k) for k in ("num_paths", "num_finite", "num_real", "num_at_infinity",
                                                   "num_singular", "num_failed", "attempts", "complete")}},
             indent=2) + "\n")
-    if args.json != c.STDOUT and args.plot != c.STDOUT:
-        print("lengths: " + " ".join(f"{v:.6g}" for v in lengths))
-        print(f"{'mode':>4} {'x':>10} {'y':>10} {'z':>10} {'roll':>8} {'pitch':>8} {'yaw':>8} "
-              f"{'residual':>9} {'sigma_min':>9} feasible")
-        for row in rows:
-            x, y, z = row["xyz"]
-            roll, pitch, yaw = row["rpy_deg"]
-            print(f"{row['mode']:>4} {x:>10.5f} {y:>10.5f} {z:>10.5f} {roll:>8.2f} {pitch:>8.2f} {yaw:>8.2f} "
-                  f"{row['residual']:>9.1e} {row['sigma_min']:>9.3g} {'yes' if row['feasible'] else 'no'}")
-        print(f"{r.num_real} real of {r.num_finite} finite complex solutions; {r.num_at_infinity} paths at "
-              f"infinity, {r.num_singular} singular, {r.num_failed} failed; "
-              f"{'complete (40 of 40)' if r.complete else 'not certified complete (fewer than 40 finite: special design or failed paths)'}")
+    if args.json != c.STDOUT:  # the table (on stderr while stdout carries the PNG)
+        with contextlib.redirect_stdout(sys.stderr if args.plot == c.STDOUT else sys.stdout):
+            _print_table(lengths, rows, r)
     if args.plot:
         from ..assembly_plot import draw_assembly_modes
 
@@ -77,3 +70,17 @@ def run(args) -> int:
     if args.json and args.json != c.STDOUT:
         c.message(args, f"wrote {args.json}", c.uses_stdout(args.plot))
     return 0
+
+
+def _print_table(lengths, rows, r) -> None:
+    print("lengths: " + " ".join(f"{v:.6g}" for v in lengths))
+    print(f"{'mode':>4} {'x':>10} {'y':>10} {'z':>10} {'roll':>8} {'pitch':>8} {'yaw':>8} "
+          f"{'residual':>9} {'sigma_min':>9} feasible")
+    for row in rows:
+        x, y, z = row["xyz"]
+        roll, pitch, yaw = row["rpy_deg"]
+        print(f"{row['mode']:>4} {x:>10.5f} {y:>10.5f} {z:>10.5f} {roll:>8.2f} {pitch:>8.2f} {yaw:>8.2f} "
+              f"{row['residual']:>9.1e} {row['sigma_min']:>9.3g} {'yes' if row['feasible'] else 'no'}")
+    print(f"{r.num_real} real of {r.num_finite} finite complex solutions; {r.num_at_infinity} paths at "
+          f"infinity, {r.num_singular} singular, {r.num_failed} failed; "
+          f"{'complete (40 of 40)' if r.complete else 'not certified complete (fewer than 40 finite: special design or failed paths)'}")
