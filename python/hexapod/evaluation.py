@@ -15,9 +15,8 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-from .files import atomic_path
-
 from . import _core
+from .files import atomic_path
 
 __all__ = ["EvaluationSettings", "Evaluation", "Section", "evaluate", "cross_section", "parse_map",
            "parse_orientations", "PAPER_TABLE", "LIMIT_NAMES"]

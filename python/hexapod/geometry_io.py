@@ -270,7 +270,10 @@ def to_toml(spec: GeometryFile) -> str:
 
 
 def save_geometry(spec: GeometryFile, path: str | Path) -> None:
-    Path(path).write_text(to_toml(spec), encoding="utf-8")
+    """Writes the TOML file (whole or not at all: a temporary file renamed into place)."""
+    from .files import write_text
+
+    write_text(path, to_toml(spec))
 
 
 # --- presets (the registry is hexapod.presets) ------------------------------------------------

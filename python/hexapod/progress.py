@@ -115,7 +115,3 @@ class ProgressBar:
                 self.stream.write("\n")
         return False
 
-
-def progress_bar(total: int, label: str, quiet: bool = False) -> ProgressBar:
-    """The bar a command shows (silent with ``--quiet``)."""
-    return ProgressBar(total, label, enabled=not quiet)

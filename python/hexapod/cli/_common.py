@@ -187,8 +187,8 @@ def output_path(path: str, suffix: str = "") -> Iterator[Path]:
 
 
 def message(args, text: str, data_on_stdout: bool = False) -> None:
-    """A line for the user: stdout, or stderr while stdout carries data. Silent with --quiet
-    only for notes (``wrote ...``); results are printed with ``result``."""
+    """A note for the user (``wrote ...``): stdout, or stderr while stdout carries data; silent
+    with --quiet. The command's results are printed with ``result``, which --quiet keeps."""
     if getattr(args, "quiet", False):
         return
     print(text, file=sys.stderr if data_on_stdout else sys.stdout)

@@ -14,7 +14,7 @@ import csv
 import math
 import pathlib
 from dataclasses import dataclass
-from typing import Dict, List, Optional
+from typing import Dict, List
 
 import numpy as np
 
