@@ -52,7 +52,7 @@ from ._core import (  # noqa: F401
     solve_all,
     solve_all_batch,
 )
-# kinematic evaluation (docs/evaluation)
+# kinematic evaluation (docs/results/evaluation)
 from ._core import (  # noqa: F401
     MetricSummary,
     PointLimit,
