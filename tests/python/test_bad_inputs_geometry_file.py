@@ -94,7 +94,7 @@ def test_regression_fuzz_huge_integers_are_geometry_file_errors(tmp_path):
     text = GENERAL.replace("max_length = 90.0", "max_length = 1" + "0" * 400)
     assert error_of(tmp_path, text) == "geometry.max_length must be finite (got an integer beyond the float range, 1329 bits)"
     text = GENERAL.replace("max_length = 90.0", "max_length = 1" + "0" * 5000)
-    assert error_of(tmp_path, text).startswith("not valid TOML: Exceeds the limit (4300 digits)")
+    assert error_of(tmp_path, text).startswith("not valid TOML: Exceeds the limit (4300")  # the wording differs from 3.10 to 3.11
     # The dict path too, where no decoder limits the digits (str() of such an int would raise).
     with pytest.raises(GeometryFileError, match="beyond the float range, 16610 bits"):
         parse_geometry({"type": "stewart", "parameters": {"base_radius": 10 ** 5000}})
