@@ -27,8 +27,16 @@ RIGIDITY_TOLERANCE = 1e-6
 ORTHONORMALIZE_LIMIT = 1e-2
 
 
+def _array(value, name: str) -> np.ndarray:
+    """``value`` as a float array; anything else is the C++ layer's error."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise HexapodError(f"{name}: expected an array of numbers, got {type(value).__name__}") from None
+
+
 def _rows(value, width: int, name: str) -> Tuple[np.ndarray, bool]:
-    a = np.asarray(value, dtype=float)
+    a = _array(value, name)
     if a.shape == (width,):
         return a[None, :], True
     if a.ndim == 2 and a.shape[1] == width:
@@ -37,7 +45,7 @@ def _rows(value, width: int, name: str) -> Tuple[np.ndarray, bool]:
 
 
 def _poses(value, name: str = "pose") -> Tuple[np.ndarray, bool]:
-    a = np.asarray(value, dtype=float)
+    a = _array(value, name)
     if a.shape == (4, 4):
         return a[None], True
     if a.ndim == 3 and a.shape[1:] == (4, 4):
@@ -63,21 +71,30 @@ def _stack(items, single: bool, shape: Tuple[int, ...]) -> np.ndarray:
 def pose_from_rpy(translation, rpy) -> np.ndarray:
     """4x4 pose(s) from translation(s) and roll-pitch-yaw angles (radians): R = Rz(yaw) Ry(pitch) Rx(roll).
     (3,) and (3,) give (4, 4); (N, 3) with (N, 3) or (3,) give (N, 4, 4)."""
-    t, t_single = _rows(translation, 3, "translation")
-    r, r_single = _rows(rpy, 3, "rpy")
+    t, r = _array(translation, "translation"), _array(rpy, "rpy")
+    if t.shape == (3,) and r.shape == (3,):  # one pose: straight to C++
+        return _core.pose_from_rpy(t, r)
+    t, t_single = _rows(t, 3, "translation")
+    r, r_single = _rows(r, 3, "rpy")
     t, r = _broadcast(t, r, "translation, rpy")
     return _stack([_core.pose_from_rpy(a, b) for a, b in zip(t, r)], t_single and r_single, (4, 4))
 
 
 def pose_from_xyz_rpy(xyz_rpy) -> np.ndarray:
     """4x4 pose from (x, y, z, roll, pitch, yaw) (radians), or (N, 4, 4) from (N, 6) rows."""
-    x, single = _rows(xyz_rpy, 6, "xyz_rpy")
+    x = _array(xyz_rpy, "xyz_rpy")
+    if x.shape == (6,):
+        return _core.pose_from_xyz_rpy(x)
+    x, single = _rows(x, 6, "xyz_rpy")
     return _stack([_core.pose_from_xyz_rpy(row) for row in x], single, (4, 4))
 
 
 def rpy_from_pose(pose) -> Tuple[np.ndarray, np.ndarray]:
     """(translation, rpy) of a 4x4 pose, or ((N, 3), (N, 3)) of an (N, 4, 4) stack."""
-    T, single = _poses(pose)
+    T = _array(pose, "pose")
+    if T.shape == (4, 4):
+        return _core.rpy_from_pose(T)
+    T, single = _poses(T)
     pairs = [_core.rpy_from_pose(p) for p in T]
     t = _stack([p[0] for p in pairs], single, (3,))
     r = _stack([p[1] for p in pairs], single, (3,))

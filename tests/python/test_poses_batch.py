@@ -117,3 +117,11 @@ def test_metrics_of_n_poses_have_the_single_pose_attributes():
     J = platform.jacobian(poses)
     assert isinstance(hx.kinematic_metrics(J), hx.KinematicMetricsBatch)
     assert "KinematicMetricsBatch(n=5" in repr(batch)
+
+
+@pytest.mark.parametrize("bad", ["abc", None, [[1, 2], [3]]])
+def test_non_numeric_arguments_are_hexapod_errors(bad):
+    with pytest.raises(hx.HexapodError, match=r"^translation: expected (an array of numbers|shape)"):
+        hx.pose_from_rpy(bad, [0, 0, 0])
+    with pytest.raises(hx.HexapodError, match=r"^pose: expected (an array of numbers|shape)"):
+        hx.rpy_from_pose(bad)
