@@ -9,6 +9,7 @@ import re
 import sys
 
 from .._core import HexapodError
+from ._common import add_quiet
 
 
 def add_arguments(p, kind: str) -> None:
@@ -63,7 +64,7 @@ def add_arguments(p, kind: str) -> None:
                    help="give up when no evaluation finishes for this many seconds (default 300)")
     g.add_argument("--retries", type=int, default=2, help="retries of a failed task (default 2)")
     g.add_argument("--no-plots", action="store_true", help="no history / Pareto / design figures")
-    g.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_quiet(g)
 
 
 def _parse_vary(items):

@@ -5,7 +5,7 @@
 2. The largest working area at mean κ no worse than the paper design's (``kappa<=start``),
    DIRECT-L with two parallel starts.
 
-``python -m hexapod.design.paper_study docs/design [--step 3] [--scheduler ADDR]`` writes
+``python -m hexapod.studies.design_study docs/design [--step 3] [--scheduler ADDR]`` writes
 ``pareto/`` and ``volume/`` (each a full run directory: result.json, best.toml, records.jsonl,
 figures), ``pareto_volume_kappa.png`` (both runs' designs in the volume-κ plane) and
 ``summary.json`` (the best design re-evaluated at step 1 next to the paper design).
@@ -19,8 +19,8 @@ from typing import Optional
 
 from ..evaluation import EvaluationSettings, evaluate
 from ..geometry_io import preset
-from . import family_from_geometry, optimize
-from .runner import DaskRunner
+from ..design import family_from_geometry, optimize
+from ..design.runner import DaskRunner
 
 VARY = {"platform_radius": (15.0, 40.0), "alpha_deg": (0.0, 60.0), "beta_deg": (0.0, 60.0),
         "min_length": (30.0, 60.0)}
@@ -42,7 +42,7 @@ def run(out, step: float = 3.0, pareto_evaluations: int = 600, search_evaluation
         best = optimize(fam, "volume", ["kappa<=start"], evaluations=search_evaluations, algorithm="direct-l",
                         starts=2, settings=settings, out=out / "volume", runner=runner, resume=resume,
                         progress=progress)
-    from .plots import plot_all, plot_pareto
+    from ..design.plots import plot_all, plot_pareto
 
     plot_all(front, out / "pareto")
     plot_all(best, out / "volume")
@@ -84,7 +84,7 @@ def _combined(front, best):
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m hexapod.design.paper_study", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(prog="python -m hexapod.studies.design_study", description=__doc__.split("\n\n")[0])
     p.add_argument("out", nargs="?", default="docs/design")
     p.add_argument("--step", type=float, default=3.0)
     p.add_argument("--pareto-evaluations", type=int, default=600)
