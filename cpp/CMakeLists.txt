@@ -8,7 +8,8 @@ file(GLOB HEXAPOD_CORE_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/*.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/*.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/*.cpp")
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/calibration/*.cpp")
 add_library(hexapod ${HEXAPOD_CORE_SOURCES})
 target_include_directories(hexapod PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 # Not installed, not exported: the private headers for the project's own tests and benchmarks.

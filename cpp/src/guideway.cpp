@@ -31,6 +31,7 @@ GuidewayHexapod::GuidewayHexapod(const GuidewayGeometry& g) : geometry_(g) {
   if (!g.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
   if (g.tool_offset.cwiseAbs().maxCoeff() > kMaxCoordinate)
     throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
+  detail::validate_length_offsets(g.length_offsets);
   if (g.branch != SliderBranch::NearStart && g.branch != SliderBranch::NearEnd)
     throw InvalidGeometry("branch must be NearStart or NearEnd");
   platform_anchors_ = g.platform_anchors.colwise() - g.tool_offset;
@@ -72,10 +73,18 @@ GuidewayHexapod GuidewayHexapod::from_parameters(const GuidewayParameters& p) {
 
 GuidewayHexapod GuidewayHexapod::paper_type2() { return from_parameters(GuidewayParameters{}); }
 
+GuidewayHexapod GuidewayHexapod::with_length_offsets(const LegVector& offsets) const {
+  GuidewayGeometry g = geometry_;
+  g.length_offsets = offsets;
+  return GuidewayHexapod(g);
+}
+
 Anchors GuidewayHexapod::slider_points(const LegVector& s) const noexcept {
   Anchors points;
-  for (int i = 0; i < kNumLegs; ++i)
-    points.col(i) = geometry_.guide_start.col(i) + s[i] * (geometry_.guide_end.col(i) - geometry_.guide_start.col(i));
+  for (int i = 0; i < kNumLegs; ++i) {
+    const double geometric = s[i] - geometry_.length_offsets[i] / guide_lengths_[i];
+    points.col(i) = geometry_.guide_start.col(i) + geometric * (geometry_.guide_end.col(i) - geometry_.guide_start.col(i));
+  }
   return points;
 }
 
@@ -97,7 +106,7 @@ Status GuidewayHexapod::inverse_kinematics(const Pose& T, LegVector& s) const no
     }
     const double root = std::sqrt(disc);
     const double travel = geometry_.branch == SliderBranch::NearStart ? b - root : b + root;
-    s[i] = travel / guide_lengths_[i];
+    s[i] = (travel + geometry_.length_offsets[i]) / guide_lengths_[i];
     reachable = reachable && s[i] >= 0.0 && s[i] <= 1.0;
   }
   return reachable ? Status::Ok : Status::Unreachable;

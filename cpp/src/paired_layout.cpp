@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "hexapod/errors.hpp"
 #include "safe_norm.hpp"
@@ -52,6 +53,13 @@ std::string number(double value) {
   s.precision(10);
   s << value;
   return s.str();
+}
+
+void validate_length_offsets(const LegVector& offsets) {
+  for (int i = 0; i < kNumLegs; ++i)
+    if (!std::isfinite(offsets[i]) || std::abs(offsets[i]) > kMaxCoordinate)
+      throw InvalidGeometry("length_offsets[" + std::to_string(i) + "] must be finite and at most 1e100 in magnitude (got " +
+                            number(offsets[i]) + ")");
 }
 
 }  // namespace hexapod::detail

@@ -34,4 +34,7 @@ double mean_radius(const Anchors& anchors) noexcept;
 /// A number as text for error messages.
 std::string number(double value);
 
+/// Throws InvalidGeometry("length_offsets[i] ...") unless every offset is finite and <= 1e100 in magnitude.
+void validate_length_offsets(const LegVector& offsets);
+
 }  // namespace hexapod::detail

@@ -25,6 +25,7 @@ StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(ge
     throw InvalidGeometry("max_length must be greater than min_length (got min_length = " +
                           detail::number(geometry.min_length) + ", max_length = " + detail::number(geometry.max_length) + ")");
   if (!geometry.tool_offset.allFinite()) throw InvalidGeometry("tool_offset is not finite");
+  detail::validate_length_offsets(geometry.length_offsets);
   if (geometry.tool_offset.cwiseAbs().maxCoeff() > kMaxCoordinate)
     throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
   // Each side gets a tolerance relative to its own size: a 1e6 base with a 1e-3 platform, or a
@@ -68,10 +69,16 @@ StewartPlatform StewartPlatform::from_parameters(const StewartParameters& p) {
 
 StewartPlatform StewartPlatform::paper_type1() { return from_parameters(StewartParameters{}); }
 
+StewartPlatform StewartPlatform::with_length_offsets(const LegVector& offsets) const {
+  StewartGeometry g = geometry_;
+  g.length_offsets = offsets;
+  return StewartPlatform(g);
+}
+
 Status StewartPlatform::inverse_kinematics(const Pose& T, LegVector& lengths) const noexcept {
   if (!T.is_finite()) return Status::InvalidInput;
   const Anchors struts = (T.rotation * platform_anchors_).colwise() + (T.translation) - geometry_.base_anchors;
-  for (int i = 0; i < kNumLegs; ++i) lengths[i] = detail::safe_norm(struts.col(i));
+  for (int i = 0; i < kNumLegs; ++i) lengths[i] = detail::safe_norm(struts.col(i)) + geometry_.length_offsets[i];
   const bool in_stroke = (lengths.array() >= geometry_.min_length).all() && (lengths.array() <= geometry_.max_length).all();
   return in_stroke ? Status::Ok : Status::Unreachable;
 }
@@ -80,7 +87,10 @@ Status StewartPlatform::inverse_kinematics(const Pose& T, LegVector& lengths, An
   const Status status = inverse_kinematics(T, lengths);
   if (status == Status::InvalidInput) return status;
   const Anchors struts = (T.rotation * platform_anchors_).colwise() + (T.translation) - geometry_.base_anchors;
-  for (int i = 0; i < kNumLegs; ++i) directions.col(i) = lengths[i] > 0.0 ? Vector3d(struts.col(i) / lengths[i]) : Vector3d::Zero();
+  for (int i = 0; i < kNumLegs; ++i) {
+    const double geometric = detail::safe_norm(struts.col(i));
+    directions.col(i) = geometric > 0.0 ? Vector3d(struts.col(i) / geometric) : Vector3d::Zero();
+  }
   return status;
 }
 
@@ -109,7 +119,8 @@ Constraint StewartPlatform::check_constraints(const Pose& T) const noexcept {
 }
 
 Pose StewartPlatform::home_pose() const {
-  const double target = 0.5 * (geometry_.min_length + geometry_.max_length);
+  // Mid-stroke of the readings: the geometric mean length is that minus the mean sensor offset.
+  const double target = 0.5 * (geometry_.min_length + geometry_.max_length) - geometry_.length_offsets.mean();
   Pose home;
   home.translation.head<2>() = geometry_.base_anchors.rowwise().mean().head<2>();
   // Mean length grows monotonically with height above the base for z >= the base's top: bisection.

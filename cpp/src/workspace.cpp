@@ -96,7 +96,8 @@ std::array<Vector3d, 2> default_bounds(const StewartPlatform& hexapod) {
   const Anchors& b = hexapod.base_anchors();
   Vector3d lo = Vector3d::Constant(-std::numeric_limits<double>::infinity()), hi = -lo;
   for (int i = 0; i < kNumLegs; ++i) {
-    const double reach = hexapod.max_length() + hexapod.platform_anchors().col(i).norm();
+    // The stroke bounds the readings; the geometric length is the reading minus the sensor offset.
+    const double reach = hexapod.max_length() - hexapod.length_offsets()[i] + hexapod.platform_anchors().col(i).norm();
     lo = lo.cwiseMax(b.col(i) - Vector3d::Constant(reach));
     hi = hi.cwiseMin(b.col(i) + Vector3d::Constant(reach));
   }
@@ -105,14 +106,15 @@ std::array<Vector3d, 2> default_bounds(const StewartPlatform& hexapod) {
 }
 
 std::array<Vector3d, 2> default_bounds(const GuidewayHexapod& hexapod) {
-  const GuidewayGeometry& g = hexapod.geometry();
+  // The slider readings 0 and 1 (with the sensor offsets these need not be guide_start / guide_end).
+  const Anchors start = hexapod.slider_points(LegVector::Zero()), end = hexapod.slider_points(LegVector::Ones());
   Vector3d lo = Vector3d::Constant(-std::numeric_limits<double>::infinity()), hi = -lo;
   for (int i = 0; i < kNumLegs; ++i) {
     const double reach = hexapod.strut_length() + hexapod.platform_anchors().col(i).norm();
-    lo = lo.cwiseMax(g.guide_start.col(i).cwiseMin(g.guide_end.col(i)) - Vector3d::Constant(reach));
-    hi = hi.cwiseMin(g.guide_start.col(i).cwiseMax(g.guide_end.col(i)) + Vector3d::Constant(reach));
+    lo = lo.cwiseMax(start.col(i).cwiseMin(end.col(i)) - Vector3d::Constant(reach));
+    hi = hi.cwiseMin(start.col(i).cwiseMax(end.col(i)) + Vector3d::Constant(reach));
   }
-  lo.z() = std::max(lo.z(), std::min(g.guide_start.row(2).minCoeff(), g.guide_end.row(2).minCoeff()));
+  lo.z() = std::max(lo.z(), std::min(start.row(2).minCoeff(), end.row(2).minCoeff()));
   return {{lo, hi}};
 }
 
@@ -171,7 +173,8 @@ bool may_reach(const StewartPlatform& hexapod, const Vector3d& t, PointLimit& li
   // |t + R p_i - b_i| in [l_min, l_max] for some R needs |t - b_i| in [l_min - |p_i|, l_max + |p_i|].
   for (int i = 0; i < kNumLegs; ++i) {
     const double d = (t - hexapod.base_anchors().col(i)).norm(), p = hexapod.platform_anchors().col(i).norm();
-    if (d > hexapod.max_length() + p || d < hexapod.min_length() - p) {
+    const double offset = hexapod.length_offsets()[i];  // the stroke bounds readings = length + offset
+    if (d > hexapod.max_length() - offset + p || d < hexapod.min_length() - offset - p) {
       limit = PointLimit::Stroke;
       return false;
     }
@@ -182,9 +185,9 @@ bool may_reach(const StewartPlatform& hexapod, const Vector3d& t, PointLimit& li
 bool may_reach(const GuidewayHexapod& hexapod, const Vector3d& t, PointLimit& limit) noexcept {
   // |t + R p_i - B_i(s)| = l for some R and s in [0, 1] needs a point of the guideway segment at a
   // distance in [l - |p_i|, l + |p_i|] from t: nearest <= l + |p_i| and farthest (an end) >= l - |p_i|.
-  const GuidewayGeometry& g = hexapod.geometry();
+  const Anchors start = hexapod.slider_points(LegVector::Zero()), end = hexapod.slider_points(LegVector::Ones());
   for (int i = 0; i < kNumLegs; ++i) {
-    const Vector3d a = g.guide_start.col(i), b = g.guide_end.col(i), ab = b - a;
+    const Vector3d a = start.col(i), b = end.col(i), ab = b - a;
     const double s = std::clamp((t - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
     const double nearest = (t - (a + s * ab)).norm(), farthest = std::max((t - a).norm(), (t - b).norm());
     const double l = hexapod.strut_length(), p = hexapod.platform_anchors().col(i).norm();
@@ -214,7 +217,8 @@ bool axis_may_work(const StewartPlatform& hexapod, const Vector3d& t, const Matr
   for (int i = 0; i < kNumLegs; ++i) {
     const Vector3d p = hexapod.platform_anchors().col(i);
     const auto d = circle_distances(hexapod.base_anchors().col(i), t + p.z() * n, n, p.head<2>().norm());
-    if (d[1] < hexapod.min_length() || d[0] > hexapod.max_length()) return false;
+    const double offset = hexapod.length_offsets()[i];
+    if (d[1] < hexapod.min_length() - offset || d[0] > hexapod.max_length() - offset) return false;
   }
   return true;
 }
@@ -223,14 +227,14 @@ bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matr
   // Some joint position on the circle (as above) and some slider position on the guideway segment
   // must be exactly l apart: l must lie between a lower bound of their nearest distance and their
   // farthest distance (reached at a guideway end).
-  const GuidewayGeometry& g = hexapod.geometry();
+  const Anchors start = hexapod.slider_points(LegVector::Zero()), end = hexapod.slider_points(LegVector::Ones());
   const Vector3d n = R_axis.col(2);
   const double l = hexapod.strut_length();
   for (int i = 0; i < kNumLegs; ++i) {
     const Vector3d p = hexapod.platform_anchors().col(i);
     const Vector3d c = t + p.z() * n;
     const double rho = p.head<2>().norm();
-    const Vector3d a = g.guide_start.col(i), b = g.guide_end.col(i), ab = b - a;
+    const Vector3d a = start.col(i), b = end.col(i), ab = b - a;
     const double farthest = std::max(circle_distances(a, c, n, rho)[1], circle_distances(b, c, n, rho)[1]);
     const double s = std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
     const double ha = (a - c).dot(n), hb = (b - c).dot(n);

@@ -27,6 +27,11 @@ struct GuidewayGeometry {
   Vector3d tool_offset = Vector3d::Zero();     ///< tool tip in the plate frame (as StewartGeometry)
   SliderBranch branch = SliderBranch::NearStart;
   JointLimits joint_limits{};
+  /// Per-leg slider sensor offsets in length units along the guideway (calibration,
+  /// docs/calibration.md): the reading of leg i is s_i = (travel_i + length_offsets[i]) /
+  /// guide_length_i, travel_i the geometric distance of the joint from guide_start. IK returns
+  /// readings, FK and the tracker take readings, and the range [0, 1] bounds the readings.
+  LegVector length_offsets = LegVector::Zero();
 };
 
 /// The paper's parametrisation (TABLE I, type 2). Three pairs of parallel guideways, pair k radial
@@ -62,11 +67,16 @@ class GuidewayHexapod {
   /// Guideway lengths |B_k,i - B_p,i|.
   const LegVector& guide_lengths() const noexcept { return guide_lengths_; }
   double characteristic_length() const noexcept { return characteristic_length_; }
+  /// Sensor offsets in length units (GuidewayGeometry::length_offsets).
+  const LegVector& length_offsets() const noexcept { return geometry_.length_offsets; }
+  /// Set-up path: the same hexapod with other sensor offsets. Throws InvalidGeometry.
+  GuidewayHexapod with_length_offsets(const LegVector& offsets) const;
 
-  /// Base joint positions B_i(s_i) for slider parameters s. Real-time safe.
+  /// Base joint positions B_i for slider readings s (the sensor offsets taken off). Real-time safe.
   Anchors slider_points(const LegVector& s) const noexcept;
 
-  /// Slider parameters s_i from |t + R p_i - B_i(s_i)| = l (eq. 5) on the configured branch.
+  /// Slider readings s_i from |t + R p_i - B_i(s_i)| = l (eq. 5) on the configured branch (plus
+  /// the sensor offsets, length_offsets[i] / guide_length_i).
   /// Returns Ok; Unreachable when a sphere misses its guideway line or the branch root lies outside
   /// [0, 1] (s then holds the unclamped root, or NaN when there is none); InvalidInput for a
   /// non-finite pose. Real-time safe: no allocation, no exceptions.
@@ -83,7 +93,7 @@ class GuidewayHexapod {
   /// First violated constraint: slider range, joint cones, strut collision.
   Constraint check_constraints(const Pose& T_base_tool) const noexcept;
 
-  /// Set-up path: the equivalent 6-6 Stewart platform for these slider positions (base anchors
+  /// Set-up path: the equivalent 6-6 Stewart platform for these slider readings (base anchors
   /// B_i(s_i), every strut of length l with a stroke of +-1e-9 l around it). Throws InvalidGeometry.
   StewartPlatform equivalent_stewart(const LegVector& s) const;
 

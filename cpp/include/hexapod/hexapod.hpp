@@ -20,3 +20,6 @@
 #include "hexapod/tracking/tracker.hpp"
 #include "hexapod/tracking/trajectory.hpp"
 #include "hexapod/tracking/simulation.hpp"
+// calibration (set-up path)
+#include "hexapod/calibration/calibrate.hpp"
+#include "hexapod/calibration/pose_selection.hpp"

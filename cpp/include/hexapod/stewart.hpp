@@ -18,6 +18,11 @@ struct StewartGeometry {
   /// parallel to the plate frame (the paper puts the mobile frame origin at the tool tip).
   Vector3d tool_offset = Vector3d::Zero();
   JointLimits joint_limits{};
+  /// Per-leg sensor offsets (calibration, docs/calibration.md): the reading of leg i is its
+  /// geometric joint-to-joint length plus length_offsets[i]. IK returns readings, FK and the tracker
+  /// take readings, and [min_length, max_length] bounds the readings (the end stops sit at fixed
+  /// sensor values, so calibrating an offset does not move them).
+  LegVector length_offsets = LegVector::Zero();
 };
 
 /// The paper's parametrisation (TABLE I, type 1). Angles in radians.
@@ -54,9 +59,14 @@ class StewartPlatform {
   /// Mean distance of the platform joints from their centroid: the default length that
   /// normalises the rotational columns of the Jacobian (see metrics.hpp).
   double characteristic_length() const noexcept { return characteristic_length_; }
+  /// Sensor offsets: reading = geometric length + offset (StewartGeometry::length_offsets).
+  const LegVector& length_offsets() const noexcept { return geometry_.length_offsets; }
+  /// Set-up path: the same platform with other sensor offsets. Throws InvalidGeometry.
+  StewartPlatform with_length_offsets(const LegVector& offsets) const;
 
-  /// Strut lengths q_i = |t + R p_i - b_i| (eq. 15). Lengths are always written for a finite pose.
-  /// Returns Ok, Unreachable (some length outside the stroke) or InvalidInput (non-finite pose).
+  /// Strut lengths as the sensors read them, q_i = |t + R p_i - b_i| (eq. 15) + length_offsets[i].
+  /// Lengths are always written for a finite pose.
+  /// Returns Ok, Unreachable (some reading outside the stroke) or InvalidInput (non-finite pose).
   /// Real-time safe: no allocation, no exceptions.
   Status inverse_kinematics(const Pose& T_base_tool, LegVector& lengths) const noexcept;
   /// As above, and the strut unit vectors w_i (base -> platform) as columns.

@@ -107,13 +107,15 @@ double pose_distance(const Pose& a, const Pose& b, double characteristic_length)
 AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& lengths,
                              const AllSolutionsOptions& options) {
   AllSolutionsResult result;
-  if (!lengths.allFinite() || !(lengths.array() > 0.0).all()) {
+  // `lengths` are sensor readings; the homotopy works on the geometric lengths (polish() on readings).
+  const LegVector geometric = lengths - platform.length_offsets();
+  if (!lengths.allFinite() || !(geometric.array() > 0.0).all()) {
     result.status = Status::InvalidInput;
     return result;
   }
   const all_solutions::StartSystem& start = all_solutions::stored_start_system();
   Normalisation n;
-  const StudyParameters target = target_parameters(platform, lengths, n);
+  const StudyParameters target = target_parameters(platform, geometric, n);
 
   // Track every start solution. Then retry the paths that did not end at a finite solution or that
   // collided with another path (one of them jumped), until 40 distinct finite solutions are known or

@@ -106,7 +106,8 @@ Status prepare_fk(const FkModel& m, const LegVector& q, const Pose& guess, const
   if (check_fk_options(o) != Status::Ok || !q.allFinite() || !(q.array() > 0.0).all() || !guess.is_finite() ||
       rotation_defect(guess.rotation) > 1e-6)
     return out.status = Status::InvalidInput;
-  if (o.check_stroke && ((q.array() < m.min_length).any() || (q.array() > m.max_length).any()))
+  if (o.check_stroke && (((q + m.length_offsets).array() < m.min_length).any() ||
+                         ((q + m.length_offsets).array() > m.max_length).any()))
     return out.status = Status::Unreachable;
   if (o.formulation == Formulation::Canonical && !m.canonical.supported) return out.status = Status::Unsupported;
   if (!lengths_reachable(m, q)) return out.status = Status::Unreachable;
@@ -186,6 +187,7 @@ ForwardKinematics::ForwardKinematics(const StewartPlatform& platform, const FkOp
                           std::to_string(options.max_evaluations) + "; tolerances must be finite and >= 0)");
   detail::build_fk_model(platform.base_anchors(), platform.platform_anchors(), platform.min_length(),
                          platform.max_length(), platform.characteristic_length(), true, model_);
+  model_.length_offsets = platform.length_offsets();
 }
 
 bool ForwardKinematics::supports(Formulation formulation) const noexcept {
@@ -193,12 +195,12 @@ bool ForwardKinematics::supports(Formulation formulation) const noexcept {
 }
 
 Status ForwardKinematics::solve(const LegVector& lengths, const Pose& initial_guess, FkResult& out) const noexcept {
-  return detail::solve_fk(model_, lengths, initial_guess, options_, out);
+  return detail::solve_fk(model_, LegVector(lengths - model_.length_offsets), initial_guess, options_, out);
 }
 
 Status ForwardKinematics::solve(const LegVector& lengths, const Pose& initial_guess, const FkOptions& options,
                                 FkResult& out) const noexcept {
-  return detail::solve_fk(model_, lengths, initial_guess, options, out);
+  return detail::solve_fk(model_, LegVector(lengths - model_.length_offsets), initial_guess, options, out);
 }
 
 FkResult solve_forward_kinematics(const StewartPlatform& platform, const LegVector& lengths, const Pose& initial_guess,

@@ -113,6 +113,7 @@ Status build_fk_model(const Anchors& base, const Anchors& platform, double min_l
   m.min_length = min_length;
   m.max_length = max_length;
   m.characteristic_length = characteristic_length > 0.0 ? characteristic_length : 1.0;
+  m.length_offsets.setZero();  // set by the caller that has them (ForwardKinematics)
   for (int i = 0; i < kNumLegs; ++i)
     for (int j = 0; j < kNumLegs; ++j) {
       m.base_distance(i, j) = (base.col(i) - base.col(j)).norm();

@@ -9,6 +9,7 @@
 
 namespace hexapod::detail {
 
+/// `lengths` are geometric (readings minus model.length_offsets); the stroke check adds the offsets back.
 /// Checks lengths, guess and options; fills the solver settings. Returns Ok to go on, otherwise the
 /// status (already written into out, with out.T_base_platform = guess). Real-time safe.
 Status prepare_fk(const FkModel& model, const LegVector& lengths, const Pose& guess, const FkOptions& options,

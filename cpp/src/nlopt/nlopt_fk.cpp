@@ -142,11 +142,12 @@ SolverExit run(const P& problem, const Pose& guess, const SolverSettings& s, con
 
 }  // namespace
 
-FkResult solve_forward_kinematics(const ForwardKinematics& fk, const LegVector& q, const Pose& guess,
+FkResult solve_forward_kinematics(const ForwardKinematics& fk, const LegVector& readings, const Pose& guess,
                                   const NloptFkOptions& o) {
   FkResult out;
   SolverSettings s;
   const detail::FkModel& m = fk.model();
+  const LegVector q = readings - m.length_offsets;  // the solvers work on geometric lengths
   if (detail::prepare_fk(m, q, guess, o.fk, s, out) != Status::Ok) return out;
   const int a = static_cast<int>(o.algorithm);
   if (a < 0 || a >= kNumNloptAlgorithms) {

@@ -125,7 +125,8 @@ struct StewartModel {
       return TrackStatus::OutOfStroke;
     return TrackStatus::Ok;
   }
-  Equivalent equivalent(const LegVector& q) const noexcept { return {&model, q}; }
+  /// Readings minus the sensor offsets: the FK model's geometric lengths.
+  Equivalent equivalent(const LegVector& q) const noexcept { return {&model, q - platform.length_offsets()}; }
   double characteristic_length() const noexcept { return platform.characteristic_length(); }
 };
 

@@ -27,6 +27,9 @@ struct FkModel {
   Anchors platform = Anchors::Zero();  ///< p_i, tool (pose) frame
   double min_length = 0.0, max_length = 0.0;
   double characteristic_length = 1.0;
+  /// Sensor offsets (StewartPlatform::length_offsets): the solvers work on geometric lengths,
+  /// reading - offset; the stroke [min_length, max_length] bounds the readings.
+  LegVector length_offsets = LegVector::Zero();
   /// Pairwise joint distances |b_i - b_j| and |p_i - p_j|, for the no-real-solution test.
   Matrix6d base_distance = Matrix6d::Zero(), platform_distance = Matrix6d::Zero();
   CanonicalModel canonical{};
