@@ -94,3 +94,19 @@ def forward_kinematics(model, lengths, initial_guess, options=None):
 
 
 __version__ = "0.1.0"
+
+# kinematic calibration (docs/calibration.md)
+from ._core import (  # noqa: E402,F401
+    CalibrationDesign,
+    CalibrationLoss,
+    CalibrationResidual,
+    CalibrationStatus,
+    calibration_parameter_names,
+)
+from .calibration import (  # noqa: E402,F401
+    CalibrationResult,
+    calibrate,
+    calibration_candidates,
+    calibration_design,
+    select_calibration_poses,
+)

@@ -105,6 +105,8 @@ class GeometryFile:
     values: dict[str, Any]
     joint_limits: dict[str, Any] = dataclasses.field(default_factory=dict)
     name: str = ""
+    # [sensors] length_offsets: per-leg sensor offsets (docs/calibration.md); None = all zero.
+    length_offsets: list[float] | None = None
 
     def build(self):
         """The C++ model: hexapod.StewartPlatform or hexapod.GuidewayHexapod."""
@@ -126,6 +128,8 @@ class GeometryFile:
             raw["name"] = self.name
         if self.form == "geometry":
             raw["joint_limits"] = {k: v for k, v in limits.items() if v is not None}
+        if self.length_offsets is not None:
+            raw["sensors"] = {"length_offsets": list(self.length_offsets)}
         return parse_geometry(raw, source="<with_values>")
 
 
@@ -186,7 +190,7 @@ def _fill(table: Any, schema: dict[str, tuple[str, Any]], where: str) -> dict[st
 def parse_geometry(raw: dict[str, Any], source: str = "<geometry>") -> GeometryFile:
     """Validates a parsed TOML document (a dict)."""
     try:
-        unknown = sorted(set(raw) - {"type", "name", "parameters", "geometry", "joint_limits"})
+        unknown = sorted(set(raw) - {"type", "name", "parameters", "geometry", "joint_limits", "sensors"})
         if unknown:
             raise GeometryFileError(f"unknown top-level field {unknown[0]!r}")
         kind = raw.get("type")
@@ -208,9 +212,34 @@ def parse_geometry(raw: dict[str, Any], source: str = "<geometry>") -> GeometryF
             limits = _fill(raw["joint_limits"], _LIMITS_SCHEMA, "joint_limits")
         elif form == "geometry":
             limits = {k: d for k, (_, d) in _LIMITS_SCHEMA.items()}
-        return GeometryFile(type=kind, form=form, values=values, joint_limits=limits, name=name)
+        spec = GeometryFile(type=kind, form=form, values=values, joint_limits=limits, name=name)
+        spec.length_offsets = _parse_sensors(raw.get("sensors"))
+        return spec
     except GeometryFileError as error:
         raise GeometryFileError(f"{source}: {error}") from None
+
+
+# --- [sensors]: the leg sensors' zero offsets (calibration, docs/calibration.md) ------------------
+# reading = geometric joint-to-joint length + length_offsets[i] (guideway: slider travel + offset).
+
+def _parse_sensors(table: Any) -> list[float] | None:
+    if table is None:
+        return None
+    if not isinstance(table, dict):
+        raise GeometryFileError(f"sensors must be a table (got {table!r})")
+    unknown = sorted(set(table) - {"length_offsets"})
+    if unknown:
+        raise GeometryFileError(f"sensors: unknown field {unknown[0]!r} (known: length_offsets)")
+    offsets = table.get("length_offsets")
+    if not isinstance(offsets, list) or len(offsets) != 6:
+        raise GeometryFileError(f"sensors.length_offsets must be a list of 6 numbers (got {offsets!r})")
+    return [_check(v, "length", f"sensors.length_offsets[{i}]") for i, v in enumerate(offsets)]
+
+
+def _sensors_toml(spec: GeometryFile) -> list[str]:
+    if spec.length_offsets is None:
+        return []
+    return ["", "[sensors]", f"length_offsets = {_toml_value(list(spec.length_offsets))}"]
 
 
 def load_geometry(path: str | Path) -> GeometryFile:
@@ -266,6 +295,7 @@ def to_toml(spec: GeometryFile) -> str:
         limits = {k: v for k, v in spec.joint_limits.items() if v is not None}
         if limits:
             lines += ["", "[joint_limits]"] + [f"{k} = {_toml_value(v)}" for k, v in limits.items()]
+    lines += _sensors_toml(spec)
     return "\n".join(lines) + "\n"
 
 
@@ -320,6 +350,9 @@ def spec_from_model(model, name: str = "") -> GeometryFile:
             "branch": "near_start" if model.branch == _core.SliderBranch.NEAR_START else "near_end"}}
     if name:
         raw["name"] = name
+    offsets = [float(x) for x in getattr(model, "length_offsets", [0.0] * 6)]
+    if any(offsets):
+        raw["sensors"] = {"length_offsets": offsets}
     return parse_geometry(raw, source=f"model {name}")
 
 
@@ -336,6 +369,13 @@ def resolve_geometry(name_or_path: str | Path) -> GeometryFile:
 # --- building the C++ model ----------------------------------------------------------------------
 
 def _build(spec: GeometryFile):
+    model = _build_model(spec)
+    if spec.length_offsets is not None:
+        model = model.with_length_offsets(spec.length_offsets)
+    return model
+
+
+def _build_model(spec: GeometryFile):
     import numpy as np
 
     from . import _core
