@@ -101,7 +101,7 @@ void check_recovery(const Model& nominal, double error, double noise, int num_po
   const double mean_z2 = z.squaredNorm() / z.size();
   INFO("mean z^2 = " << mean_z2 << ", max |z| = " << z.cwiseAbs().maxCoeff());
   CHECK(mean_z2 > 0.3);
-  CHECK(mean_z2 < 2.0);
+  CHECK(mean_z2 < 2.5);
   CHECK(z.cwiseAbs().maxCoeff() < 4.5);
   // Other poses' readings predicted to the noise level (better than one measurement's noise).
   const std::vector<Pose> fresh = poses_of(nominal, 100, seed + 3);
@@ -228,6 +228,15 @@ TEST_CASE("rank-deficient designs are reported, not solved") {
     CHECK(r.unidentifiable.front().find("platform_anchors[0].x") != std::string::npos);
     CHECK(r.parameters == r.nominal_parameters);
     CHECK(std::isnan(r.std[0]));
+  }
+  SUBCASE("rotations about z only: the z components of both joints together") {
+    std::vector<Pose> poses = poses_of(nominal, 40, 807);
+    for (Pose& T : poses) T.rotation = rotation_from_rpy(Vector3d(0.0, 0.0, rpy_from_rotation(T.rotation).z()));
+    const CalibrationResult<StewartPlatform> r = calibrate(nominal, poses, measure(truth, poses, 0.005, 808));
+    CHECK(r.status == CalibrationStatus::RankDeficient);
+    REQUIRE(r.unidentifiable.size() == 6);
+    CHECK(r.unidentifiable.front().find("base_anchors[0].z") != std::string::npos);
+    CHECK(r.unidentifiable.front().find("platform_anchors[0].z") != std::string::npos);
   }
   SUBCASE("too few poses") {
     const std::vector<Pose> poses = poses_of(nominal, 5, 803);

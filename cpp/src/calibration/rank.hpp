@@ -22,7 +22,7 @@ RankReport rank_report(const Eigen::MatrixXd& J, double tolerance, const std::ve
 /// The user-facing explanation of a rank-deficient design.
 std::string rank_message(const RankReport& report, int num_parameters, int num_poses);
 
-/// "+0.707 base_anchors[0].z -0.707 platform_anchors[0].z": the largest entries of v.
+/// "+0.707 base_anchors[0].z +0.707 platform_anchors[0].z": the largest entries of v.
 std::string combination_text(const Eigen::VectorXd& v, const std::vector<std::string>& names);
 
 }  // namespace hexapod::detail

@@ -74,7 +74,7 @@ struct CalibrationResult {
   /// Singular values (descending) of the identification Jacobian d(residuals)/d(free parameters),
   /// at the nominal model when RankDeficient, otherwise at the solution.
   Eigen::VectorXd singular_values;
-  /// One line per unidentifiable combination: "+0.707 base_anchors[0].z -0.707 platform_anchors[0].z".
+  /// One line per unidentifiable combination: "+0.707 base_anchors[0].z +0.707 platform_anchors[0].z".
   std::vector<std::string> unidentifiable;
   Eigen::MatrixXd null_space;                ///< its basis, one column per combination
   double rms_before = 0, rms_after = 0;      ///< RMS of the residual entries (residual units)
