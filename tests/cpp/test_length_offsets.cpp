@@ -43,6 +43,16 @@ TEST_CASE("Stewart: reading = geometric length + offset; the stroke bounds the r
   CHECK(StewartPlatform(g).inverse_kinematics(T, q) == Status::Ok);
 }
 
+TEST_CASE("home poses put the mean reading mid-stroke") {
+  const StewartPlatform offset = StewartPlatform::paper_type1().with_length_offsets(kOffsets);
+  LegVector q;
+  REQUIRE(offset.inverse_kinematics(offset.home_pose(), q) == Status::Ok);
+  CHECK(q.mean() == doctest::Approx(0.5 * (offset.min_length() + offset.max_length())).epsilon(1e-12));
+  const GuidewayHexapod guide = GuidewayHexapod::paper_type2().with_length_offsets(0.1 * kOffsets);
+  REQUIRE(guide.inverse_kinematics(guide.home_pose(), q) == Status::Ok);
+  CHECK(q.mean() == doctest::Approx(0.5).epsilon(1e-2));
+}
+
 TEST_CASE("Stewart: FK, tracker and solve_all take readings") {
   const StewartPlatform offset = StewartPlatform::paper_type1().with_length_offsets(kOffsets);
   std::mt19937_64 rng(3);

@@ -42,6 +42,16 @@ def test_calibrate_returns_the_documented_result(machine):
     assert "RMS residual" in r.table() and "length_offsets[5]" in r.parameter_table()
 
 
+def test_guideway_calibration_returns_a_guideway_model():
+    nominal = hx.GuidewayHexapod.paper_type2()
+    true_model = nominal.with_length_offsets([0.3, -0.2, 0.1, 0.0, 0.25, -0.1])
+    poses = hx.calibration_candidates(nominal, count=40, seed=3)
+    r = hx.calibrate(nominal, poses, true_model.inverse_kinematics(poses),
+                     free_parameters=["length_offsets", "platform_anchors"])
+    assert r.solved and isinstance(r.model, hx.GuidewayHexapod)
+    assert np.allclose(r.model.length_offsets, true_model.length_offsets, atol=1e-9)
+
+
 def test_options_by_keyword_and_their_errors(machine):
     nominal, _, poses, lengths = machine
     r = hx.calibrate(nominal, poses, lengths, free_parameters="length_offsets", loss="huber")
