@@ -57,6 +57,10 @@ class CalibrationResult:
     worst_poses: list[int]           # poses with the largest residuals after, largest first
     iterations: int
 
+    def __repr__(self) -> str:
+        return (f"CalibrationResult(status={self.status.name}, parameters={len(self.parameter_names)}, "
+                f"rms_before={self.rms_before:.6g}, rms_after={self.rms_after:.6g}, iterations={self.iterations})")
+
     @property
     def solved(self) -> bool:
         """False when the problem was rank-deficient or FK failed (the model is then the nominal one)."""
