@@ -311,6 +311,14 @@ TEST_CASE("bad measurements and options name the item") {
   o.residual = CalibrationResidual::Poses;
   CHECK_THROWS_WITH_AS(calibrate(nominal, poses, q, o), doctest::Contains("position_noise"), InvalidOptions);
   o = {};
+  o.residual = CalibrationResidual::Poses;
+  o.position_noise = o.rotation_noise = 1e-3;
+  std::vector<LegVector> unreachable = q;
+  unreachable[6] = LegVector::Constant(1e-3);  // no pose has these strut lengths
+  const CalibrationResult<StewartPlatform> failed = calibrate(nominal, poses, unreachable, o);
+  CHECK(failed.status == CalibrationStatus::FkFailed);
+  CHECK(failed.message.find("measured_lengths[6]") != std::string::npos);
+  o = {};
   o.free_parameters = {"all", "-length_offsets", "-platform_anchors[2]"};
   const CalibrationResult<StewartPlatform> r = calibrate(nominal, poses, q, o);
   CHECK(r.parameter_names.size() == 33);
