@@ -113,7 +113,7 @@ def calibrate(nominal, poses, lengths, *, free_parameters: Sequence[str] | None 
     ``free_parameters``: names (``"base_anchors[0].x"``), points (``"platform_anchors[3]"``), groups
     (``"base_anchors"``, ``"platform_anchors"``, ``"length_offsets"``; guideway ``"guide_start"``,
     ``"guide_end"``, ``"strut_length"``) or ``"all"``; ``"-name"`` removes. Default: all 42
-    (Stewart), everything but the offsets (guideway). ``residual="poses"`` minimises FK pose errors
+    (Stewart), everything but the offsets (guideway); removals alone apply to the default. ``residual="poses"`` minimises FK pose errors
     weighted by ``position_noise`` (length) and ``rotation_noise`` (radians). ``loss``: ``"linear"``,
     ``"huber"`` or ``"cauchy"`` (robust, per pose; ``loss_scale`` in residual units, default 2.5 times
     a robust noise estimate). A rank-deficient design is not solved: ``result.solved`` is False and

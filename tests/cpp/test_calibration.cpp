@@ -34,7 +34,7 @@ Model perturbed(const Model& nominal, double error, std::uint64_t seed, const st
 template <class Model>
 std::vector<int> indices(const Model& m, const std::vector<std::string>& tokens) {
   using P = typename detail::ParametrisationOf<Model>::Type;
-  return detail::select_parameters(P::names(), tokens.empty() ? P::default_free() : tokens);
+  return detail::free_parameters_of<P>(tokens);
 }
 
 /// Readings of the true machine at the poses plus N(0, noise^2).
@@ -322,5 +322,7 @@ TEST_CASE("bad measurements and options name the item") {
   o.free_parameters = {"all", "-length_offsets", "-platform_anchors[2]"};
   const CalibrationResult<StewartPlatform> r = calibrate(nominal, poses, q, o);
   CHECK(r.parameter_names.size() == 33);
+  o.free_parameters = {"-length_offsets"};  // removals only: from the default set
+  CHECK(calibrate(nominal, poses, q, o).parameter_names.size() == 36);
   CHECK(r.rms_before < 1e-12);  // the nominal model explains exact readings
 }

@@ -138,6 +138,8 @@ def test_cli_calibrate_writes_the_model_and_the_plot(tmp_path, machine, capsys):
     text = capsys.readouterr().out
     assert "before" in text and "after" in text and "RMS residual" in text
     assert plot.stat().st_size > 1000
+    assert main(["calibrate", "paper-type1", str(tmp_path / "m.csv"), "--fix", "platform_anchors[0]"]) == 0
+    assert "39 free parameters" in capsys.readouterr().out
     model = geometry_io.load_geometry(out).build()
     assert np.max(np.abs(model.length_offsets - truth.length_offsets)) < 0.3
     # Translations only: reported, exit code 3, nothing written.

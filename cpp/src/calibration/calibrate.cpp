@@ -144,7 +144,7 @@ CalibrationResult<Model> calibrate_impl(const Model& nominal, const std::vector<
   validate(poses, readings, o);
   const std::vector<std::string> names = P::names();
   Problem<P> problem{nominal, poses, readings, o, {}, P::values(nominal), P::scale(nominal)};
-  problem.free = detail::select_parameters(names, o.free_parameters.empty() ? P::default_free() : o.free_parameters);
+  problem.free = detail::free_parameters_of<P>(o.free_parameters);
   const int n = problem.cols(), m = problem.rows();
 
   CalibrationResult<Model> result(nominal);

@@ -3,6 +3,7 @@
 // their analytic derivatives with respect to every parameter. Set-up path (allocates, may throw).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,16 @@ template <> struct ParametrisationOf<GuidewayHexapod> { using Type = GuidewayPar
 /// ("base_anchors[0]"), a group ("length_offsets") or "all"; a leading '-' removes. Throws
 /// InvalidOptions for a token that matches nothing.
 std::vector<int> select_parameters(const std::vector<std::string>& names, const std::vector<std::string>& tokens);
+
+/// select_parameters on the type's names: no tokens, or only removals ("-length_offsets"), start
+/// from the type's default set.
+template <class P>
+std::vector<int> free_parameters_of(const std::vector<std::string>& tokens) {
+  const bool only_removals = std::all_of(tokens.begin(), tokens.end(), [](const std::string& t) { return !t.empty() && t[0] == '-'; });
+  if (!only_removals) return select_parameters(P::names(), tokens);
+  std::vector<std::string> all = P::default_free();
+  all.insert(all.end(), tokens.begin(), tokens.end());
+  return select_parameters(P::names(), all);
+}
 
 }  // namespace hexapod::detail

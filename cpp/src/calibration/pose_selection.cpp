@@ -50,7 +50,7 @@ std::vector<MatrixXd> pose_blocks(const Model& model, const std::vector<Pose>& p
                                   const std::vector<std::string>& free_parameters) {
   using P = typename detail::ParametrisationOf<Model>::Type;
   const std::vector<int> free =
-      detail::select_parameters(P::names(), free_parameters.empty() ? P::default_free() : free_parameters);
+      detail::free_parameters_of<P>(free_parameters);
   std::vector<MatrixXd> blocks;
   detail::ReadingJacobian J;
   LegVector q;

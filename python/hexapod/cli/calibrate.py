@@ -16,6 +16,8 @@ def register(subparsers) -> None:
     p.add_argument("--free", nargs="+", metavar="NAME", default=None,
                    help="parameters to identify: names, points (base_anchors[0]), groups (base_anchors, "
                    "platform_anchors, length_offsets, guide_start, guide_end, strut_length) or all; -NAME removes")
+    p.add_argument("--fix", nargs="+", metavar="NAME", default=[],
+                   help="parameters to keep at their nominal values (same names; removed from --free or the default)")
     p.add_argument("--residual", choices=["lengths", "poses"], default="lengths",
                    help="lengths: IK residuals (default); poses: FK pose residuals weighted by the noise below")
     p.add_argument("--position-noise", type=float, help="pose measurement noise, length unit (--residual poses)")
@@ -34,7 +36,8 @@ def run(args) -> int:
     spec = resolve_geometry(args.nominal)
     nominal = spec.build()
     poses, lengths = read_measurements(args.measurements)
-    result = calibrate(nominal, poses, lengths, free_parameters=args.free, residual=args.residual,
+    free = (args.free or []) + [f"-{name}" for name in args.fix]
+    result = calibrate(nominal, poses, lengths, free_parameters=free or None, residual=args.residual,
                        position_noise=args.position_noise,
                        rotation_noise=None if args.rotation_noise_deg is None else math.radians(args.rotation_noise_deg),
                        loss=args.loss, loss_scale=args.loss_scale)

@@ -42,6 +42,7 @@ struct CalibrationOptions {
   /// groups ("base_anchors", "platform_anchors", "length_offsets"; guideway: "guide_start",
   /// "guide_end", "strut_length") or "all"; a leading '-' removes ("all", "-length_offsets").
   /// Empty: all 42 for the Stewart platform; for the guideway hexapod everything but the offsets.
+  /// Only removals ({"-length_offsets"}): the default set minus those.
   std::vector<std::string> free_parameters;
   CalibrationResidual residual = CalibrationResidual::Lengths;
   /// Poses residual: standard deviation of a measured position coordinate (length unit) and of a
