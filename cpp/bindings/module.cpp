@@ -16,6 +16,8 @@ void bind_fk(py::module_& m);
 void bind_all_solutions(py::module_& m);
 void bind_tracking(py::module_& m);
 void bind_rotation_projection(py::module_& m);  // nearest_rotation, rotation_defect
+
+void bind_calibration(py::module_& m);
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -42,4 +44,5 @@ PYBIND11_MODULE(_core, m) {
   bind_all_solutions(m);
   bind_tracking(m);
   bind_rotation_projection(m);
+  bind_calibration(m);  // after bind_stewart / bind_guideway: adds length_offsets to both
 }
