@@ -1,8 +1,9 @@
 #include "hexapod/metrics.hpp"
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
+
+#include "singular_values.hpp"
 
 namespace hexapod {
 
@@ -10,7 +11,7 @@ KinematicMetrics kinematic_metrics(const Matrix6d& J, double characteristic_leng
   KinematicMetrics m;
   Matrix6d scaled = J;
   scaled.rightCols<3>() /= characteristic_length;
-  // A tiny length can overflow finite columns: Eigen's SVD would then answer zeros, i.e. "singular".
+  // A tiny length can overflow finite columns: answer NaN rather than a meaningless "singular".
   if (!J.allFinite() || !(characteristic_length > 0.0) || !std::isfinite(characteristic_length) ||
       !scaled.allFinite()) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -18,9 +19,9 @@ KinematicMetrics kinematic_metrics(const Matrix6d& J, double characteristic_leng
     m.condition_number = m.sigma_min = m.sigma_max = m.manipulability = nan;
     return m;
   }
-  // SVD, not eig(J^T J): squaring would lose half the digits of a small sigma_min.
-  const Eigen::JacobiSVD<Matrix6d> svd(scaled);
-  m.singular_values = svd.singularValues();
+  // An SVD (one-sided Jacobi on J itself), not eig(J^T J): squaring would lose half the digits of
+  // a small sigma_min.
+  m.singular_values = detail::singular_values(scaled);
   m.sigma_max = m.singular_values[0];
   m.sigma_min = m.singular_values[kNumLegs - 1];
   m.manipulability = m.singular_values.prod();
