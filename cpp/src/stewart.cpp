@@ -100,11 +100,14 @@ Status StewartPlatform::jacobian(const Pose& T, Matrix6d& J_q_x) const noexcept 
 }
 
 Constraint StewartPlatform::check_constraints(const Pose& T) const noexcept {
-  LegVector lengths;
-  const Status status = inverse_kinematics(T, lengths);
-  if (status == Status::InvalidInput) return Constraint::InvalidPose;
-  if (status == Status::Unreachable) return Constraint::Stroke;
+  // inverse_kinematics() inlined, so that the platform joints are computed once (the working-area
+  // evaluation calls this ~10 million times); the same arithmetic, so the same decisions.
+  if (!T.is_finite()) return Constraint::InvalidPose;
   const Anchors upper = (T.rotation * platform_anchors_).colwise() + T.translation;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const double length = detail::safe_norm(Vector3d(upper.col(i) - geometry_.base_anchors.col(i)));
+    if (!(length >= geometry_.min_length && length <= geometry_.max_length)) return Constraint::Stroke;
+  }
   return detail::check_joints_and_collisions(geometry_.joint_limits, geometry_.base_anchors, upper, T.rotation);
 }
 
