@@ -9,3 +9,11 @@ foreach(source ${HEXAPOD_BENCH_SOURCES})
     target_compile_definitions(${name} PRIVATE HEXAPOD_WITH_NLOPT=1)
   endif()
 endforeach()
+
+# Performance records (bench/README.md): `ctest -L perf` runs benchmarks at a short size and writes
+# JSON under build/.../perf/; scripts/test.sh excludes the label (ctest -LE perf).
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/perf")
+add_test(NAME perf_singular_values
+         COMMAND bench_singular_values 500 30 --json "${CMAKE_BINARY_DIR}/perf/bench_singular_values.json"
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(perf_singular_values PROPERTIES LABELS perf RUN_SERIAL TRUE)

@@ -71,7 +71,7 @@ if [ "${HEXAPOD_SANITIZE_PYTHON:-1}" != 0 ]; then
   pytest_pid=$!
 fi
 echo "== ctest under ASan + UBSan"
-(cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS")
+(cd "$ASAN_BUILD" && ctest --output-on-failure -j "$JOBS" -LE perf)
 if [ -n "${pytest_pid:-}" ]; then
   echo "== pytest against the sanitizer-built module"
   await_step pytest_pid "$pytest_log" "sanitized pytest"

@@ -18,7 +18,7 @@ if [ "${HEXAPOD_SKIP_SANITIZE:-0}" != 1 ]; then
   trap 'exit 143' TERM INT  # run the EXIT trap when stopped too
 fi
 echo "== ctest"
-(cd "$BUILD" && ctest --output-on-failure -j "$(nproc)")
+(cd "$BUILD" && ctest --output-on-failure -j "$(nproc)" -LE perf)  # perf: benchmarks, ctest -L perf
 echo "== pytest"
 cd "$ROOT"
 PYTHONPATH="$ROOT/python" python -m pytest -q tests/python
