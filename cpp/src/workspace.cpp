@@ -249,11 +249,49 @@ bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matr
   return true;
 }
 
+/// cos and sin of every spin of the sequence.
+struct SpinTable {
+  std::vector<double> cos, sin;
+};
+
+/// Marks the spins at which tool axis R_axis at point t certainly violates the stroke: with
+/// R = R_axis Rz(spin), strut i is c_i + cos(spin) e1_i + sin(spin) e2_i (c_i = t - b_i + p_iz n,
+/// e1_i = p_ix u + p_iy v, e2_i = -p_iy u + p_ix v; u, v, n the columns of R_axis, e1 _|_ e2), so its
+/// squared length is |c_i|^2 + rho_i^2 + 2 cos c_i.e1_i + 2 sin c_i.e2_i: two multiply-adds per
+/// leg and spin instead of a constraint check. A spin is marked only beyond a margin of 1e-9 of the
+/// squared size of the problem, far above the rounding of this formula and of
+/// check_constraints(): a marked spin is one check_constraints() rejects with Constraint::Stroke,
+/// an unmarked one it decides, so the evaluation's answers do not change.
+void mark_stroke_violations(const StewartPlatform& hexapod, const Vector3d& t, const Matrix3d& R_axis,
+                            const SpinTable& table, std::vector<char>& violated) noexcept {
+  const Vector3d u = R_axis.col(0), v = R_axis.col(1), n = R_axis.col(2);
+  const double lo2 = hexapod.min_length() * hexapod.min_length(), hi2 = hexapod.max_length() * hexapod.max_length();
+  std::fill(violated.begin(), violated.end(), 0);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d p = hexapod.platform_anchors().col(i), b = hexapod.base_anchors().col(i);
+    const Vector3d c = t - b + p.z() * n;
+    const Vector3d e1 = p.x() * u + p.y() * v, e2 = p.x() * v - p.y() * u;
+    const double base = c.squaredNorm() + e1.squaredNorm(), a1 = 2.0 * c.dot(e1), a2 = 2.0 * c.dot(e2);
+    const double scale = t.norm() + b.norm() + p.norm(), margin = 1e-9 * scale * scale;
+    for (std::size_t k = 0; k < violated.size(); ++k) {
+      const double squared = base + table.cos[k] * a1 + table.sin[k] * a2;
+      violated[k] |= squared > hi2 + margin || squared < lo2 - margin;
+    }
+  }
+}
+
+/// The guideway's slider constraint has no such closed form here: nothing is marked.
+void mark_stroke_violations(const GuidewayHexapod&, const Vector3d&, const Matrix3d&, const SpinTable&,
+                            std::vector<char>& violated) noexcept {
+  std::fill(violated.begin(), violated.end(), 0);
+}
+
 // ---- evaluation of the grid lines ----------------------------------------------------------
 
 struct LineSettings {
   double characteristic_length;
   double max_condition_number;
+  SpinTable spin_table;
 };
 
 /// Evaluates one line of the grid (all iz of one (ix, iy)). `rotations` holds axes x spins
@@ -261,7 +299,7 @@ struct LineSettings {
 template <class Hexapod>
 void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotations, int spins,
                    const std::vector<int>& axis_order, const LineSettings& settings, int ix, int iy, WorkspaceResult& result,
-                   std::vector<int>& chosen, std::size_t& spun) {
+                   std::vector<int>& chosen, std::vector<char>& violated, std::size_t& spun) {
   const int axes = static_cast<int>(axis_order.size());
   const int nz = result.shape[2];
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -286,6 +324,11 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
         break;
       }
       for (int k = 0; k < spins; ++k) {
+        // Spin 0 failed: screen the other spins of this axis at once (most points that get here
+        // are outside, and their failing axis would otherwise cost a check per spin).
+        if (k == 1) mark_stroke_violations(hexapod, T.translation, rotations[static_cast<std::size_t>(a) * spins],
+                                           settings.spin_table, violated);
+        if (k > 0 && violated[static_cast<std::size_t>(k)]) continue;
         T.rotation = rotations[static_cast<std::size_t>(a) * spins + k];
         const Constraint c = hexapod.check_constraints(T);
         if (c == Constraint::None) {
@@ -392,12 +435,17 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
   unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::min<std::size_t>(lines, 1024))));
 
-  const LineSettings settings{result.characteristic_length, options.max_condition_number};
+  LineSettings settings{result.characteristic_length, options.max_condition_number, {}};
+  for (double spin : spins) {
+    settings.spin_table.cos.push_back(std::cos(spin));
+    settings.spin_table.sin.push_back(std::sin(spin));
+  }
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stopped{false};
   std::vector<std::size_t> spun(threads, 0);
   auto worker = [&](unsigned id) {
     std::vector<int> chosen(axes.size(), 0);
+    std::vector<char> violated(spins.size(), 0);
     for (std::size_t line = next++; line < lines; line = next++) {
       if (progress && progress->cancel.load(std::memory_order_relaxed)) {
         stopped = true;
@@ -405,7 +453,7 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
       }
       const int ix = static_cast<int>(line / layout.shape[1]), iy = static_cast<int>(line % layout.shape[1]);
       evaluate_line(hexapod, rotations, static_cast<int>(spins.size()), axis_order, settings, ix, iy, result, chosen,
-                    spun[id]);
+                    violated, spun[id]);
       if (progress) progress->done.fetch_add(1, std::memory_order_relaxed);
     }
   };
