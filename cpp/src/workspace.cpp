@@ -280,10 +280,37 @@ void mark_stroke_violations(const StewartPlatform& hexapod, const Vector3d& t, c
   }
 }
 
-/// The guideway's slider constraint has no such closed form here: nothing is marked.
-void mark_stroke_violations(const GuidewayHexapod&, const Vector3d&, const Matrix3d&, const SpinTable&,
-                            std::vector<char>& violated) noexcept {
+/// The same for the guideway's slider: with u = R p_i + t - guide_start_i = c_i + cos e1_i + sin e2_i
+/// (as above), the slider travel of GuidewayHexapod::inverse_kinematics() is b -/+ sqrt(l^2 - |u|^2
+/// + b^2) with b = u.d_i (d_i the unit guideway direction); b and |u|^2 are linear in (cos, sin).
+/// A spin is marked when the discriminant is below -1e-9 of the squared size (no root), or the
+/// branch's travel lies more than 1e-4 of the size outside [0, |guideway|] (the square root turns
+/// a rounding error of 1e-9 size^2 into at most 3.2e-5 size).
+void mark_stroke_violations(const GuidewayHexapod& hexapod, const Vector3d& t, const Matrix3d& R_axis,
+                            const SpinTable& table, std::vector<char>& violated) noexcept {
+  const GuidewayGeometry& g = hexapod.geometry();
+  const Vector3d u_axis = R_axis.col(0), v_axis = R_axis.col(1), n = R_axis.col(2);
+  const double l = hexapod.strut_length(), l2 = l * l;
+  const double sign = g.branch == SliderBranch::NearStart ? -1.0 : 1.0;
   std::fill(violated.begin(), violated.end(), 0);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d p = hexapod.platform_anchors().col(i), start = g.guide_start.col(i);
+    const Vector3d along = g.guide_end.col(i) - start;
+    const double length = along.norm();
+    const Vector3d d = along / length;
+    const Vector3d c = t - start + p.z() * n;
+    const Vector3d e1 = p.x() * u_axis + p.y() * v_axis, e2 = p.x() * v_axis - p.y() * u_axis;
+    const double u0 = c.squaredNorm() + e1.squaredNorm(), u1 = 2.0 * c.dot(e1), u2 = 2.0 * c.dot(e2);
+    const double b0 = c.dot(d), b1 = e1.dot(d), b2 = e2.dot(d);
+    const double size = t.norm() + start.norm() + p.norm() + l + length;
+    const double disc_margin = 1e-9 * size * size, travel_margin = 1e-4 * size;
+    for (std::size_t k = 0; k < violated.size(); ++k) {
+      const double cs = table.cos[k], sn = table.sin[k];
+      const double b = b0 + cs * b1 + sn * b2, disc = l2 - (u0 + cs * u1 + sn * u2) + b * b;
+      const double travel = b + sign * std::sqrt(std::max(disc, 0.0));
+      violated[k] |= disc < -disc_margin || travel < -travel_margin || travel > length + travel_margin;
+    }
+  }
 }
 
 // ---- evaluation of the grid lines ----------------------------------------------------------
