@@ -5,6 +5,8 @@ ergonomics: pose helpers (4x4 numpy matrices, scipy rotations), presets, file I/
 experiment runners. Poses are 4x4 homogeneous matrices T_base_tool; angles are radians.
 """
 
+import weakref
+
 # poses and rotations (pose.hpp)
 from ._core import (  # noqa: F401
     pose_error,
@@ -84,12 +86,24 @@ from .poses import pose_from_scipy, scipy_rotation  # noqa: F401
 from .presets import PRESETS, preset  # noqa: F401
 
 
+# model -> its FK solver: building one costs ~100 us, a solve a few us. Models are immutable and the
+# solver keeps no reference to its model, so an entry lives exactly as long as its model.
+_fk_solvers = weakref.WeakKeyDictionary()
+
+
 def forward_kinematics(model, lengths, initial_guess, options=None):
-    """Forward kinematics of one length set (a convenience; build a ForwardKinematics once for loops)."""
-    if isinstance(model, GuidewayHexapod):
-        solver = GuidewayForwardKinematics(model)
-    else:
-        solver = ForwardKinematics(model)
+    """Forward kinematics of one length set. The solver of each model is built on the first call and
+    kept while the model lives, so a repeated call costs about one ForwardKinematics.solve."""
+    try:
+        solver = _fk_solvers.get(model)
+    except TypeError:  # not weak-referenceable or not hashable: no cache
+        solver = None
+    if solver is None:
+        solver = GuidewayForwardKinematics(model) if isinstance(model, GuidewayHexapod) else ForwardKinematics(model)
+        try:
+            _fk_solvers[model] = solver
+        except TypeError:
+            pass
     return solver.solve(lengths, initial_guess, options)
 
 
