@@ -123,6 +123,14 @@ double accurate_ratio(const Matrix6d& A, const Vector6d& u) noexcept {
   return z.norm() / u.norm();
 }
 
+/// x * 2^e in two exact steps: 2^e alone over- or underflows for |e| > 1022 (subnormal or
+/// near-overflow matrices), the two halves do not.
+template <class Matrix>
+Matrix times_power_of_two(const Matrix& x, int e) noexcept {
+  const int half = e / 2;
+  return (x * std::ldexp(1.0, half)) * std::ldexp(1.0, e - half);
+}
+
 }  // namespace
 
 Vector6d singular_values(const Matrix6d& A) noexcept {
@@ -133,7 +141,7 @@ Vector6d singular_values(const Matrix6d& A) noexcept {
   // column norm squared underflows only below 1e-150 of the largest singular value.
   int exponent = 0;
   std::frexp(largest, &exponent);
-  const Matrix6d scaled = A * std::ldexp(1.0, -exponent);
+  const Matrix6d scaled = times_power_of_two(A, -exponent);
   Matrix6d a = scaled, reflectors, w;
   Vector6d beta;
   pivoted_qr(a, reflectors, beta);
@@ -166,7 +174,7 @@ Vector6d singular_values(const Matrix6d& A) noexcept {
     }
   }
   std::sort(sigma.data(), sigma.data() + 6, [](double x, double y) { return x > y; });
-  return sigma * std::ldexp(1.0, exponent);
+  return times_power_of_two(sigma, exponent);
 }
 
 }  // namespace hexapod::detail

@@ -121,10 +121,15 @@ TEST_CASE("singular_values: edge cases") {
   std::mt19937_64 rng(3);
   const Matrix6d A = random_orthogonal(rng) * Vector6d(Vector6d::LinSpaced(6, 6, 1)).asDiagonal() *
                      random_orthogonal(rng).transpose();
-  for (double scale : {1e-250, 1e250}) {  // scaled exactly by powers of two inside: no over/underflow
+  for (double scale : {1e-250, 1e250, 1e-300, 1e300}) {  // scaled exactly by powers of two inside: no over/underflow
     const Vector6d s = detail::singular_values(A * scale);
     CHECK(s.isApprox(Vector6d::LinSpaced(6, 6, 1) * scale, 1e-13));
   }
+  // Subnormal and near-overflow matrices: the power-of-two scaling itself must not overflow.
+  const Vector6d tiny = detail::singular_values(Matrix6d::Identity() * 4e-310);
+  CHECK(tiny.isApprox(Vector6d::Constant(4e-310), 1e-3));  // a subnormal has few digits
+  const Vector6d huge = detail::singular_values(Matrix6d::Identity() * 1.5e308);
+  CHECK(huge.isApprox(Vector6d::Constant(1.5e308), 1e-15));
   Matrix6d rank_five = A;
   rank_five.col(2) = rank_five.col(0) + rank_five.col(1);
   const Vector6d s = detail::singular_values(rank_five);
