@@ -16,7 +16,7 @@ constexpr double kTolerance = 4.0 * kEps;
 /// converges quadratically), i.e. ~1e-14: no further sweep is needed to confirm it.
 constexpr double kLastSweepSine = 1e-7;
 constexpr int kMaxSweeps = 40;
-/// Above this estimate of the condition number, sigma_min is refined (see refine_sigma_min).
+/// Above this estimate of the condition number, sigma_min is refined (see singular_values()).
 constexpr double kRefineAbove = 1e3;
 
 /// Parallel (round-robin) ordering: the three pairs of a round touch disjoint columns, so their
