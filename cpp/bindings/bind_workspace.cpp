@@ -15,7 +15,6 @@
 #include "hexapod/workspace.hpp"
 #include "hexapod/errors.hpp"
 #include "paired_layout.hpp"   // detail::number
-#include "workspace_eval.hpp"  // detail::snap_bounds: the automatic box of the evaluation
 
 namespace hexapod::bindings {
 
@@ -152,7 +151,7 @@ void bind_workspace(py::module_& m) {
     if (step.is_none()) return default_bounds(h);
     const double s = step.cast<double>();
     if (!(s > 0.0) || !std::isfinite(s)) throw InvalidOptions("step must be finite and > 0 (got " + detail::number(s) + ")");
-    return detail::snap_bounds(default_bounds(h), s);
+    return grid_bounds(default_bounds(h), s);
   };
   m.def("default_bounds", [bounds](const StewartPlatform& h, const py::object& step) { return bounds(h, step); },
         py::arg("hexapod"), py::arg("step") = py::none(),

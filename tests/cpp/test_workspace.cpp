@@ -210,6 +210,11 @@ TEST_CASE("working area equals a direct search over axes and spins (both types)"
   };
   check(StewartPlatform::paper_type1());
   check(GuidewayHexapod::paper_type2());
+  // Sensor offsets move the stroke of each leg on its own (the spin screens must follow them).
+  LegVector offsets;
+  offsets << 2.0, -3.0, 0.5, 4.0, -1.5, 0.0;
+  check(StewartPlatform::paper_type1().with_length_offsets(offsets));
+  check(GuidewayHexapod::paper_type2().with_length_offsets(0.2 * offsets));
 }
 
 TEST_CASE("averages are invariant under rotating the whole hexapod about z") {

@@ -125,6 +125,10 @@ struct WorkspaceProgress {
 std::array<Vector3d, 2> default_bounds(const StewartPlatform& hexapod);
 std::array<Vector3d, 2> default_bounds(const GuidewayHexapod& hexapod);
 
+/// `bounds` snapped outwards to multiples of `step` (with a slack of 1e-9 steps, so that a bound on
+/// a multiple up to rounding stays there): the box auto_bounds evaluates, grid_bounds(default_bounds(h), step).
+std::array<Vector3d, 2> grid_bounds(const std::array<Vector3d, 2>& bounds, double step);
+
 /// The tool-axis rotations R_tilt(a) of the options (vertical first, then ring by ring).
 /// Throws InvalidOptions.
 std::vector<Matrix3d> orientation_samples(const WorkspaceOptions& options);
