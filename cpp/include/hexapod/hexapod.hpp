@@ -20,3 +20,9 @@
 #include "hexapod/tracking/tracker.hpp"
 #include "hexapod/tracking/trajectory.hpp"
 #include "hexapod/tracking/simulation.hpp"
+// Controller features (issue 16): frames and pivot, certified move validation, axis limits, velocities/statics.
+#include "hexapod/axis_limits.hpp"
+#include "hexapod/frames.hpp"
+#include "hexapod/move_validation.hpp"
+#include "hexapod/trajectory_validation.hpp"
+#include "hexapod/velocity_statics.hpp"

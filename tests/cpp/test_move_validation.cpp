@@ -1,0 +1,235 @@
+// validate_move against a brute-force reference (dense sampling of check_constraints with root
+// refinement) on random geometries and moves of both types; narrow violation windows; clearances.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "controller_test_util.hpp"
+#include "hexapod/frames.hpp"
+#include "hexapod/metrics.hpp"
+#include "hexapod/move_validation.hpp"
+
+using namespace hexapod;
+using namespace hexapod::test;
+
+namespace {
+
+constexpr int kReferenceSamples = 2000;
+
+/// One random move: the certified answer must agree with the reference, and where it finds a
+/// violation that sampling missed, the pose there must really violate a constraint.
+template <class Model>
+void compare_with_reference(const Model& model, const Pose& T_from, const Pose& T_to, const Vector3d& pivot,
+                            int& found_violations) {
+  MoveOptions options;
+  options.pivot = pivot;
+  const MoveValidation result = validate_move(model, T_from, T_to, options);
+  REQUIRE(result.status == Status::Ok);
+  const StraightMove move = StraightMove::between(T_from, T_to, pivot);
+  const double reference = sampled_first_violation(model, move, kReferenceSamples);
+  if (result.feasible) {
+    CHECK(std::isnan(reference));
+    CHECK(result.leg == -1);
+    CHECK(std::isnan(result.first_violation));
+    return;
+  }
+  ++found_violations;
+  const double s = result.first_violation;
+  CHECK(result.margin < 0.0);
+  CHECK(result.clean_until <= s);
+  CHECK(s - result.clean_until <= 1e-9);
+  // The reported pose violates the reported constraint (up to rounding of the two checks).
+  const Constraint there = model.check_constraints(move.at(s));
+  if (there == Constraint::None) {
+    CHECK(std::abs(result.margin) < 1e-9);
+  } else if (std::abs(s - reference) < 1e-8) {
+    CHECK(there == constraint_of(result.reason));
+  }
+  if (!std::isnan(reference)) {
+    // Never later than the reference; earlier only where sampling missed a window (checked above).
+    CHECK(s <= reference + 1e-9);
+    if (s < reference - 1e-8) MESSAGE("certified search found a window before the sampled one at s = " << s);
+  }
+  // Everything before the violation is feasible on a dense grid.
+  for (int k = 0; k < 200; ++k) {
+    const double t = result.clean_until * k / 200.0;
+    CHECK(model.check_constraints(move.at(t)) == Constraint::None);
+  }
+}
+
+template <class Model, class Make>
+void random_moves(Make make, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int moves = sample_count(24);
+  int violations = 0, done = 0;
+  for (int attempt = 0; done < moves && attempt < 20 * moves; ++attempt) {
+    const Model model = make(rng);
+    const Pose home = model.home_pose();
+    if (model.check_constraints(home) != Constraint::None) continue;
+    const double size = model.characteristic_length();
+    const Pose T_from = random_pose_near(rng, home, 0.1 * size, 0.1);
+    if (model.check_constraints(T_from) != Constraint::None) continue;
+    const Pose T_to = random_pose_near(rng, home, 0.5 * size, 0.5);
+    const Vector3d pivot = done % 2 ? Vector3d(Vector3d(unit(rng), unit(rng), unit(rng)) * 0.5 * size) : Vector3d(Vector3d::Zero());
+    compare_with_reference(model, T_from, T_to, pivot, violations);
+    ++done;
+  }
+  CHECK(done == moves);
+  CHECK(violations > 0);           // the random moves exercise violations ...
+  CHECK(violations < done);        // ... and feasible moves
+}
+
+/// Stewart with one leg k clearly the shortest, a line through the pose perpendicular to strut k:
+/// along it q_k(d)^2 = q_k^2 + d^2 is smallest at d = 0, and the other legs stay longer.
+struct ShortLegLine {
+  StewartParameters params;
+  Pose centre;
+  Vector3d direction;
+  double q0 = 0.0, half_travel = 0.0;
+  int leg = 0;
+};
+
+ShortLegLine short_leg_line() {
+  ShortLegLine line;
+  line.params.min_length = 30.0;
+  line.params.max_length = 120.0;
+  line.params.alpha = 0.5;  // distinct base joints: leg 0 alone is the shortest
+  line.params.beta = 0.3;
+  const StewartPlatform probe = StewartPlatform::from_parameters(line.params);
+  Pose T = probe.home_pose();
+  // Shift towards base anchor 0: strut 0 becomes the shortest.
+  T.translation.head<2>() += 0.3 * probe.base_anchors().col(0).head<2>();
+  LegVector q;
+  Anchors w;
+  probe.inverse_kinematics(T, q, w);
+  int k = 0;
+  q.minCoeff(&k);
+  LegVector others = q;
+  others[k] = 1e300;
+  const double gap = others.minCoeff() - q[k];
+  REQUIRE(gap > 0.5);
+  line.centre = T;
+  line.leg = k;
+  line.direction = w.col(k).cross(Vector3d::UnitZ()).normalized();
+  line.q0 = q[k];
+  line.half_travel = 0.25 * gap;
+  return line;
+}
+
+}  // namespace
+
+TEST_CASE("validate_move agrees with dense sampling on random Stewart platforms and moves") {
+  random_moves<StewartPlatform>([](std::mt19937_64& rng) { return random_stewart(rng); }, 1601);
+}
+
+TEST_CASE("validate_move agrees with dense sampling on random guideway hexapods and moves") {
+  random_moves<GuidewayHexapod>([](std::mt19937_64& rng) { return random_guideway(rng); }, 1602);
+}
+
+TEST_CASE("a violation window 1e-3 of the move wide is found, a clearance of 1e-6 passes") {
+  const ShortLegLine line = short_leg_line();
+  Pose from = line.centre, to = line.centre;
+  from.translation -= line.half_travel * line.direction;
+  to.translation += line.half_travel * line.direction;
+  const double size = StewartPlatform::from_parameters(line.params).characteristic_length();
+  // Window |d| < w, w = 1e-3 of the move's length 2 D / 2: q_0(w)^2 = q_0^2 + w^2 = min_length^2.
+  const double w = 1e-3 * line.half_travel;
+  for (const double width_factor : {1.0, 0.1}) {  // 1e-3 and 1e-4 of the move
+    StewartParameters p = line.params;
+    p.min_length = std::sqrt(line.q0 * line.q0 + width_factor * width_factor * w * w);
+    const StewartPlatform model = StewartPlatform::from_parameters(p);
+    // Sampling at 1/499 of the move steps over the window.
+    const StraightMove move = StraightMove::between(from, to, Vector3d::Zero());
+    CHECK(std::isnan(sampled_first_violation(model, move, 499)));
+    const MoveValidation r = validate_move(model, from, to);
+    MESSAGE("window " << width_factor * 1e-3 << ": " << r.evaluations << " evaluations, clean until " << r.clean_until);
+    REQUIRE(r.status == Status::Ok);
+    CHECK_FALSE(r.feasible);
+    CHECK(r.reason == MoveLimit::MinStroke);
+    CHECK(r.leg == line.leg);
+    const double exact = 0.5 - 0.5 * width_factor * w / line.half_travel;  // where q_k = min_length first
+    // q_k is known to rounding (~1e-14 q) and crosses min_length with slope dq/ds = 2 D w' / q there:
+    // the crossing is defined to 1e-9 in s plus that rounding over the slope.
+    const double slope = 2.0 * line.half_travel * width_factor * w / line.q0;
+    const double located = 1.1e-9 + 64.0 * 2.2e-16 * line.q0 / slope;
+    CHECK(r.first_violation >= exact - located);
+    CHECK(r.first_violation <= exact + located);
+    // The evaluation cap: the same move with 10 evaluations is undecided, never feasible.
+    MoveOptions capped;
+    capped.max_evaluations = 10;
+    const MoveValidation u = validate_move(model, from, to, capped);
+    CHECK(u.status == Status::MaxIterations);
+    CHECK(u.reason == MoveLimit::Undecided);
+    CHECK_FALSE(u.feasible);
+    CHECK(u.clean_until < exact);
+  }
+  StewartParameters p = line.params;
+  p.min_length = line.q0 - 1e-6 * size;  // clears the limit by 1e-6 of the platform size
+  const StewartPlatform model = StewartPlatform::from_parameters(p);
+  const MoveValidation r = validate_move(model, from, to);
+  CHECK(r.status == Status::Ok);
+  CHECK(r.feasible);
+  CHECK(r.evaluations < 20000);
+  MESSAGE("clearance 1e-6: " << r.evaluations << " evaluations");
+}
+
+TEST_CASE("rotation about a pivot, workspace box and sigma_min margin") {
+  const StewartPlatform model = StewartPlatform::paper_type1();
+  const Pose home = model.home_pose();
+  MoveOptions options;
+  options.pivot = Vector3d(10.0, 0.0, 0.0);
+  // The pivot stays put along a pure rotation about it.
+  const Pose turned = rotate_about(home, so3_exp(Vector3d(0.0, 0.0, 0.6)), home.transform(options.pivot));
+  const StraightMove move = StraightMove::between(home, turned, options.pivot);
+  for (double s : {0.0, 0.3, 1.0}) CHECK((move.at(s).transform(options.pivot) - home.transform(options.pivot)).norm() < 1e-12);
+  // Workspace: a box on the pivot point, crossed half-way along a translation.
+  Pose up = home;
+  up.translation.z() += 10.0;
+  options.pivot.setZero();
+  options.workspace_max.z() = home.translation.z() + 5.0;
+  MoveValidation r = validate_move(model, home, up, options);
+  CHECK_FALSE(r.feasible);
+  CHECK(r.reason == MoveLimit::Workspace);
+  CHECK(r.leg == 2);
+  CHECK(r.first_violation == doctest::Approx(0.5).epsilon(1e-8));
+  // sigma_min: a margin above the home value fails at s = 0, one below passes a small move.
+  options = MoveOptions{};
+  Matrix6d J;
+  model.jacobian(home, J);
+  const double sigma = kinematic_metrics(J, model.characteristic_length()).sigma_min;
+  options.min_sigma = 1.01 * sigma;
+  r = validate_move(model, home, home, options);
+  CHECK(r.reason == MoveLimit::SigmaMin);
+  CHECK(r.first_violation == 0.0);
+  options.min_sigma = 0.5 * sigma;
+  Pose near = home;
+  near.translation.x() += 1.0;
+  r = validate_move(model, home, near, options);
+  CHECK(r.feasible);
+}
+
+TEST_CASE("bad inputs and the evaluation cap") {
+  const StewartPlatform model = StewartPlatform::paper_type1();
+  const Pose home = model.home_pose();
+  Pose bad = home;
+  bad.translation.x() = std::nan("");
+  MoveValidation r = validate_move(model, home, bad);
+  CHECK(r.status == Status::InvalidInput);
+  CHECK(r.reason == MoveLimit::InvalidPose);
+  CHECK_FALSE(r.feasible);
+  MoveOptions options;
+  options.tolerance = 0.0;
+  CHECK(validate_move(model, home, home, options).status == Status::InvalidInput);
+  options = MoveOptions{};
+  options.workspace_min.x() = 1.0;
+  options.workspace_max.x() = 0.0;
+  CHECK(validate_move(model, home, home, options).status == Status::InvalidInput);
+  // The start infeasible: violation at s = 0.
+  Pose low = home;
+  low.translation.z() = 1.0;
+  r = validate_move(model, low, home);
+  CHECK(r.first_violation == 0.0);
+  CHECK(r.reason == MoveLimit::MinStroke);
+}
