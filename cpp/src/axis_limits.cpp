@@ -55,6 +55,7 @@ AxisLimits limits_of(const Model& model, const Pose& T, const MoveOptions& optio
   out.limits.setConstant(kNaN);
   for (auto& r : out.reason) r = {MoveLimit::None, MoveLimit::None};
   for (auto& l : out.leg) l = {-1, -1};
+  for (auto& e : out.evaluations) e = {0, 0};
   if (!T.is_finite() || rotation_defect(T.rotation) > 1e-6 || !std::isfinite(options.tolerance) || !(options.tolerance > 0.0)) {
     out.reason[0][0] = MoveLimit::InvalidPose;
     return out;
@@ -97,6 +98,7 @@ AxisLimits limits_of(const Model& model, const Pose& T, const MoveOptions& optio
       MoveOptions ray = options;
       ray.tolerance = range > 0.0 ? std::max(1e-15, options.tolerance / range) : 1.0;
       const MoveValidation r = validate_move(model, move, ray);
+      out.evaluations[axis][side] = r.evaluations;
       double travel = range;
       if (r.status == Status::MaxIterations) {
         out.status = Status::MaxIterations;

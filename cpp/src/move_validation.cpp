@@ -58,13 +58,17 @@ constexpr int kMaxMargins = 56;
 constexpr int kMaxDepth = 64;
 constexpr int kPairs = 15;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBranchFloor = 1e-9;  // GuidewayHexapod::jacobian's SingularJacobian threshold on |w.d|
 
 struct Sample {
   double s = 0.0;
   std::array<double, kMaxMargins> m{};
   /// Stewart: strut lengths; guideway: distance of each platform joint from its guideway line.
   LegVector aux = LegVector::Zero();
-};
+  /// Guideway with min_sigma: sigma_min of K = diag(|w.d|) J (rows [w, (R p) x w]), a lower bound of
+  /// sigma_min(J) that stays smooth where a strut turns perpendicular to its guideway.
+  double sigma_k = 0.0;
+}; 
 
 struct Slot {
   MoveLimit reason = MoveLimit::None;
@@ -159,7 +163,9 @@ class Engine {
         const double along = u.dot(directions_.col(i));
         out.aux[i] = (u - along * directions_.col(i)).norm();
         const double travel = slider[i] * model_.guide_lengths()[i];
-        out.m[i] = (l - out.aux[i]) * (l + out.aux[i]);  // l^2 - perp^2: smooth in s
+        // l^2 - perp^2 = (l w.d)^2, smooth in s; below the model's singular threshold |w.d| < 1e-9 the
+        // two slider roots have merged (the Jacobian does not exist): a branch ambiguity.
+        out.m[i] = (l - out.aux[i]) * (l + out.aux[i]) - kBranchFloor * kBranchFloor * l * l;
         out.m[6 + i] = travel;
         out.m[12 + i] = model_.guide_lengths()[i] - travel;
       }
@@ -200,8 +206,18 @@ class Engine {
     out.m[kSigma] = kInf;
     if (slots_[kSigma].active) {
       Matrix6d J;
-      const double sigma = model_.jacobian(T, J) == Status::Ok ? kinematic_metrics(J, length_scale_).sigma_min : 0.0;
+      const bool ok = model_.jacobian(T, J) == Status::Ok;
+      const double sigma = ok ? kinematic_metrics(J, length_scale_).sigma_min : 0.0;
       out.m[kSigma] = (std::isfinite(sigma) ? sigma : 0.0) - options_.min_sigma;
+      if constexpr (kGuideway) {
+        out.sigma_k = 0.0;
+        if (ok) {
+          const double l = g.strut_length;
+          for (int i = 0; i < kNumLegs; ++i) J.row(i) *= std::sqrt(std::max(0.0, (l - out.aux[i]) * (l + out.aux[i]))) / l;
+          const double sigma_k = kinematic_metrics(J, length_scale_).sigma_min;
+          out.sigma_k = std::isfinite(sigma_k) ? sigma_k : 0.0;
+        }
+      }
     }
     const Vector3d c = move_.pivot_start + s * move_.pivot_travel;
     for (int a = 0; a < 3; ++a) {
@@ -294,6 +310,11 @@ class Engine {
         K = distance_low > 0.0 ? L * L / distance_low + P2[sl.leg] + P2[sl.other] : kInf;
       } else if (j == kSigma) {
         L = sigma_rate(W, g_low);  // first order only (docs/controller.md)
+        if constexpr (kGuideway) {
+          // sigma_min(J) >= sigma_min(K) / max |w.d| >= sigma_min(K): proving K's margin suffices.
+          const double floor = relaxed ? -eps_[j] : 0.0;
+          if (0.5 * (a.sigma_k + b.sigma_k - sigma_rate_k(W) * h) - options_.min_sigma > floor) continue;
+        }
       } else {
         L = std::abs(move_.pivot_travel[sl.leg]);
         K = 0.0;
@@ -309,6 +330,16 @@ class Engine {
   bool any_active() const noexcept { return any_active_; }
 
  private:
+  /// Bound on ||dK/ds||_F for K = rows [w, (R p) x w / Lc] (the Stewart form of the rows).
+  double sigma_rate_k(const LegVector& W) const noexcept {
+    double sum = 0.0;
+    for (int i = 0; i < kNumLegs; ++i) {
+      const double rot = (omega_ * radius_[i] + radius_[i] * W[i]) / length_scale_;
+      sum += W[i] * W[i] + rot * rot;
+    }
+    return std::sqrt(sum);
+  }
+
   /// Bound on ||dJ/ds||_F >= ||dJ/ds||_2 >= |d sigma_min/ds| (Weyl), J with normalised rotational columns.
   double sigma_rate(const LegVector& W, const LegVector& g_low) const noexcept {
     double sum = 0.0;

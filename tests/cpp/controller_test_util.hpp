@@ -27,7 +27,7 @@ inline StewartPlatform random_stewart(std::mt19937_64& rng) {
   p.min_length = q.mean() * (0.8 + 0.15 * u(rng));
   p.max_length = q.mean() * (1.05 + 0.2 * u(rng));
   p.joint_half_angle = 0.8 + 0.4 * u(rng);
-  p.strut_diameter = 4.0 * u(rng);
+  p.strut_diameter = 14.0 * u(rng);  // thick enough that struts collide in some moves
   return StewartPlatform::from_parameters(p);
 }
 
@@ -40,7 +40,7 @@ inline GuidewayHexapod random_guideway(std::mt19937_64& rng) {
   p.height = 10.0 + 20.0 * u(rng);
   p.platform_radius = 20.0 + 15.0 * u(rng);
   p.joint_half_angle = 1.0 + 0.4 * u(rng);
-  p.strut_diameter = 2.0 * u(rng);
+  p.strut_diameter = 8.0 * u(rng);
   return GuidewayHexapod::from_parameters(p);
 }
 

@@ -2,7 +2,9 @@
 // refinement) on random geometries and moves of both types; narrow violation windows; clearances.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
+#include <string>
 #include <random>
 
 #include "controller_test_util.hpp"
@@ -21,7 +23,7 @@ constexpr int kReferenceSamples = 2000;
 /// violation that sampling missed, the pose there must really violate a constraint.
 template <class Model>
 void compare_with_reference(const Model& model, const Pose& T_from, const Pose& T_to, const Vector3d& pivot,
-                            int& found_violations) {
+                            int& found_violations, std::array<int, 16>& reasons) {
   MoveOptions options;
   options.pivot = pivot;
   const MoveValidation result = validate_move(model, T_from, T_to, options);
@@ -35,6 +37,7 @@ void compare_with_reference(const Model& model, const Pose& T_from, const Pose& 
     return;
   }
   ++found_violations;
+  ++reasons[static_cast<int>(result.reason)];
   const double s = result.first_violation;
   CHECK(result.margin < 0.0);
   CHECK(result.clean_until <= s);
@@ -64,6 +67,7 @@ void random_moves(Make make, uint64_t seed) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const int moves = sample_count(24);
   int violations = 0, done = 0;
+  std::array<int, 16> reasons{};
   for (int attempt = 0; done < moves && attempt < 20 * moves; ++attempt) {
     const Model model = make(rng);
     const Pose home = model.home_pose();
@@ -71,12 +75,17 @@ void random_moves(Make make, uint64_t seed) {
     const double size = model.characteristic_length();
     const Pose T_from = random_pose_near(rng, home, 0.1 * size, 0.1);
     if (model.check_constraints(T_from) != Constraint::None) continue;
-    const Pose T_to = random_pose_near(rng, home, 0.5 * size, 0.5);
+    const double reach = 0.15 + 0.35 * (0.5 + 0.5 * unit(rng));
+    const Pose T_to = random_pose_near(rng, home, reach * size, reach);
     const Vector3d pivot = done % 2 ? Vector3d(Vector3d(unit(rng), unit(rng), unit(rng)) * 0.5 * size) : Vector3d(Vector3d::Zero());
-    compare_with_reference(model, T_from, T_to, pivot, violations);
+    compare_with_reference(model, T_from, T_to, pivot, violations, reasons);
     ++done;
   }
   CHECK(done == moves);
+  std::string tally;
+  for (int r = 1; r < 16; ++r)
+    if (reasons[r]) tally += std::string(" ") + to_string(static_cast<MoveLimit>(r)) + "=" + std::to_string(reasons[r]);
+  MESSAGE(done << " moves, " << violations << " infeasible:" << tally);
   CHECK(violations > 0);           // the random moves exercise violations ...
   CHECK(violations < done);        // ... and feasible moves
 }
@@ -126,6 +135,61 @@ TEST_CASE("validate_move agrees with dense sampling on random Stewart platforms 
 
 TEST_CASE("validate_move agrees with dense sampling on random guideway hexapods and moves") {
   random_moves<GuidewayHexapod>([](std::mt19937_64& rng) { return random_guideway(rng); }, 1602);
+}
+
+/// Home turned by 1.5 rad about z: the two struts of each base pair cross (seen from above), so their
+/// distance is smallest between the joints and changes along moves.
+template <class Model>
+Pose start_pose(const Model& model) {
+  Pose T = model.home_pose();
+  T.rotation = so3_exp(Vector3d(0.0, 0.0, 1.5));
+  return T;
+}
+
+TEST_CASE("collisions and joint cones near their limits against dense sampling (both types)") {
+  // Struts as thick as 0.97 of their smallest distance at home, cones 2 % wider than at home:
+  // small random moves then cross these limits often.
+  std::mt19937_64 rng(1604);
+  const int moves = sample_count(24);
+  auto run = [&](auto make) {
+    int violations = 0;
+    std::array<int, 16> reasons{};
+    for (int k = 0; k < moves; ++k) {
+      // Odd moves: cones only; even moves: thick struts only.
+      const auto model = make(k % 2 ? 0.0 : kNoJointLimit, k % 2 ? 0.0 : 1.0);
+      const Pose home = start_pose(model);
+      const double size = model.characteristic_length();
+      const Pose T_to = random_pose_near(rng, home, 0.15 * size, 0.15);
+      compare_with_reference(model, home, T_to, Vector3d::Zero(), violations, reasons);
+    }
+    std::string tally;
+    for (int r = 1; r < 16; ++r)
+      if (reasons[r]) tally += std::string(" ") + to_string(static_cast<MoveLimit>(r)) + "=" + std::to_string(reasons[r]);
+    MESSAGE(moves << " moves, " << violations << " infeasible:" << tally);
+    CHECK(reasons[static_cast<int>(MoveLimit::Collision)] > 0);
+  };
+  // cone = 0: set from the home pose (2 % wider); diameter = 1: set from the home pose (0.97).
+  auto stewart = [](double cone, double diameter) {
+    StewartParameters p;
+    p.alpha = 0.3;
+    p.beta = 0.8;
+    p.min_length = 30.0;
+    p.max_length = 120.0;
+    StewartPlatform plain = StewartPlatform::from_parameters(p);
+    const Pose home = start_pose(plain);
+    const Anchors upper = (home.rotation * plain.platform_anchors()).colwise() + home.translation;
+    double distance = 1e300, angle = 0.0;
+    for (int i = 0; i < kNumLegs; ++i) {
+      const Vector3d strut = upper.col(i) - plain.base_anchors().col(i);
+      angle = std::max(angle, std::acos(strut.z() / strut.norm()));
+      for (int j = i + 1; j < kNumLegs; ++j)
+        distance = std::min(distance, detail::segment_distance(plain.base_anchors().col(i), upper.col(i), plain.base_anchors().col(j), upper.col(j)));
+    }
+    p.joint_half_angle = cone == 0.0 ? 1.02 * angle : cone;
+    p.strut_diameter = diameter == 1.0 ? 0.97 * distance : diameter;
+    return StewartPlatform::from_parameters(p);
+  };
+  run(stewart);
 }
 
 TEST_CASE("a violation window 1e-3 of the move wide is found, a clearance of 1e-6 passes") {
