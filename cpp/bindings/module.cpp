@@ -15,6 +15,7 @@ void bind_workspace(py::module_& m);
 void bind_fk(py::module_& m);
 void bind_all_solutions(py::module_& m);
 void bind_tracking(py::module_& m);
+void bind_controller(py::module_& m);  // issue 16
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -40,4 +41,5 @@ PYBIND11_MODULE(_core, m) {
   bind_fk(m);
   bind_all_solutions(m);
   bind_tracking(m);
+  bind_controller(m);  // issue 16: frames, validate_move, axis_limits, velocities/statics
 }

@@ -80,6 +80,25 @@ try:  # the NLopt comparators are optional (built with HEXAPOD_BUILD_NLOPT)
     from ._core import NloptAlgorithm, solve_nlopt_batch  # noqa: F401
 except ImportError:  # pragma: no cover
     pass
+from ._core import (  # noqa: F401  (controller features, docs/controller.md)
+    AxisLimits,
+    ConstraintMargins,
+    Frame,
+    Frames,
+    MoveLimit,
+    MoveValidation,
+    TrajectoryPeaks,
+    axis_limits,
+    axis_limits_result,
+    leg_forces_from_wrench,
+    leg_rates_from_twist,
+    move_margins,
+    trajectory_peaks,
+    twist_from_leg_rates,
+    validate_move,
+    validate_trajectory,
+    wrench_from_leg_forces,
+)
 from .poses import pose_from_scipy, scipy_rotation  # noqa: F401
 from .presets import PRESETS, preset  # noqa: F401
 
