@@ -178,3 +178,11 @@ def test_cli_errors_are_one_line(argv, capsys):
     assert exit_info.value.code == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "error" in err and "Traceback" not in err
+
+
+def test_docs_figure(tmp_path):
+    pytest.importorskip("matplotlib")
+    from hexapod.controller_plot import controller_figure
+
+    path = controller_figure(tmp_path / "controller.png")
+    assert path.stat().st_size > 10_000
