@@ -27,6 +27,7 @@ void compare_with_reference(const Model& model, const Pose& T_from, const Pose& 
   MoveOptions options;
   options.pivot = pivot;
   const MoveValidation result = validate_move(model, T_from, T_to, options);
+  reasons[0] = std::max(reasons[0], result.evaluations);  // slot 0 (None) holds the most evaluations
   REQUIRE(result.status == Status::Ok);
   const StraightMove move = StraightMove::between(T_from, T_to, pivot);
   const double reference = sampled_first_violation(model, move, kReferenceSamples);
@@ -85,7 +86,7 @@ void random_moves(Make make, uint64_t seed) {
   std::string tally;
   for (int r = 1; r < 16; ++r)
     if (reasons[r]) tally += std::string(" ") + to_string(static_cast<MoveLimit>(r)) + "=" + std::to_string(reasons[r]);
-  MESSAGE(done << " moves, " << violations << " infeasible:" << tally);
+  MESSAGE(done << " moves, " << violations << " infeasible:" << tally << "; at most " << reasons[0] << " evaluations");
   CHECK(violations > 0);           // the random moves exercise violations ...
   CHECK(violations < done);        // ... and feasible moves
 }
@@ -165,7 +166,7 @@ TEST_CASE("collisions and joint cones near their limits against dense sampling (
     std::string tally;
     for (int r = 1; r < 16; ++r)
       if (reasons[r]) tally += std::string(" ") + to_string(static_cast<MoveLimit>(r)) + "=" + std::to_string(reasons[r]);
-    MESSAGE(moves << " moves, " << violations << " infeasible:" << tally);
+    MESSAGE(moves << " moves, " << violations << " infeasible:" << tally << "; at most " << reasons[0] << " evaluations");
     CHECK(reasons[static_cast<int>(MoveLimit::Collision)] > 0);
   };
   // cone = 0: set from the home pose (2 % wider); diameter = 1: set from the home pose (0.97).
