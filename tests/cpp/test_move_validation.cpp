@@ -193,6 +193,55 @@ TEST_CASE("collisions and joint cones near their limits against dense sampling (
   run(stewart);
 }
 
+TEST_CASE("the sigma_min margin against dense sampling of sigma_min (both types)") {
+  std::mt19937_64 rng(1605);
+  const int moves = sample_count(16);
+  auto run = [&](auto make) {
+    int violations = 0, sigma_hits = 0;
+    for (int k = 0; k < moves; ++k) {
+      const auto model = make(rng);
+      const Pose home = model.home_pose();
+      if (model.check_constraints(home) != Constraint::None) continue;
+      const double Lc = model.characteristic_length();
+      auto sigma = [&](const Pose& T) {
+        Matrix6d J;
+        return model.jacobian(T, J) == Status::Ok ? kinematic_metrics(J, Lc).sigma_min : 0.0;
+      };
+      MoveOptions options;
+      options.min_sigma = 0.97 * sigma(home);
+      const Pose T_to = random_pose_near(rng, home, 0.4 * Lc, 0.4);
+      const MoveValidation r = validate_move(model, home, T_to, options);
+      REQUIRE(r.status == Status::Ok);
+      const StraightMove move = StraightMove::between(home, T_to, Vector3d::Zero());
+      auto bad = [&](double s) {
+        const Pose T = move.at(s);
+        return model.check_constraints(T) != Constraint::None || sigma(T) < options.min_sigma;
+      };
+      double reference = std::nan("");
+      for (int i = 1; i <= kReferenceSamples && std::isnan(reference); ++i) {
+        double lo = double(i - 1) / kReferenceSamples, hi = double(i) / kReferenceSamples;
+        if (!bad(hi)) continue;
+        while (hi - lo > 1e-13) ((bad(0.5 * (lo + hi))) ? hi : lo) = 0.5 * (lo + hi);
+        reference = hi;
+      }
+      if (r.feasible) {
+        CHECK(std::isnan(reference));
+        continue;
+      }
+      ++violations;
+      sigma_hits += r.reason == MoveLimit::SigmaMin;
+      CHECK(r.margin < 0.0);
+      if (!std::isnan(reference)) CHECK(r.first_violation <= reference + 1e-9);
+      for (int i = 0; i < 200; ++i) CHECK_FALSE(bad(r.clean_until * i / 200.0));
+      if (!bad(r.first_violation)) CHECK(std::abs(r.margin) < 1e-9);
+    }
+    MESSAGE(moves << " moves, " << violations << " infeasible, " << sigma_hits << " by sigma_min");
+    CHECK(sigma_hits > 0);
+  };
+  run([](std::mt19937_64& g) { return random_stewart(g); });
+  run([](std::mt19937_64& g) { return random_guideway(g); });
+}
+
 TEST_CASE("a violation window 1e-3 of the move wide is found, a clearance of 1e-6 passes") {
   const ShortLegLine line = short_leg_line();
   Pose from = line.centre, to = line.centre;
@@ -297,4 +346,57 @@ TEST_CASE("bad inputs and the evaluation cap") {
   r = validate_move(model, low, home);
   CHECK(r.first_violation == 0.0);
   CHECK(r.reason == MoveLimit::MinStroke);
+}
+
+TEST_CASE("guideway: a slider window 1e-3 of the move wide is found, a clearance of 1e-6 passes") {
+  // Along a line through home perpendicular to the gradient of slider 0's travel u_0, u_0 has a local
+  // minimum at home (u_0(d) = u_0 + c d^2 / 2). Moving guideway 0's start towards the slider by
+  // u_0 + depth makes the minimum-travel limit fail only where c d^2 / 2 < depth.
+  const GuidewayHexapod base = GuidewayHexapod::paper_type2();
+  const Pose home = base.home_pose();
+  auto travel = [](const GuidewayHexapod& model, const Pose& T) {
+    LegVector s;
+    model.inverse_kinematics(T, s);
+    return s[0] * model.guide_lengths()[0];
+  };
+  Matrix6d J;
+  REQUIRE(base.jacobian(home, J) == Status::Ok);
+  const Vector3d gradient = J.row(0).head<3>().transpose();
+  const double half_travel = 1.0, u0 = travel(base, home);
+  Vector3d direction = Vector3d::Zero();
+  double curvature = 0.0;
+  for (const Vector3d& axis : {Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY()}) {
+    const Vector3d e = gradient.cross(axis).normalized();
+    Pose plus = home, minus = home;
+    plus.translation += 0.1 * e;
+    minus.translation -= 0.1 * e;
+    const double c = (travel(base, plus) + travel(base, minus) - 2.0 * u0) / 0.01;
+    if (c > curvature) curvature = c, direction = e;
+  }
+  REQUIRE(curvature > 1e-3);
+  Pose from = home, to = home;
+  from.translation -= half_travel * direction;
+  to.translation += half_travel * direction;
+  const Vector3d rail = (base.geometry().guide_end.col(0) - base.geometry().guide_start.col(0)).normalized();
+  auto shortened = [&](double shift) {
+    GuidewayGeometry g = base.geometry();
+    g.guide_start.col(0) += shift * rail;
+    return GuidewayHexapod(g);
+  };
+  const double w = 1e-3 * half_travel;  // window |d| < w: 1e-3 of the move (length 2 D) wide
+  const GuidewayHexapod narrow = shortened(u0 + 0.5 * curvature * w * w);
+  CHECK(std::isnan(sampled_first_violation(narrow, StraightMove::between(from, to, Vector3d::Zero()), 499)));
+  const MoveValidation r = validate_move(narrow, from, to);
+  MESSAGE("guideway window 1e-3: " << r.evaluations << " evaluations, first violation " << r.first_violation);
+  REQUIRE(r.status == Status::Ok);
+  CHECK_FALSE(r.feasible);
+  CHECK(r.reason == MoveLimit::MinSlider);
+  CHECK(r.leg == 0);
+  CHECK(r.first_violation > 0.4994);  // 0.4995 up to the curvature's finite-difference estimate
+  CHECK(r.first_violation < 0.5);
+  const GuidewayHexapod clear = shortened(u0 - 1e-6 * base.characteristic_length());
+  const MoveValidation c = validate_move(clear, from, to);
+  MESSAGE("guideway clearance 1e-6: " << c.evaluations << " evaluations");
+  CHECK(c.status == Status::Ok);
+  CHECK(c.feasible);
 }
