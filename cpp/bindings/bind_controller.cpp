@@ -111,6 +111,22 @@ std::vector<double> times_arg(const py::handle& object, size_t count) {
   return std::vector<double>(a.data(), a.data() + count);
 }
 
+/// Applies f to one pose (4,4) or a batch (N,4,4) / (N,6); returns (4,4) or (N,4,4).
+template <class F>
+py::array_t<double> map_poses(const py::handle& object, const char* name, F&& f) {
+  const PoseBatch batch = pose_batch(object, name);
+  std::vector<py::ssize_t> shape = batch_shape(batch, {4, 4});
+  py::array_t<double> out(shape);
+  double* data = out.mutable_data();
+  for (py::ssize_t k = 0; k < batch.count; ++k) {
+    Pose T;
+    if (!batch.read(k, T)) throw_bad_pose(name, k, batch.single);
+    const Eigen::Matrix4d M = f(T).matrix();
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(data + 16 * k) = M;
+  }
+  return out;
+}
+
 Frame frame_arg(const std::string& name) {
   if (name == "base") return Frame::Base;
   if (name == "user") return Frame::User;
@@ -308,13 +324,15 @@ void bind_controller(py::module_& m) {
         const Vector3d p = f.pivot_in_base(pose_arg(T, "T_base_platform"));
         return py::array_t<double>(3, p.data());
       }, py::arg("T_base_platform"))
-      .def("platform_from_user_tool", [](const Frames& f, const py::handle& T) { return pose_to_array(f.platform_from_user_tool(pose_arg(T, "T_user_tool"))); },
-           py::arg("T_user_tool"), "The model pose for a tool pose in the user frame.")
-      .def("user_tool_from_platform", [](const Frames& f, const py::handle& T) { return pose_to_array(f.user_tool_from_platform(pose_arg(T, "T_base_platform"))); },
+      .def("platform_from_user_tool", [](const Frames& f, const py::handle& T) { return map_poses(T, "T_user_tool", [&](const Pose& P) { return f.platform_from_user_tool(P); }); },
+           py::arg("T_user_tool"),
+           "The model pose for a tool pose in the user frame; (4,4) or a batch (N,4,4): feed it to inverse_kinematics,\n"
+           "the FK solvers' initial guesses or the trackers, and convert their poses back with user_tool_from_platform.")
+      .def("user_tool_from_platform", [](const Frames& f, const py::handle& T) { return map_poses(T, "T_base_platform", [&](const Pose& P) { return f.user_tool_from_platform(P); }); },
            py::arg("T_base_platform"))
-      .def("base_tool_from_platform", [](const Frames& f, const py::handle& T) { return pose_to_array(f.base_tool_from_platform(pose_arg(T, "T_base_platform"))); },
+      .def("base_tool_from_platform", [](const Frames& f, const py::handle& T) { return map_poses(T, "T_base_platform", [&](const Pose& P) { return f.base_tool_from_platform(P); }); },
            py::arg("T_base_platform"))
-      .def("platform_from_base_tool", [](const Frames& f, const py::handle& T) { return pose_to_array(f.platform_from_base_tool(pose_arg(T, "T_base_tool"))); },
+      .def("platform_from_base_tool", [](const Frames& f, const py::handle& T) { return map_poses(T, "T_base_tool", [&](const Pose& P) { return f.platform_from_base_tool(P); }); },
            py::arg("T_base_tool"))
       .def("displace", [](const Frames& f, const py::handle& T, const py::handle& delta, const std::string& frame) {
              return pose_to_array(f.displace(pose_arg(T, "T_base_platform"), pose_arg(delta, "delta"), frame_arg(frame)));

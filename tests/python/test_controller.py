@@ -186,3 +186,16 @@ def test_docs_figure(tmp_path):
 
     path = controller_figure(tmp_path / "controller.png")
     assert path.stat().st_size > 10_000
+
+
+def test_frames_batches_feed_ik_and_fk(stewart):
+    frames = hx.Frames(T_base_user=hx.pose_from_xyz_rpy([0.0, 0.0, 60.0, 0.0, 0.0, 0.2]),
+                       T_platform_tool=hx.pose_from_xyz_rpy([0.0, 0.0, 4.0, 0.0, 0.0, 0.0]))
+    targets = np.array([hx.pose_from_xyz_rpy([0.5 * k, 0.0, 0.0, 0.0, 0.01 * k, 0.0]) for k in range(5)])
+    platform = frames.platform_from_user_tool(targets)          # (5, 4, 4)
+    assert platform.shape == (5, 4, 4)
+    lengths = stewart.inverse_kinematics(platform)              # IK of tool poses given in the user frame
+    back = frames.user_tool_from_platform(platform)
+    np.testing.assert_allclose(back, targets, atol=1e-12)
+    fk = hx.forward_kinematics(stewart, lengths[3], platform[2])
+    np.testing.assert_allclose(frames.user_tool_from_platform(fk.pose), targets[3], atol=1e-9)

@@ -93,7 +93,7 @@ struct StraightMove {
 };
 
 /// Certified validation of the straight move T_from -> T_to (stroke, joint cones, strut collisions,
-/// workspace box, sigma_min). Uses about 45 KB of stack.
+/// workspace box, sigma_min). Uses about 35 KB of stack (the halving stack of 64 samples).
 /// Real-time safe: no allocation, no exceptions; bounded work (options.max_evaluations).
 MoveValidation validate_move(const StewartPlatform& model, const Pose& T_from, const Pose& T_to,
                              const MoveOptions& options = {}) noexcept;
