@@ -267,7 +267,12 @@ void bind_controller(py::module_& m) {
         py::list rows;
         for (const auto& r : a.leg) rows.append(py::make_tuple(r[0], r[1]));
         return rows;
-      });
+      })
+      .def_property_readonly("other_leg", [](const AxisLimits& a) {
+        py::list rows;
+        for (const auto& r : a.other_leg) rows.append(py::make_tuple(r[0], r[1]));
+        return rows;
+      }, "The second strut of COLLISION ends (else -1).");
 
   auto limits_of = [](const py::handle& model, const py::handle& T, const py::object& pivot, double min_sigma, const py::object& length,
                       const py::object& wmin, const py::object& wmax, double tolerance, int max_evaluations) {

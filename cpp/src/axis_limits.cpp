@@ -55,6 +55,7 @@ AxisLimits limits_of(const Model& model, const Pose& T, const MoveOptions& optio
   out.limits.setConstant(kNaN);
   for (auto& r : out.reason) r = {MoveLimit::None, MoveLimit::None};
   for (auto& l : out.leg) l = {-1, -1};
+  for (auto& l : out.other_leg) l = {-1, -1};
   for (auto& e : out.evaluations) e = {0, 0};
   if (!T.is_finite() || rotation_defect(T.rotation) > 1e-6 || !std::isfinite(options.tolerance) || !(options.tolerance > 0.0)) {
     out.reason[0][0] = MoveLimit::InvalidPose;
@@ -111,6 +112,7 @@ AxisLimits limits_of(const Model& model, const Pose& T, const MoveOptions& optio
                                                                                                    : r.clean_until * range;
         out.reason[axis][side] = r.reason;
         out.leg[axis][side] = r.leg;
+        out.other_leg[axis][side] = r.other_leg;
       }
       if (exact_stroke && travel == range) {
         out.reason[axis][side] = reach.reason;

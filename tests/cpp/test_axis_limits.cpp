@@ -49,6 +49,8 @@ void check_limits(const Model& model, const Pose& T, const Vector3d& pivot) {
       CHECK((model.check_constraints(beyond) != Constraint::None || model.check_constraints(deeper) != Constraint::None));
       CHECK(model.check_constraints(deeper) != Constraint::None);
       CHECK(result.reason[axis][side] != MoveLimit::None);
+      if (result.reason[axis][side] == MoveLimit::Collision) CHECK(result.other_leg[axis][side] > result.leg[axis][side]);
+      else CHECK(result.other_leg[axis][side] == -1);
     }
   }
 }

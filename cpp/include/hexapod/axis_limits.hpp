@@ -28,6 +28,7 @@ struct AxisLimits {
   Status status = Status::InvalidInput;
   std::array<std::array<MoveLimit, 2>, 6> reason{};  ///< what stops each end (None: the search range)
   std::array<std::array<int, 2>, 6> leg{};           ///< the leg of each end's constraint (-1: none)
+  std::array<std::array<int, 2>, 6> other_leg{};     ///< the second strut of a Collision end (else -1)
   std::array<std::array<int, 2>, 6> evaluations{};   ///< poses evaluated by each end's search
 };
 

@@ -41,16 +41,20 @@ def run(args) -> int:
         scale = math.degrees(1.0) if k >= 3 else 1.0
         rows.append({"axis": name, "min": lo * scale, "max": hi * scale,
                      "min_reason": result.reason[k][0].label, "max_reason": result.reason[k][1].label,
-                     "min_leg": result.leg[k][0], "max_leg": result.leg[k][1]})
+                     "min_leg": result.leg[k][0], "max_leg": result.leg[k][1],
+                     "min_other_leg": result.other_leg[k][0], "max_other_leg": result.other_leg[k][1]})
     if args.json:
         print(json.dumps({"limits": rows, "rotation_unit": "deg", "undecided": result.status == _core.Status.MAX_ITERATIONS}))
         return 0
     print(f"{'axis':>4} {'min':>12} {'max':>12}  stopped by (min | max)")
     for row in rows:
         def why(side):
-            leg = row[f"{side}_leg"]
-            reason = row[f"{side}_reason"]
-            return "search range" if reason == "none" else reason + (f" leg {leg}" if leg >= 0 else "")
+            leg, other, reason = row[f"{side}_leg"], row[f"{side}_other_leg"], row[f"{side}_reason"]
+            if reason == "none":
+                return "search range"
+            if other >= 0:
+                return f"{reason} legs {leg}+{other}"
+            return reason + (f" leg {leg}" if leg >= 0 else "")
         unit = "deg" if row["axis"].startswith("r") else ""
         print(f"{row['axis']:>4} {row['min']:>12.6f} {row['max']:>12.6f}  {why('min')} | {why('max')} {unit}".rstrip())
     return 0
