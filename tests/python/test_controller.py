@@ -199,3 +199,12 @@ def test_frames_batches_feed_ik_and_fk(stewart):
     np.testing.assert_allclose(back, targets, atol=1e-12)
     fk = hx.forward_kinematics(stewart, lengths[3], platform[2])
     np.testing.assert_allclose(frames.user_tool_from_platform(fk.pose), targets[3], atol=1e-9)
+
+
+def test_inverse_maps_raise_at_a_singular_pose(stewart):
+    T = stewart.home_pose()
+    T[:3, :3] = hx.pose_from_xyz_rpy([0, 0, 0, 0, 0, np.pi / 2])[:3, :3]  # the 3-3 platform's classic singularity
+    with pytest.raises(hx.HexapodError, match="twist_from_leg_rates: singular_jacobian at this pose"):
+        hx.twist_from_leg_rates(stewart, T, np.ones(6))
+    with pytest.raises(hx.HexapodError, match="leg_forces_from_wrench: singular_jacobian"):
+        hx.leg_forces_from_wrench(stewart, T, np.ones(6))
