@@ -7,11 +7,13 @@
 // the tool origin moves on a line.
 //
 // Certification (docs/controller.md derives every bound): each constraint j has a margin m_j(s)
-// (>= 0 when met) and a bound L_j on |dm_j/ds| valid over the interval being examined. An interval
-// [a, b] is clean when (m_j(a) + m_j(b) - L_j (b - a)) / 2 > 0 for every j; otherwise it is halved.
-// The search runs left to right, so the first violation found is the first one of the move; it is
-// bracketed to `tolerance` in s. No violation between samples can be missed: a violation of depth
-// d > 0 in some interval would need |dm/ds| > L there. Bounded work: at most `max_evaluations`
+// (>= 0 when met), a bound L_j on |dm_j/ds| and a bound K_j on d2m_j/ds2 valid over the interval
+// being examined. An interval [a, b] is clean when, for every j, (m_j(a) + m_j(b) - L_j h) / 2 > 0 or
+// min(m_j(a), m_j(b)) - K_j h^2 / 8 > 0 (h = b - a); otherwise it is halved. The search runs left to
+// right, so the first violation found is the first one of the move; it is bracketed to `tolerance`
+// in s. A violation between samples cannot be missed, except one shallower than the margins'
+// rounding floor (1e-12 of the geometry's size), which intervals narrower than `tolerance` accept
+// as a touch. sigma_min has a first-order bound only. Bounded work: at most `max_evaluations`
 // poses; when the cap is hit the result is undecided (feasible = false, status MaxIterations,
 // clean_until = how far the move is proved clean).
 
