@@ -56,8 +56,9 @@ class Engine {
     cos_platform_ = std::cos(limits.platform_half_angle);
     for (int i = 0; i < kNumLegs; ++i) {
       speed_[i] = move.point_speed_bound(model.platform_anchors().col(i));
-      // d2x/ds2 = R(s) (w x (w x (p - c))): at most |w|^2 |p - c|.
-      accel_[i] = omega_ * omega_ * (model.platform_anchors().col(i) - move.pivot).norm();
+      // d2x/ds2 = R(s) (w x (w x (p - c))): its norm is constant along the move.
+      const Vector3d arm = model.platform_anchors().col(i) - move.pivot;
+      accel_[i] = move.rotation_vector.cross(move.rotation_vector.cross(arm)).norm();
       radius_[i] = model.platform_anchors().col(i).norm();
     }
     if constexpr (kGuideway) {
@@ -98,10 +99,12 @@ class Engine {
       slots_[kBox + 3 + a] = {MoveLimit::Workspace, a, -1, std::isfinite(options.workspace_max[a])};
     }
     for (int j = 0; j < kCount; ++j) any_active_ = any_active_ || slots_[j].active;
-    // Rounding floor of each margin: 1e-12 of the geometry's size (its square for l^2 - perp^2).
+    // Rounding floor of each margin: 1e-12 of the largest coordinate the move reaches (the geometry's
+    // size plus how far the pivot starts, travels and swings the platform; its square for l^2 - perp^2).
     double size = P.cwiseAbs().maxCoeff();
     if constexpr (kGuideway) size = std::max({size, g.strut_length, g.guide_start.cwiseAbs().maxCoeff()});
     else size = std::max(size, g.base_anchors.cwiseAbs().maxCoeff());
+    size += move.pivot_start.norm() + move.pivot_travel.norm() + (1.0 + omega_) * move.pivot.norm();
     for (int j = 0; j < kCount; ++j) eps_[j] = 1e-12 * size;
     if constexpr (kGuideway) for (int i = 0; i < kNumLegs; ++i) eps_[i] = 2e-12 * size * g.strut_length;
     eps_[kSigma] = 1e-12;

@@ -49,8 +49,9 @@ Pose StraightMove::at(double s) const noexcept {
 }
 
 double StraightMove::point_speed_bound(const Vector3d& p) const noexcept {
-  // dx/ds = (c1 - c0) + R(s) (w x (p - c)): its norm is at most |c1 - c0| + |w| |p - c| for every s.
-  return pivot_travel.norm() + rotation_vector.norm() * (p - pivot).norm();
+  // dx/ds = (c1 - c0) + R(s) (w x (p - c)) with w x (p - c) constant in the platform frame: its norm
+  // is at most |c1 - c0| + |w x (p - c)| for every s.
+  return pivot_travel.norm() + rotation_vector.cross(p - pivot).norm();
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include "controller_test_util.hpp"
 #include "hexapod/axis_limits.hpp"
 #include "hexapod/frames.hpp"
+#include "hexapod/presets.hpp"
 
 using namespace hexapod;
 using namespace hexapod::test;
@@ -100,6 +101,19 @@ TEST_CASE("axis_limits on random geometries, poses and pivots (both types)") {
     else run(random_stewart(rng));
   }
   CHECK(done == 2 * cases);
+}
+
+TEST_CASE("axis_limits with a far pivot: the rounding floor follows the coordinates the move reaches") {
+  // A pivot 1e5 sizes away swings the platform by 1e5 per radian: margins carry rounding of that
+  // order, and the search must still decide every end (no evaluation cap).
+  const StewartPlatform model = industrial_hexapod();
+  const Pose T = industrial_home();
+  MoveOptions options;
+  options.pivot = Vector3d(1e5 * model.characteristic_length(), 0.0, 0.0);
+  const AxisLimits result = axis_limits(model, T, options);
+  CHECK(result.status == Status::Ok);
+  for (int axis = 3; axis < 6; ++axis)
+    for (int side = 0; side < 2; ++side) CHECK(result.evaluations[axis][side] < 2000);
 }
 
 TEST_CASE("axis_limits at an infeasible pose and for bad input") {

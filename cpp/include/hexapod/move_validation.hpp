@@ -90,7 +90,7 @@ struct StraightMove {
 
   static StraightMove between(const Pose& T_from, const Pose& T_to, const Vector3d& pivot) noexcept;
   Pose at(double s) const noexcept;
-  /// Bound on the speed |dx/ds| of a platform-frame point p: |c1 - c0| + |log| |p - c| (exact supremum).
+  /// Bound on the speed |dx/ds| of a platform-frame point p: |c1 - c0| + |w x (p - c)|, w = the rotation vector.
   double point_speed_bound(const Vector3d& p) const noexcept;
 };
 
