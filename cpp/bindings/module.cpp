@@ -18,6 +18,8 @@ void bind_tracking(py::module_& m);
 void bind_rotation_projection(py::module_& m);  // nearest_rotation, rotation_defect
 
 void bind_calibration(py::module_& m);
+
+void bind_controller(py::module_& m);  // issue 16
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -45,4 +47,6 @@ PYBIND11_MODULE(_core, m) {
   bind_tracking(m);
   bind_rotation_projection(m);
   bind_calibration(m);  // after bind_stewart / bind_guideway: adds length_offsets to both
+
+  bind_controller(m);  // issue 16: frames, validate_move, axis_limits, velocities/statics
 }

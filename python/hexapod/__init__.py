@@ -95,6 +95,26 @@ from .poses import (  # noqa: F401
     scipy_rotation,
 )
 from .metrics_batch import KinematicMetricsBatch  # noqa: F401  (metrics of N poses)
+
+from ._core import (  # noqa: F401  (controller features, docs/controller.md)
+    AxisLimits,
+    ConstraintMargins,
+    Frame,
+    Frames,
+    MoveLimit,
+    MoveValidation,
+    TrajectoryPeaks,
+    axis_limits,
+    axis_limits_result,
+    leg_forces_from_wrench,
+    leg_rates_from_twist,
+    move_margins,
+    trajectory_peaks,
+    twist_from_leg_rates,
+    validate_move,
+    validate_trajectory,
+    wrench_from_leg_forces,
+)
 from .presets import PRESETS, preset  # noqa: F401
 
 

@@ -23,3 +23,10 @@
 // calibration (set-up path)
 #include "hexapod/calibration/calibrate.hpp"
 #include "hexapod/calibration/pose_selection.hpp"
+
+// Controller features (issue 16): frames and pivot, certified move validation, axis limits, velocities/statics.
+#include "hexapod/axis_limits.hpp"
+#include "hexapod/frames.hpp"
+#include "hexapod/move_validation.hpp"
+#include "hexapod/trajectory_validation.hpp"
+#include "hexapod/velocity_statics.hpp"
