@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "convert.hpp"
+#include "interrupt.hpp"
 #include "hexapod/constraints.hpp"
 #include "hexapod/metrics.hpp"
 
@@ -26,8 +27,10 @@ py::array_t<double> map_poses(const py::handle& poses, std::vector<py::ssize_t> 
     // Pose k + 1 is read before pose k is computed: compute() loading a pose whose stores are still
     // in flight stalls store-to-load forwarding (~14 ns per pose measured, 2/3 of the IK itself).
     Pose slots[2];
+    InterruptPoll interrupt(4096);  // Ctrl-C in a batch of millions: KeyboardInterrupt, `out` dropped
     bool next_ok = batch.count == 0 || batch.read(0, slots[0]);
     for (py::ssize_t k = 0; k < batch.count; ++k) {
+      interrupt.poll();
       if (!next_ok) {
         bad_pose = k;
         break;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "convert.hpp"
+#include "interrupt.hpp"
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 
@@ -101,11 +102,14 @@ void bind_all_solutions(py::module_& m) {
           for (py::ssize_t k = 0; k < a.shape(0); ++k)
             for (int i = 0; i < 6; ++i) sets[static_cast<std::size_t>(k)][i] = a.at(k, i);
           const AllSolutionsOptions options = make_options(max_attempts);
-          py::gil_scoped_release release;
-          return solve_all_batch(platform, sets, num_threads, options);
+          // On a helper thread, so that Ctrl-C stops the workers (KeyboardInterrupt, no partial list).
+          return run_interruptible<std::vector<AllSolutionsResult>>([&](const std::atomic<bool>& cancel) {
+            return solve_all_batch(platform, sets, num_threads, options, &cancel);
+          });
         },
         py::arg("platform"), py::arg("lengths"), py::arg("num_threads") = 0, py::arg("max_attempts") = 3,
-        "solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores).");
+        "solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores, at\n"
+        "most 64). Ctrl-C stops it within about one solve per thread (KeyboardInterrupt).");
   m.def("path_tracker_kernels", &all_solutions::path_tracker_kernels,
         "The instruction set of solve_all's eight-lane path-tracker kernels on this CPU: 'avx512', 'avx2'\n"
         "or 'sse2' (the environment variable HEXAPOD_LANE_KERNELS=baseline|avx2|avx512, read once, can\n"

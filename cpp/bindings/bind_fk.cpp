@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "convert.hpp"
+#include "interrupt.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
 #include "hexapod/fk/guideway_fk.hpp"
 #ifdef HEXAPOD_WITH_NLOPT
@@ -39,8 +40,10 @@ py::dict batch(const char* name, const py::handle& lengths_object, const py::han
   py::ssize_t bad_guess = -1;
   {
     py::gil_scoped_release release;
+    InterruptPoll interrupt(8);  // Ctrl-C: KeyboardInterrupt, the arrays are dropped
     Pose previous;
     for (py::ssize_t k = 0; k < n; ++k) {
+      interrupt.poll();
       Pose guess;
       if (warm_start && k > 0) {
         guess = previous;

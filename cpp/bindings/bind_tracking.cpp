@@ -64,7 +64,13 @@ void bind_tracker(py::module_& m, const char* name, const char* doc) {
           "reset", [](Tracker& t, const py::handle& pose) { t.reset(pose_from_object(pose, "pose")); },
           py::arg("pose"))
       .def_property_readonly("pose", [](const Tracker& t) { return pose_to_array(t.pose()); })
-      .def_property_readonly("options", &Tracker::options);
+      // A copy, not a reference into the tracker: `tracker.options.max_iterations = -1` must not
+      // reach update() unvalidated. Changes go through set_options, which validates.
+      .def_property_readonly(
+          "options", [](const Tracker& t) { return TrackerOptions(t.options()); },
+          "A copy of the options; change them with set_options (validated).")
+      .def("set_options", &Tracker::set_options, py::arg("options"),
+           "Validates (HexapodError naming the field; the tracker is unchanged then) and replaces the options.");
 }
 
 }  // namespace

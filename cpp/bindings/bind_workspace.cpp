@@ -10,6 +10,7 @@
 #include <chrono>
 #include <exception>
 #include <memory>
+#include <system_error>
 #include <thread>
 
 #include "hexapod/workspace.hpp"
@@ -42,14 +43,20 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
   std::atomic<bool> finished{false};
   {
     py::gil_scoped_release release;
-    std::thread runner([&] {
+    auto run = [&] {
       try {
         result = evaluate_workspace(hexapod, options, &state);
       } catch (...) {
         failure = std::current_exception();
       }
       finished = true;
-    });
+    };
+    std::thread runner;
+    try {
+      runner = std::thread(run);
+    } catch (const std::system_error&) {  // no thread to spare: run here (not interruptible then)
+      run();
+    }
     try {
       while (!finished.load()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -59,10 +66,10 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
       }
     } catch (...) {
       state.cancel = true;  // Ctrl-C or an exception in the callback: stop the workers first
-      runner.join();
+      if (runner.joinable()) runner.join();
       throw;
     }
-    runner.join();
+    if (runner.joinable()) runner.join();
   }
   if (failure) std::rethrow_exception(failure);
   if (callback) callback(state.done.load(), state.total.load());

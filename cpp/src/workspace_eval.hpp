@@ -11,6 +11,7 @@
 #include "hexapod/metrics.hpp"
 #include "hexapod/pose.hpp"
 #include "hexapod/workspace.hpp"
+#include "thread_pool.hpp"
 
 namespace hexapod::detail {
 
@@ -165,11 +166,12 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
 
   const LineSettings settings{result.characteristic_length, options.max_condition_number};
   std::atomic<std::size_t> next{0};
-  std::atomic<bool> stopped{false};
+  std::atomic<bool> stopped{false}, failed{false};
   std::vector<std::size_t> spun(threads, 0);
   auto worker = [&](unsigned id) {
     std::vector<int> chosen(axes.size(), 0);
     for (std::size_t line = next++; line < lines; line = next++) {
+      if (failed.load(std::memory_order_relaxed)) return;  // another worker threw (e.g. bad_alloc)
       if (progress && progress->cancel.load(std::memory_order_relaxed)) {
         stopped = true;
         return;
@@ -180,10 +182,8 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
       if (progress) progress->done.fetch_add(1, std::memory_order_relaxed);
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned id = 1; id < threads; ++id) pool.emplace_back(worker, id);
-  worker(0);
-  for (std::thread& thread : pool) thread.join();
+  // Joined on every path; threads that cannot be started leave their lines to the others.
+  run_threads(threads, failed, worker);
 
   result.cancelled = stopped.load();
   for (std::size_t s : spun) result.spun_orientations += s;

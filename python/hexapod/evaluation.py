@@ -163,16 +163,32 @@ def parse_map(text: str) -> tuple[str, float]:
         raise _core.HexapodError(f"--map value is not a number (got {text!r})") from None
 
 
+MAX_TILT_LEVELS = 1000   # WorkspaceOptions limits (validate() in workspace.cpp)
+MAX_AZIMUTHS = 10000
+
+
+def _capped(text: str, limit: int = 40) -> str:
+    """repr of a user string, cut to `limit` characters: an error message never repeats a huge value."""
+    return repr(text if len(text) <= limit else text[:limit] + "...")
+
+
 def parse_orientations(text: str) -> tuple[int, int]:
     """``"3x16"`` -> (3, 16) rings x azimuths; ``"N"`` -> at least N axes: 3 rings (2 when that gives
     exactly N) with enough azimuths; ``"1"`` -> the vertical axis only."""
     text = str(text).strip().lower()
     match = re.fullmatch(r"(\d+)\s*x\s*(\d+)", text)
     if match:
-        return int(match.group(1)), int(match.group(2))
+        rings, azimuths = int(match.group(1)), int(match.group(2))
+        if rings > MAX_TILT_LEVELS or not 1 <= azimuths <= MAX_AZIMUTHS:
+            raise _core.HexapodError(f"--orientations RINGSxAZIMUTHS: RINGS must lie in [0, {MAX_TILT_LEVELS}] and "
+                                     f"AZIMUTHS in [1, {MAX_AZIMUTHS}] (got {_capped(text)})")
+        return rings, azimuths
     if not text.isdigit() or int(text) < 1:
-        raise _core.HexapodError(f"--orientations must be a count >= 1 or RINGSxAZIMUTHS like 3x16 (got {text!r})")
+        raise _core.HexapodError(f"--orientations must be a count >= 1 or RINGSxAZIMUTHS like 3x16 (got {_capped(text)})")
     n = int(text)
+    if n > 1 + 3 * MAX_AZIMUTHS:
+        raise _core.HexapodError(f"--orientations: a count must lie in [1, {1 + 3 * MAX_AZIMUTHS}] "
+                                 f"(3 rings of at most {MAX_AZIMUTHS} azimuths; got {_capped(text)})")
     if n == 1:
         return 0, 1
     rings = 2 if (n - 1) % 3 and (n - 1) % 2 == 0 else min(3, n - 1)

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
+#include <string>
 
 #include <Eigen/LU>
 
 #include "hexapod/all_solutions/homotopy.hpp"
+#include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
+#include "thread_pool.hpp"
 
 namespace hexapod {
 namespace {
@@ -145,16 +147,17 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
     std::vector<PathResult> tracked(order.size());
     const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.num_threads)),
                                                       std::max<std::size_t>(1, order.size() / 8));
-    auto track = [&](std::size_t t) {  // a contiguous share per thread
-      const std::size_t first = order.size() * t / threads, last = order.size() * (t + 1) / threads;
-      all_solutions::track_paths(start.parameters, target, start.chart, gammas[std::max(0, attempt - 1)],
-                                 x0.data() + first, tracked.data() + first, last - first,
-                                 attempt == 0 ? all_solutions::PathTrackerOptions{} : careful);
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(track, t);
-    track(0);
-    for (std::thread& thread : pool) thread.join();
+    // `threads` fixed contiguous shares, taken from a counter by whichever workers could start.
+    std::atomic<std::size_t> next_share{0};
+    std::atomic<bool> stop{false};
+    detail::run_threads(static_cast<unsigned>(threads), stop, [&](unsigned) {
+      for (std::size_t t = next_share++; t < threads && !stop; t = next_share++) {
+        const std::size_t first = order.size() * t / threads, last = order.size() * (t + 1) / threads;
+        all_solutions::track_paths(start.parameters, target, start.chart, gammas[std::max(0, attempt - 1)],
+                                   x0.data() + first, tracked.data() + first, last - first,
+                                   attempt == 0 ? all_solutions::PathTrackerOptions{} : careful);
+      }
+    });
     std::vector<PathResult> paths(num_paths);
     for (std::size_t j = 0; j < order.size(); ++j) paths[order[j]] = tracked[j];
     for (std::size_t k = 0; k < num_paths; ++k) {
@@ -215,21 +218,25 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
 }
 
 std::vector<AllSolutionsResult> solve_all_batch(const StewartPlatform& platform, const std::vector<LegVector>& lengths,
-                                                int num_threads, const AllSolutionsOptions& options) {
+                                                int num_threads, const AllSolutionsOptions& options,
+                                                const std::atomic<bool>* cancel) {
+  if (num_threads < 0 || num_threads > kMaxBatchThreads)
+    throw InvalidOptions("num_threads must be in [0, " + std::to_string(kMaxBatchThreads) +
+                         "] (0 = all cores; got " + std::to_string(num_threads) + ")");
   std::vector<AllSolutionsResult> results(lengths.size());
+  if (lengths.empty()) return results;
   all_solutions::stored_start_system();  // build the static start system before the threads start
   AllSolutionsOptions one_thread = options;  // the batch is spread over threads, not each solve
   one_thread.num_threads = 1;
-  int threads = num_threads > 0 ? num_threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min<int>(threads, static_cast<int>(lengths.size()));
-  auto work = [&](int first) {
-    for (std::size_t i = static_cast<std::size_t>(first); i < lengths.size(); i += static_cast<std::size_t>(threads))
+  // Rows from a shared counter: the result does not depend on how many threads could be started.
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  const auto cancelled = [&] { return stop.load() || (cancel && cancel->load(std::memory_order_relaxed)); };
+  detail::run_threads(detail::thread_count(num_threads, lengths.size(), kMaxBatchThreads), stop, [&](unsigned) {
+    for (std::size_t i = next++; i < lengths.size() && !cancelled(); i = next++)
       results[i] = solve_all(platform, lengths[i], one_thread);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  if (threads > 0) work(0);
-  for (std::thread& t : pool) t.join();
+  });
+  if (cancelled()) results.clear();  // no partial answer
   return results;
 }
 

@@ -60,7 +60,8 @@ void newton(const Equivalent& e, const Pose& seed, const TrackerOptions& o, doub
       c.converged = true;
       break;
     }
-    if (c.iterations == o.max_iterations) break;
+    // Capped independently of the options: the work bound holds even for options never validated.
+    if (c.iterations >= std::clamp(o.max_iterations, 1, kMaxTrackerIterations)) break;
     if (!have_jacobian && !problem.jacobian(c.pose, r, J)) return;
     J.rightCols<3>() /= L;
     lu.compute(J);
@@ -92,6 +93,7 @@ double sigma_min_estimate(const Eigen::PartialPivLU<Matrix6d>& lu, const Matrix6
   // permutation cancels. Four 6x6 triangular solves on the factors, reciprocal pivots computed once.
   const Matrix6d& f = lu.matrixLU();
   const Vector6d inverse_pivot = f.diagonal().cwiseInverse();
+  iterations = std::clamp(iterations, 0, kMaxTrackerSigmaIterations);
   for (int k = 0; k < iterations; ++k) {
     Vector6d y = direction;
     for (int i = 0; i < 6; ++i) {  // U^T (lower) y = v
@@ -177,7 +179,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
   // 1. The measurement.
   TrackStatus verdict = m.check(q);
   if (verdict == TrackStatus::Ok && st.last_good_measurement.allFinite() &&
-      (q - st.last_good_measurement).cwiseAbs().maxCoeff() > max_step * (st.gap + 1))
+      (q - st.last_good_measurement).cwiseAbs().maxCoeff() > max_step * (static_cast<double>(st.gap) + 1.0))
     verdict = TrackStatus::LengthJump;
   if (verdict != TrackStatus::Ok) {
     ++st.gap;
@@ -185,7 +187,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
     if (verdict != TrackStatus::InvalidInput) st.last_measurement = q;
     return out.status = verdict;
   }
-  const int steps = st.gap >= o.max_gap ? 1 : st.gap + 1;
+  const int steps = st.gap >= o.max_gap ? 1 : static_cast<int>(st.gap) + 1;
   if (st.gap >= o.max_gap) st.history.reset(previous);  // too old to extrapolate across
   const Vector6d predicted = predicted_increment(o.monitor_predictor, st.history, steps);
   const Pose reference = retract(previous, predicted);
@@ -228,7 +230,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
     twist << direction.head<3>(), direction.tail<3>() / L;
     int fits = best.converged && best.disagreement <= out.allowed_disagreement;
     Pose fitting = best.pose;
-    for (int k = 0; k < 4 && out.solves < o.max_solves; ++k) {
+    for (int k = 0; k < 4 && out.solves < std::min(o.max_solves, kMaxTrackerSolves); ++k) {
       Pose alternative;
       if (k == 0) {
         if (o.predictor == o.monitor_predictor) continue;
@@ -295,9 +297,10 @@ void reset_state(detail::TrackerState& st, const Pose& pose) noexcept {
   st.history.reset(pose);
 }
 
-[[noreturn]] void bad_option(const char* field, double value, const char* rule) {
+template <class Value>
+[[noreturn]] void bad_option(const char* field, Value value, const char* rule) {
   std::ostringstream message;  // default stream format: 0, 2.5e-07, nan (not to_string's 0.000000)
-  message << "TrackerOptions." << field << " " << rule << " (got " << value << ")";
+  message << "TrackerOptions." << field << " " << rule << " (got " << value << ")";  // ints exact
   throw InvalidGeometry(message.str());
 }
 
@@ -335,8 +338,9 @@ void validate_tracker_options(const TrackerOptions& o) {
   const int p = static_cast<int>(o.predictor), mp = static_cast<int>(o.monitor_predictor);
   if (p < 0 || p >= kNumPredictors) bad_option("predictor", p, "is not a Predictor");
   if (mp < 1 || mp >= kNumPredictors) bad_option("monitor_predictor", mp, "must extrapolate (not previous)");
-  if (o.max_iterations < 1 || o.max_iterations > 100) bad_option("max_iterations", o.max_iterations, "must be in [1, 100]");
-  if (o.max_solves < 1 || o.max_solves > 8) bad_option("max_solves", o.max_solves, "must be in [1, 8]");
+  if (o.max_iterations < 1 || o.max_iterations > kMaxTrackerIterations)
+    bad_option("max_iterations", o.max_iterations, "must be in [1, 100]");
+  if (o.max_solves < 1 || o.max_solves > kMaxTrackerSolves) bad_option("max_solves", o.max_solves, "must be in [1, 8]");
   if (!(o.residual_tolerance > 0.0) || !std::isfinite(o.residual_tolerance))
     bad_option("residual_tolerance", o.residual_tolerance, "must be finite and > 0");
   if (!(o.accept_residual >= o.residual_tolerance) || !std::isfinite(o.accept_residual))
@@ -350,7 +354,8 @@ void validate_tracker_options(const TrackerOptions& o) {
   if (!std::isnan(o.max_measurement_step) && !(o.max_measurement_step > 0.0))
     bad_option("max_measurement_step", o.max_measurement_step, "must be > 0 (or NaN for the default)");
   if (o.max_gap < 1) bad_option("max_gap", o.max_gap, "must be >= 1");
-  if (o.sigma_iterations < 0 || o.sigma_iterations > 20) bad_option("sigma_iterations", o.sigma_iterations, "must be in [0, 20]");
+  if (o.sigma_iterations < 0 || o.sigma_iterations > kMaxTrackerSigmaIterations)
+    bad_option("sigma_iterations", o.sigma_iterations, "must be in [0, 20]");
 }
 
 // --- StewartTracker ---
@@ -367,6 +372,13 @@ StewartTracker::StewartTracker(const StewartPlatform& platform, const Pose& init
 TrackStatus StewartTracker::update(const LegVector& lengths, TrackResult& out) noexcept {
   const StewartModel model{platform_, fk_.model()};
   return track_cycle(model, options_, max_step_, state_, lengths, out);
+}
+
+void StewartTracker::set_options(const TrackerOptions& options) {
+  validate_tracker_options(options);
+  options_ = options;
+  max_step_ = std::isnan(options.max_measurement_step) ? 0.05 * (platform_.max_length() - platform_.min_length())
+                                                       : options.max_measurement_step;
 }
 
 bool StewartTracker::reset(const Pose& pose) noexcept {
@@ -388,6 +400,12 @@ GuidewayTracker::GuidewayTracker(const GuidewayHexapod& hexapod, const Pose& ini
 TrackStatus GuidewayTracker::update(const LegVector& sliders, TrackResult& out) noexcept {
   const GuidewayModel model{hexapod_, workspace_};
   return track_cycle(model, options_, max_step_, state_, sliders, out);
+}
+
+void GuidewayTracker::set_options(const TrackerOptions& options) {
+  validate_tracker_options(options);
+  options_ = options;
+  max_step_ = std::isnan(options.max_measurement_step) ? 0.05 : options.max_measurement_step;
 }
 
 bool GuidewayTracker::reset(const Pose& pose) noexcept {

@@ -21,6 +21,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
+    try:
+        return _run(argv)
+    except KeyboardInterrupt:  # Ctrl-C: the long calls stop promptly; no traceback, the shell's code
+        print("hexapod: interrupted", file=sys.stderr)
+        return 130
+
+
+def _run(argv: Optional[List[str]]) -> int:
     from .._core import HexapodError
 
     parser = build_parser()

@@ -4,6 +4,7 @@
 // complex instance with its 40 solutions to the target, then Newton polish of each real end point
 // on the leg-length residuals. Set-up path: allocates, not real-time.
 
+#include <atomic>
 #include <limits>
 #include <vector>
 
@@ -58,9 +59,18 @@ struct AllSolutionsOptions {
 AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& lengths,
                              const AllSolutionsOptions& options = {});
 
-/// solve_all for many length sets, spread over `num_threads` threads (0 = hardware concurrency).
+/// Largest num_threads of solve_all_batch.
+inline constexpr int kMaxBatchThreads = 64;
+
+/// solve_all for many length sets, spread over `num_threads` threads (0 = hardware concurrency;
+/// InvalidOptions outside [0, kMaxBatchThreads]). Threads that cannot be started (thread limit,
+/// address space) are not an error: the ones that did start, at least the caller, do the work; the
+/// result does not depend on it. Every thread is joined on every path (an exception is rethrown
+/// after the join). When `cancel` becomes true the workers stop after their current row and the
+/// call returns an empty vector: no partial answer.
 std::vector<AllSolutionsResult> solve_all_batch(const StewartPlatform& platform, const std::vector<LegVector>& lengths,
-                                                int num_threads = 0, const AllSolutionsOptions& options = {});
+                                                int num_threads = 0, const AllSolutionsOptions& options = {},
+                                                const std::atomic<bool>* cancel = nullptr);
 
 /// An assembly mode seen from a current pose.
 struct NearbyAssemblyMode {

@@ -30,6 +30,7 @@
 // answer is BranchJump, and (latch_branch_jump) every later cycle stays BranchJump until reset():
 // after a possible jump the tracker cannot know its branch from lengths alone.
 
+#include <cstdint>
 #include <limits>
 
 #include "hexapod/fk/forward_kinematics.hpp"
@@ -57,6 +58,12 @@ const char* to_string(TrackStatus status) noexcept;
 constexpr bool has_answer(TrackStatus status) noexcept { return static_cast<int>(status) >= 0; }
 /// The library-wide Status closest to a TrackStatus. Real-time safe: no allocation, no exceptions.
 Status to_status(TrackStatus status) noexcept;
+
+/// Hard caps of the per-cycle loops. validate_tracker_options() refuses options beyond them, and
+/// update() clamps to them as well, so the work bound of a cycle holds whatever the options hold.
+inline constexpr int kMaxTrackerIterations = 100;     ///< TrackerOptions::max_iterations in [1, 100]
+inline constexpr int kMaxTrackerSolves = 8;           ///< TrackerOptions::max_solves in [1, 8]
+inline constexpr int kMaxTrackerSigmaIterations = 20; ///< TrackerOptions::sigma_iterations in [0, 20]
 
 struct TrackerOptions {
   Predictor predictor = Predictor::Quadratic;          ///< the seed of the first solve
@@ -108,7 +115,7 @@ struct TrackerState {
   LegVector last_measurement = LegVector::Constant(std::numeric_limits<double>::quiet_NaN());
   LegVector last_good_measurement = LegVector::Constant(std::numeric_limits<double>::quiet_NaN());
   Vector6d singular_direction = Vector6d::Unit(0);  ///< warm start of the sigma_min estimate
-  int gap = 0;                                      ///< cycles since the last accepted measurement
+  std::int64_t gap = 0;  ///< cycles since the last accepted measurement (64-bit: no overflow at any rate)
   int accepted = 0;                                 ///< answers accepted since the last reset
   bool latched_jump = false;
   bool stalled = false;                             ///< inside a run of repeated measurements
@@ -124,7 +131,8 @@ class StewartTracker {
 
   /// One control cycle. Writes `out` completely and returns out.status.
   /// Real-time safe: no allocation, no exceptions. Work bound: max_solves * max_iterations Newton
-  /// iterations (default 4 * 6 = 24), at most two 6x6 SVDs (only when sigma_min is near the
+  /// iterations (default 4 * 6 = 24; never more than 4 * kMaxTrackerIterations, whatever the
+  /// options), at most two 6x6 SVDs (only when sigma_min is near the
   /// threshold), plus a constant. Measured: 2 on the industrial benchmark, 19 on movement B.
   TrackStatus update(const LegVector& lengths, TrackResult& out) noexcept;
   /// Restarts from a known pose (clears the history, the gap and a latched jump). Returns false and
@@ -133,6 +141,9 @@ class StewartTracker {
   bool reset(const Pose& pose) noexcept;
 
   const TrackerOptions& options() const noexcept { return options_; }
+  /// Set-up path: validates (InvalidGeometry naming the field; the tracker is unchanged then) and
+  /// replaces the options; the tracking state is kept.
+  void set_options(const TrackerOptions& options);
   const StewartPlatform& platform() const noexcept { return platform_; }
   /// The last accepted answer.
   const Pose& pose() const noexcept { return state_.history[0]; }
@@ -156,6 +167,8 @@ class GuidewayTracker {
   bool reset(const Pose& pose) noexcept;
 
   const TrackerOptions& options() const noexcept { return options_; }
+  /// As StewartTracker::set_options.
+  void set_options(const TrackerOptions& options);
   const GuidewayHexapod& hexapod() const noexcept { return hexapod_; }
   const Pose& pose() const noexcept { return state_.history[0]; }
 
