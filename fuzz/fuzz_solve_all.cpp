@@ -46,8 +46,11 @@ void check_result(const StewartPlatform& hexa, const LegVector& q, const AllSolu
     HEXAPOD_FUZZ_CHECK(r.solutions.empty());
     return;
   }
-  HEXAPOD_FUZZ_CHECK(r.status == Status::Ok);
   const AllSolutionsReport& rep = r.report;
+  // Ok, or MaxIterations exactly when the work budget ended the tracking (issue 20).
+  HEXAPOD_FUZZ_CHECK(r.status == (rep.budget_exhausted ? Status::MaxIterations : Status::Ok));
+  HEXAPOD_FUZZ_CHECK(rep.path_steps >= 0 && rep.path_steps <= std::max<long long>(0, o.max_path_steps));
+  HEXAPOD_FUZZ_CHECK(rep.reason.empty() == rep.complete);
   HEXAPOD_FUZZ_CHECK(rep.num_paths == kPaths);
   HEXAPOD_FUZZ_CHECK(rep.num_finite >= 0 && rep.num_finite <= kPaths);
   HEXAPOD_FUZZ_CHECK(rep.num_at_infinity >= 0 && rep.num_singular >= 0 && rep.num_failed >= 0);

@@ -40,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const InvalidGeometry&) {
     return 0;  // bad options or start pose: refused on the set-up path
   }
-  const int bound = std::max(0, tracker->options().max_solves) * std::max(0, tracker->options().max_iterations);
+  int bound = std::max(0, tracker->options().max_solves) * std::max(0, tracker->options().max_iterations);
   Vector6d velocity;
   for (int i = 0; i < 6; ++i) velocity[i] = in.number(-1e-3, 1e-3) * (i < 3 ? scale : 1.0);
   Pose truth = start;
@@ -67,6 +67,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       held = out.T_base_platform;
     } else {
       HEXAPOD_FUZZ_CHECK(out.T_base_platform.is_finite());
+    }
+    // set_options on a live tracker (issue 20): validated, the old options kept when refused.
+    if (in.byte() % 16 == 2) {
+      const TrackerOptions before = tracker->options();
+      try {
+        tracker->set_options(hexapod::fuzz::make_tracker_options(in, scale));
+      } catch (const InvalidGeometry&) {
+        HEXAPOD_FUZZ_CHECK(tracker->options().max_iterations == before.max_iterations &&
+                           tracker->options().max_solves == before.max_solves);
+      }
+      bound = std::max(0, tracker->options().max_solves) * std::max(0, tracker->options().max_iterations);
     }
     // reset() must refuse a non-rigid pose (found by this target) and accept a rigid one.
     if (in.byte() % 16 == 1) {

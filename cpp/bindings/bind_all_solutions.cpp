@@ -14,7 +14,9 @@ namespace hexapod::bindings {
 
 namespace {
 
-AllSolutionsOptions make_options(int max_attempts, int num_threads = 1) {
+AllSolutionsOptions make_options(int max_attempts, int num_threads = 1, long long max_path_steps = kDefaultMaxPathSteps) {
+  if (max_path_steps < 1)
+    throw InvalidArgument("max_path_steps must be >= 1 (got " + std::to_string(max_path_steps) + ")");
   if (max_attempts < 1 || max_attempts > 4)
     throw InvalidArgument("max_attempts must be in [1, 4] (got " + std::to_string(max_attempts) + ")");
   if (num_threads < 1 || num_threads > 64)
@@ -22,6 +24,7 @@ AllSolutionsOptions make_options(int max_attempts, int num_threads = 1) {
   AllSolutionsOptions options;
   options.max_attempts = max_attempts;
   options.num_threads = num_threads;
+  options.max_path_steps = max_path_steps;
   return options;
 }
 
@@ -49,6 +52,10 @@ void bind_all_solutions(py::module_& m) {
       .def_readonly("num_failed", &AllSolutionsReport::num_failed)
       .def_readonly("attempts", &AllSolutionsReport::attempts)
       .def_readonly("complete", &AllSolutionsReport::complete, "40 distinct nonsingular finite solutions found")
+      .def_readonly("path_steps", &AllSolutionsReport::path_steps, "path-tracker steps taken (the work done)")
+      .def_readonly("budget_exhausted", &AllSolutionsReport::budget_exhausted,
+                    "max_path_steps stopped the tracking early (status MAX_ITERATIONS; modes may be missing)")
+      .def_readonly("reason", &AllSolutionsReport::reason, "why complete is False, in words ('' when complete)")
       .def("__repr__", [](const AllSolutionsReport& r) {
         return "AllSolutionsReport(finite=" + std::to_string(r.num_finite) + ", real=" + std::to_string(r.num_real) +
                ", at_infinity=" + std::to_string(r.num_at_infinity) + ", singular=" +
@@ -82,32 +89,38 @@ void bind_all_solutions(py::module_& m) {
                     "sqrt(|dt|^2 + (characteristic_length |dtheta|)^2)");
 
   m.def("solve_all",
-        [](const StewartPlatform& platform, const py::handle& lengths, int max_attempts, int num_threads) {
+        [](const StewartPlatform& platform, const py::handle& lengths, int max_attempts, int num_threads,
+           long long max_path_steps) {
           const LegVector L = legs_from_object(lengths, "lengths");
-          const AllSolutionsOptions options = make_options(max_attempts, num_threads);
+          const AllSolutionsOptions options = make_options(max_attempts, num_threads, max_path_steps);
           py::gil_scoped_release release;
           return solve_all(platform, L, options);
         },
         py::arg("platform"), py::arg("lengths"), py::arg("max_attempts") = 3, py::arg("num_threads") = 1,
+        py::arg("max_path_steps") = kDefaultMaxPathSteps,
         "Every real forward-kinematics solution (assembly mode) for strut lengths (6,), with a\n"
         "completeness report. Parameter homotopy in Study parameters from a stored generic start system.\n"
         "Lengths with no real solution give an empty list; NaN/Inf/non-positive lengths give\n"
-        "status INVALID_INPUT. num_threads threads share the 40 paths (same result).");
+        "status INVALID_INPUT. num_threads threads share the 40 paths (same result). max_path_steps bounds\n"
+        "the work (path-tracker steps); when it runs out, status is MAX_ITERATIONS and\n"
+        "report.budget_exhausted is set. report.reason says why an answer is not complete.");
   m.def("solve_all_batch",
-        [](const StewartPlatform& platform, const py::handle& lengths, int num_threads, int max_attempts) {
+        [](const StewartPlatform& platform, const py::handle& lengths, int num_threads, int max_attempts,
+           long long max_path_steps) {
           const Array a = as_array(lengths, "lengths");
           if (a.ndim() != 2 || a.shape(1) != 6)
             throw InvalidArgument("lengths must have shape (N, 6), got " + shape_string(a));
           std::vector<LegVector> sets(static_cast<std::size_t>(a.shape(0)));
           for (py::ssize_t k = 0; k < a.shape(0); ++k)
             for (int i = 0; i < 6; ++i) sets[static_cast<std::size_t>(k)][i] = a.at(k, i);
-          const AllSolutionsOptions options = make_options(max_attempts);
+          const AllSolutionsOptions options = make_options(max_attempts, 1, max_path_steps);
           // On a helper thread, so that Ctrl-C stops the workers (KeyboardInterrupt, no partial list).
           return run_interruptible<std::vector<AllSolutionsResult>>([&](const std::atomic<bool>& cancel) {
             return solve_all_batch(platform, sets, num_threads, options, &cancel);
           });
         },
         py::arg("platform"), py::arg("lengths"), py::arg("num_threads") = 0, py::arg("max_attempts") = 3,
+        py::arg("max_path_steps") = kDefaultMaxPathSteps,
         "solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores, at\n"
         "most 64). Ctrl-C stops it within about one solve per thread (KeyboardInterrupt).");
   m.def("path_tracker_kernels", &all_solutions::path_tracker_kernels,

@@ -155,7 +155,7 @@ void bind_fk(py::module_& m) {
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;
             if (options.is_none()) fk.solve(q, g, r);
-            else fk.solve(q, g, options.cast<FkOptions>(), r);
+            else fk.solve(q, g, cast_argument<FkOptions>(options, "options", "FkOptions or None"), r);
             return r;
           },
           py::arg("lengths"), py::arg("initial_guess"), py::arg("options") = py::none(),
@@ -164,7 +164,7 @@ void bind_fk(py::module_& m) {
           "solve_batch",
           [](const ForwardKinematics& fk, const py::handle& lengths, const py::handle& guesses, py::object options,
              bool warm_start) {
-            const FkOptions o = options.is_none() ? fk.options() : options.cast<FkOptions>();
+            const FkOptions o = options.is_none() ? fk.options() : cast_argument<FkOptions>(options, "options", "FkOptions or None");
             return batch("lengths", lengths, guesses, warm_start,
                          [&](const LegVector& q, const Pose& g, FkResult& r) { fk.solve(q, g, o, r); });
           },
@@ -181,7 +181,7 @@ void bind_fk(py::module_& m) {
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;
             if (options.is_none()) fk.solve(s, g, r);
-            else fk.solve(s, g, options.cast<FkOptions>(), r);
+            else fk.solve(s, g, cast_argument<FkOptions>(options, "options", "FkOptions or None"), r);
             return r;
           },
           py::arg("sliders"), py::arg("initial_guess"), py::arg("options") = py::none())
@@ -189,7 +189,7 @@ void bind_fk(py::module_& m) {
           "solve_batch",
           [](const GuidewayForwardKinematics& fk, const py::handle& sliders, const py::handle& guesses,
              py::object options, bool warm_start) {
-            const FkOptions o = options.is_none() ? fk.options() : options.cast<FkOptions>();
+            const FkOptions o = options.is_none() ? fk.options() : cast_argument<FkOptions>(options, "options", "FkOptions or None");
             return batch("sliders", sliders, guesses, warm_start,
                          [&](const LegVector& s, const Pose& g, FkResult& r) { fk.solve(s, g, o, r); });
           },

@@ -36,7 +36,12 @@ template <class Hexapod>
 WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options, const py::object& progress) {
   validate(options);  // bad options raise before any thread starts
   ProgressCallback callback;
-  if (!progress.is_none()) callback = progress.cast<ProgressCallback>();
+  if (!progress.is_none()) {
+    if (!PyCallable_Check(progress.ptr()))  // else pybind11 would raise RuntimeError (cast_error)
+      throw py::type_error("progress: expected a callable progress(done, total) or None, got " +
+                           std::string(py::str(py::type::handle_of(progress).attr("__name__"))));
+    callback = progress.cast<ProgressCallback>();
+  }
   WorkspaceProgress state;
   WorkspaceResult result;
   std::exception_ptr failure;

@@ -13,6 +13,20 @@ Array as_array(const py::handle& object, const char* name) {
     throw InvalidArgument(std::string(name) + ": expected real numbers, got a complex array");
   Array array = Array::ensure(object);
   if (!array) {
+    // pybind11 cleared the reason. Out of memory (or Ctrl-C) while converting is not "not numbers":
+    // convert once more through numpy (failures only) to say so, or to keep that exception.
+    try {
+      py::module_::import("numpy").attr("asarray")(object, "float64");
+    } catch (py::error_already_set& error) {
+      if (error.matches(PyExc_MemoryError)) {
+        const py::ssize_t size = py::isinstance<py::array>(object) ? py::reinterpret_borrow<py::array>(object).size() : -1;
+        const std::string what = std::string(name) + ": out of memory while converting the input to a float64 array" +
+                                 (size >= 0 ? " of " + std::to_string(size) + " numbers" : std::string());
+        PyErr_SetString(PyExc_MemoryError, what.c_str());
+        throw py::error_already_set();
+      }
+      if (!error.matches(PyExc_TypeError) && !error.matches(PyExc_ValueError)) throw;
+    }
     PyErr_Clear();
     throw InvalidArgument(std::string(name) + ": expected an array of numbers, got " +
                           std::string(py::str(py::type::handle_of(object).attr("__name__"))));

@@ -87,4 +87,16 @@ std::vector<py::ssize_t> batch_shape(const PoseBatch& batch, std::vector<py::ssi
 /// Raises InvalidArgument naming pose k of the batch.
 [[noreturn]] void throw_bad_pose(const char* name, py::ssize_t k, bool single);
 
+/// `object` as a T, or a TypeError naming the argument and what it takes, e.g.
+/// "options: expected FkOptions or None, got dict" (pybind11's own cast_error is a RuntimeError).
+template <class T>
+T cast_argument(const py::handle& object, const char* name, const char* expected) {
+  try {
+    return object.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(std::string(name) + ": expected " + expected + ", got " +
+                         std::string(py::str(py::type::handle_of(object).attr("__name__"))));
+  }
+}
+
 }  // namespace hexapod::bindings

@@ -30,6 +30,15 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetString(hexapod_error, e.what());
     }
   });
+  // A wrong-typed argument that reaches a cast inside a binding is a TypeError, not pybind11's
+  // RuntimeError (the bindings name the argument through cast_argument where they can).
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const py::cast_error& e) {
+      PyErr_SetString(PyExc_TypeError, e.what());
+    }
+  });
   using namespace hexapod::bindings;
   bind_status(m);
   bind_pose(m);

@@ -108,11 +108,19 @@ void validate_anchors(const Anchors& anchors, const char* name) {
       throw InvalidGeometry(msg.str());
     }
   }
-  const double scale = std::max(1e-300, (anchors.colwise() - anchors.rowwise().mean()).cwiseAbs().maxCoeff());
-  const double tol = 1e-9 * scale;
+  // Relative to the spread: a 1e-170 geometry must not look coincident because squares underflow.
+  const Eigen::Matrix<double, 3, kNumLegs> offsets = anchors.colwise() - anchors.rowwise().mean();
+  const double scale = offsets.cwiseAbs().maxCoeff();
+  if (scale > 0.0 && scale < kMinGeometrySize) {
+    std::ostringstream msg;
+    msg << name << ": the anchors lie within " << scale << " of their centroid, below the smallest accepted "
+        << "geometry size 1e-180 (out of range: products of such numbers underflow); use a smaller length unit";
+    throw InvalidGeometry(msg.str());
+  }
+  const Eigen::Matrix<double, 3, kNumLegs> relative = offsets / std::max(scale, 1e-300);
   for (int i = 0; i < kNumLegs; ++i) {
     int shared = 0;
-    for (int j = 0; j < kNumLegs; ++j) shared += (anchors.col(i) - anchors.col(j)).norm() <= tol;
+    for (int j = 0; j < kNumLegs; ++j) shared += (relative.col(i) - relative.col(j)).norm() <= 1e-9;
     if (shared > 2) {
       std::ostringstream msg;
       msg << name << ": " << shared << " legs share the anchor (" << anchors.col(i).transpose()

@@ -29,13 +29,15 @@ StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(ge
     throw InvalidGeometry("tool_offset exceeds the largest accepted coordinate 1e100");
   // Each side gets a tolerance relative to its own size: a 1e6 base with a 1e-3 platform, or a
   // 1e-160 platform, is not "duplicated".
-  const double base_tol = 1e-9 * (geometry.base_anchors.colwise() - geometry.base_anchors.rowwise().mean()).cwiseAbs().maxCoeff();
-  const double platform_tol =
-      1e-9 * (geometry.platform_anchors.colwise() - geometry.platform_anchors.rowwise().mean()).cwiseAbs().maxCoeff();
+  // Compared in units of each side's size, so that squares cannot underflow (down to kMinGeometrySize).
+  const auto relative = [](const Anchors& a) -> Anchors {
+    const Anchors offsets = a.colwise() - a.rowwise().mean();
+    return offsets / std::max(offsets.cwiseAbs().maxCoeff(), 1e-300);
+  };
+  const Anchors base = relative(geometry.base_anchors), platform = relative(geometry.platform_anchors);
   for (int i = 0; i < kNumLegs; ++i) {
     for (int j = i + 1; j < kNumLegs; ++j) {
-      if ((geometry.base_anchors.col(i) - geometry.base_anchors.col(j)).norm() <= base_tol &&
-          (geometry.platform_anchors.col(i) - geometry.platform_anchors.col(j)).norm() <= platform_tol)
+      if ((base.col(i) - base.col(j)).norm() <= 1e-9 && (platform.col(i) - platform.col(j)).norm() <= 1e-9)
         throw InvalidGeometry("legs " + std::to_string(i) + " and " + std::to_string(j) +
                               " join the same two anchors (duplicated leg)");
     }

@@ -176,6 +176,8 @@ def parse_orientations(text: str) -> tuple[int, int]:
     """``"3x16"`` -> (3, 16) rings x azimuths; ``"N"`` -> at least N axes: 3 rings (2 when that gives
     exactly N) with enough azimuths; ``"1"`` -> the vertical axis only."""
     text = str(text).strip().lower()
+    if len(text) > 40:  # also keeps int() below the interpreter's 4300-digit limit
+        raise _core.HexapodError(f"--orientations must be a count >= 1 or RINGSxAZIMUTHS like 3x16 (got {_capped(text)})")
     match = re.fullmatch(r"(\d+)\s*x\s*(\d+)", text)
     if match:
         rings, azimuths = int(match.group(1)), int(match.group(2))

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import reprlib
 try:
     import tomllib
 except ImportError:  # Python < 3.11
@@ -37,6 +38,21 @@ __all__ = ["GeometryFile", "GeometryFileError", "load_geometry", "save_geometry"
 
 
 from ._core import HexapodError
+
+
+# Geometry files are a few hundred bytes: anything bigger than this is refused before it is parsed
+# (a 50 MB string value took 30 s), and nesting deeper than tomllib can recurse is an error too.
+MAX_FILE_SIZE = 1 << 20
+
+_repr = reprlib.Repr()
+_repr.maxstring = _repr.maxother = 60
+_repr.maxlist = _repr.maxdict = 8
+_repr.maxlevel = 3
+
+
+def _short(value: Any) -> str:
+    """repr for an error message, at most a line however big or deep the value (reprlib)."""
+    return _repr.repr(value)
 
 
 class GeometryFileError(HexapodError):
@@ -120,7 +136,7 @@ class GeometryFile:
             elif self.form == "geometry" and key in _LIMITS_SCHEMA:
                 limits[key] = value
             else:
-                raise GeometryFileError(f"{self.type} {self.form}: unknown field {key!r}")
+                raise GeometryFileError(f"{self.type} {self.form}: unknown field {_short(key)}")
         raw: dict[str, Any] = {"type": self.type, self.form: values}
         if self.name:
             raw["name"] = self.name
@@ -132,14 +148,14 @@ class GeometryFile:
 def _check(value: Any, kind: str, where: str) -> Any:
     def number(v: Any, what: str) -> float:
         if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise GeometryFileError(f"{what} must be a number (got {v!r})")
+            raise GeometryFileError(f"{what} must be a number (got {_short(v)})")
         try:
             x = float(v)
         except OverflowError:  # an integer beyond the float range (found by fuzz_geometry_file)
             raise GeometryFileError(f"{what} must be finite (got an integer beyond the float range, "
                                     f"{v.bit_length()} bits)") from None
         if not math.isfinite(x):
-            raise GeometryFileError(f"{what} must be finite (got {v!r})")
+            raise GeometryFileError(f"{what} must be finite (got {_short(v)})")
         return x
 
     if kind in ("length", "positive", "nonneg", "angle"):
@@ -153,25 +169,25 @@ def _check(value: Any, kind: str, where: str) -> Any:
         return v
     if kind == "vec3":
         if not isinstance(value, list) or len(value) != 3:
-            raise GeometryFileError(f"{where} must be a list of 3 numbers (got {value!r})")
+            raise GeometryFileError(f"{where} must be a list of 3 numbers (got {_short(value)})")
         return [number(v, f"{where}[{i}]") for i, v in enumerate(value)]
     if kind == "points":
         if not isinstance(value, list) or len(value) != 6:
-            raise GeometryFileError(f"{where} must be a list of 6 [x, y, z] points (got {value!r})")
+            raise GeometryFileError(f"{where} must be a list of 6 [x, y, z] points (got {_short(value)})")
         return [_check(p, "vec3", f"{where}[{i}]") for i, p in enumerate(value)]
     if kind == "branch":
         if value not in ("near_start", "near_end"):
-            raise GeometryFileError(f"{where} must be \"near_start\" or \"near_end\" (got {value!r})")
+            raise GeometryFileError(f"{where} must be \"near_start\" or \"near_end\" (got {_short(value)})")
         return value
     raise AssertionError(kind)
 
 
 def _fill(table: Any, schema: dict[str, tuple[str, Any]], where: str) -> dict[str, Any]:
     if not isinstance(table, dict):
-        raise GeometryFileError(f"{where} must be a table (got {table!r})")
+        raise GeometryFileError(f"{where} must be a table (got {_short(table)})")
     unknown = sorted(set(table) - set(schema))
     if unknown:
-        raise GeometryFileError(f"{where}: unknown field {unknown[0]!r} (known: {', '.join(schema)})")
+        raise GeometryFileError(f"{where}: unknown field {_short(unknown[0])} (known: {', '.join(schema)})")
     values: dict[str, Any] = {}
     for key, (kind, default) in schema.items():
         if key in table:
@@ -188,13 +204,13 @@ def parse_geometry(raw: dict[str, Any], source: str = "<geometry>") -> GeometryF
     try:
         unknown = sorted(set(raw) - {"type", "name", "parameters", "geometry", "joint_limits"})
         if unknown:
-            raise GeometryFileError(f"unknown top-level field {unknown[0]!r}")
+            raise GeometryFileError(f"unknown top-level field {_short(unknown[0])}")
         kind = raw.get("type")
         if kind not in _TYPES:
-            raise GeometryFileError(f"type must be \"stewart\" or \"guideway\" (got {kind!r})")
+            raise GeometryFileError(f"type must be \"stewart\" or \"guideway\" (got {_short(kind)})")
         name = raw.get("name", "")
         if not isinstance(name, str):
-            raise GeometryFileError(f"name must be a string (got {name!r})")
+            raise GeometryFileError(f"name must be a string (got {_short(name)})")
         forms = [f for f in ("parameters", "geometry") if f in raw]
         if len(forms) != 1:
             raise GeometryFileError("exactly one of the tables [parameters] or [geometry] is required")
@@ -217,15 +233,22 @@ def load_geometry(path: str | Path) -> GeometryFile:
     """Reads and validates a TOML geometry file."""
     path = Path(path)
     try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+        with open(path, "rb") as file:  # read at most the cap (a FIFO or /dev/zero has no size)
+            data = file.read(MAX_FILE_SIZE + 1)
+    except OSError as error:
+        raise GeometryFileError(f"{path}: cannot read: {error.strerror}") from None
+    if len(data) > MAX_FILE_SIZE:
+        raise GeometryFileError(f"{path}: larger than {MAX_FILE_SIZE} bytes, the largest accepted geometry file")
+    try:
+        raw = tomllib.loads(data.decode("utf-8"))
+    except RecursionError:
+        raise GeometryFileError(f"{path}: not valid TOML for a geometry: arrays or tables nested too deeply") from None
     except UnicodeDecodeError as error:  # found by fuzz_geometry_file: was a bare UnicodeDecodeError
         raise GeometryFileError(f"{path}: not UTF-8 text (TOML files are UTF-8): byte {error.start}") from None
     except tomllib.TOMLDecodeError as error:
         raise GeometryFileError(f"{path}: not valid TOML: {error}") from None
     except ValueError as error:  # e.g. an integer of more than 4300 digits (found by fuzz_geometry_file)
         raise GeometryFileError(f"{path}: not valid TOML: {error}") from None
-    except OSError as error:
-        raise GeometryFileError(f"{path}: cannot read: {error.strerror}") from None
     spec = parse_geometry(raw, source=str(path))
     try:
         spec.build()  # the C++ checks (e.g. max_length > min_length) name the field too
@@ -299,7 +322,7 @@ def preset(name: str) -> GeometryFile:
     from .presets import PRESETS
 
     if name not in PRESETS:
-        raise GeometryFileError(f"unknown preset {name!r} (known: {', '.join(preset_names())})")
+        raise GeometryFileError(f"unknown preset {_short(name)} (known: {', '.join(preset_names())})")
     return spec_from_model(PRESETS[name](), name)
 
 

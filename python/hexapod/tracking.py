@@ -7,6 +7,7 @@ tables and draws the plots (matplotlib imported lazily).
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +16,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Union
 import numpy as np
 
 from ._core import (
+    HexapodError,
     Predictor,
     StewartPlatform,
     TrackerOptions,
@@ -24,6 +26,7 @@ from ._core import (
     simulate_tracking,
 )
 
+MAX_TRAJECTORY_SAMPLES = 10_000_000  # kMaxTrajectorySamples (tracking/trajectory.hpp)
 COORDINATES = ("x", "y", "z", "alpha", "beta", "gamma")
 STATUS_NAMES = {int(s.value): s.name for s in TrackStatus.__members__.values()}
 
@@ -72,7 +75,13 @@ def trajectory_poses(trajectory: Trajectory, period: float = 1e-3, duration: flo
     if isinstance(trajectory, str):
         return sample_paper_trajectory(trajectory, period, duration)
     if callable(trajectory):
+        if not (math.isfinite(period) and period > 0 and math.isfinite(duration) and duration >= 0):
+            raise HexapodError(f"period must be finite and > 0 and duration finite and >= 0 "
+                               f"(got period = {period!r}, duration = {duration!r})")
         n = int(round(duration / period)) + 1
+        if n > MAX_TRAJECTORY_SAMPLES:  # the C++ sampler's limit (kMaxTrajectorySamples)
+            raise HexapodError(f"duration / period gives {n} samples, more than the largest accepted "
+                               f"{MAX_TRAJECTORY_SAMPLES}")
         return np.stack([np.asarray(trajectory(k * period), dtype=float) for k in range(n)])
     return np.asarray(trajectory, dtype=float)
 

@@ -176,8 +176,11 @@ TEST_CASE("bad input: defined results") {
     for (double length : {1e-6, 1e6, 1e12}) {
       const LegVector Lx = LegVector::Constant(length);
       const AllSolutionsResult result = solve_all(paper, Lx);
-      CHECK(result.status == Status::Ok);
+      // 1e6 and 1e12 take 50,000-90,000 path steps unbounded: the work budget (40,000) ends them.
+      CHECK((result.status == Status::Ok || result.status == Status::MaxIterations));
+      CHECK(result.report.budget_exhausted == (result.status == Status::MaxIterations));
       CHECK_FALSE(result.report.complete);
+      CHECK_FALSE(result.report.reason.empty());
       for (const AssemblyMode& m : result.solutions) CHECK(max_residual(paper, m.T_base_tool, Lx) <= 1e-9 * length);
     }
     CHECK(solve_all(paper, LegVector::Constant(1e-6)).solutions.empty());  // too short to reach

@@ -12,6 +12,7 @@
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
+#include "paired_layout.hpp"
 #include "thread_pool.hpp"
 
 namespace hexapod {
@@ -104,6 +105,33 @@ double pose_distance(const Pose& a, const Pose& b, double characteristic_length)
   return std::hypot(e.head<3>().norm(), characteristic_length * e.tail<3>().norm());
 }
 
+// Lengths beyond this many anchor sizes make the normalised instance nearly degenerate (anchors
+// within 1/ratio of a point): paths go to infinity (1e6 x: all 40 of them on paper type 1).
+constexpr double kFarLengthRatio = 1e3;
+
+std::string incomplete_reason(const StewartPlatform& platform, const LegVector& lengths,
+                              const AllSolutionsOptions& options, const AllSolutionsReport& r) {
+  if (r.complete) return "";
+  std::string reason;
+  const auto spread = [](const Anchors& a) { return (a.colwise() - a.rowwise().mean()).colwise().norm().maxCoeff(); };
+  const double size = std::max(spread(platform.base_anchors()), spread(platform.platform_anchors()));
+  const double ratio = lengths.maxCoeff() / size;
+  if (r.budget_exhausted)
+    reason += "the work budget ran out (max_path_steps = " + std::to_string(options.max_path_steps) +
+              " path-tracker steps; paths cut short count as failed); ";
+  if (ratio > kFarLengthRatio)
+    reason += "the lengths are " + detail::number(ratio) + " times the anchors' size: relative to them the anchors " +
+              "nearly coincide, a near-degenerate instance whose solutions the homotopy loses to infinity (real " +
+              "modes may be missing); ";
+  reason += "found " + std::to_string(r.num_finite) + " of the 40 generic finite solutions (" +
+            std::to_string(r.num_at_infinity) + " paths ended at infinity, " + std::to_string(r.num_singular) +
+            " at singular points, " + std::to_string(r.num_failed) + " failed" +
+            (ratio > kFarLengthRatio || r.budget_exhausted ? ")"
+                                                           : "; a non-generic geometry, e.g. a 3-3 or a planar "
+                                                             "layout, has fewer isolated solutions)");
+  return reason;
+}
+
 }  // namespace
 
 AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& lengths,
@@ -111,6 +139,7 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
   AllSolutionsResult result;
   if (!lengths.allFinite() || !(lengths.array() > 0.0).all()) {
     result.status = Status::InvalidInput;
+    result.report.reason = "the lengths must be finite and > 0";
     return result;
   }
   const all_solutions::StartSystem& start = all_solutions::stored_start_system();
@@ -135,7 +164,18 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
   const int max_attempts = std::clamp(options.max_attempts, 1, 4);
   AllSolutionsReport& r = result.report;
   r.num_paths = static_cast<int>(num_paths);
+  const long long budget = std::max<long long>(0, options.max_path_steps);
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
+    // Work budget: every path of this attempt gets at most its share of the steps left.
+    const long long paths_to_track = std::count(todo.begin(), todo.end(), char{1});
+    const long long share = (budget - r.path_steps) / std::max<long long>(1, paths_to_track);
+    if (share < 1) {
+      r.budget_exhausted = true;
+      break;
+    }
+    all_solutions::PathTrackerOptions path_options = attempt == 0 ? all_solutions::PathTrackerOptions{} : careful;
+    const bool capped = share < path_options.max_steps;
+    if (capped) path_options.max_steps = static_cast<int>(share);
     r.attempts = attempt + 1;
     // The paths are independent: spread them over threads (each tracks its share eight at a time);
     // merge in path order (deterministic).
@@ -154,12 +194,16 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
       for (std::size_t t = next_share++; t < threads && !stop; t = next_share++) {
         const std::size_t first = order.size() * t / threads, last = order.size() * (t + 1) / threads;
         all_solutions::track_paths(start.parameters, target, start.chart, gammas[std::max(0, attempt - 1)],
-                                   x0.data() + first, tracked.data() + first, last - first,
-                                   attempt == 0 ? all_solutions::PathTrackerOptions{} : careful);
+                                   x0.data() + first, tracked.data() + first, last - first, path_options);
       }
     });
     std::vector<PathResult> paths(num_paths);
-    for (std::size_t j = 0; j < order.size(); ++j) paths[order[j]] = tracked[j];
+    for (std::size_t j = 0; j < order.size(); ++j) {
+      paths[order[j]] = tracked[j];
+      r.path_steps += tracked[j].steps;
+      if (capped && tracked[j].end == PathEnd::Failed && tracked[j].steps >= path_options.max_steps)
+        r.budget_exhausted = true;
+    }
     for (std::size_t k = 0; k < num_paths; ++k) {
       if (!todo[k]) continue;
       const PathResult& path = paths[k];
@@ -184,6 +228,7 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
   r.num_singular = static_cast<int>(std::count(ends.begin(), ends.end(), PathEnd::Singular));
   r.num_failed = static_cast<int>(std::count(ends.begin(), ends.end(), PathEnd::Failed));
   result.report.complete = result.report.num_finite == all_solutions::kGenericSolutionCount;
+  if (r.budget_exhausted) result.status = Status::MaxIterations;
 
   // Real solutions: real end points, polished and merged.
   candidates.insert(candidates.begin(), finite.begin(), finite.end());
@@ -214,6 +259,7 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
     return a.T_base_tool.translation.z() > b.T_base_tool.translation.z();
   });
   result.report.num_real = static_cast<int>(result.solutions.size());
+  result.report.reason = incomplete_reason(platform, lengths, options, result.report);
   return result;
 }
 
@@ -243,6 +289,9 @@ std::vector<AllSolutionsResult> solve_all_batch(const StewartPlatform& platform,
 std::vector<NearbyAssemblyMode> nearby_assembly_modes(const StewartPlatform& platform, const LegVector& lengths,
                                                       const Pose& current, double max_distance,
                                                       const AllSolutionsOptions& options) {
+  // NaN compares false with every distance: it used to answer an empty list, as if no mode existed.
+  if (!(max_distance >= 0.0))
+    throw InvalidOptions("max_distance must be >= 0 (infinity = every mode; got " + detail::number(max_distance) + ")");
   std::vector<NearbyAssemblyMode> modes;
   if (!current.is_finite()) return modes;
   const AllSolutionsResult all = solve_all(platform, lengths, options);

@@ -1,6 +1,7 @@
 #include "hexapod/tracking/trajectory.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "hexapod/errors.hpp"
@@ -48,7 +49,12 @@ std::size_t sample_count(double period, double duration) {
   if (!(duration >= 0.0) || !std::isfinite(duration))
     throw InvalidGeometry("duration must be finite and >= 0 (got " + std::to_string(duration) + ")");
   const double steps = std::round(duration / period);
-  if (steps > 1e8) throw InvalidGeometry("duration / period is too large (got " + std::to_string(steps) + " samples)");
+  if (!(steps + 1.0 <= static_cast<double>(kMaxTrajectorySamples))) {
+    std::ostringstream message;  // 1e8 samples were accepted: 22 GB with the numpy copy
+    message << "duration / period gives " << steps + 1.0 << " samples, more than the largest accepted "
+            << kMaxTrajectorySamples << " (kMaxTrajectorySamples: about 2.2 GB with a numpy copy)";
+    throw InvalidGeometry(message.str());
+  }
   return static_cast<std::size_t>(steps) + 1;
 }
 }  // namespace detail

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "hexapod/pose.hpp"
@@ -37,13 +38,24 @@ struct AllSolutionsReport {
   /// True when 40 distinct nonsingular finite solutions were found: the generic count is an upper
   /// bound on the isolated nonsingular solutions, so none is missing.
   bool complete = false;
+  long long path_steps = 0;     ///< path-tracker steps taken, all paths and attempts (the work done)
+  /// The work budget (AllSolutionsOptions::max_path_steps) stopped the tracking before the attempts
+  /// were done: status is MaxIterations and solutions may be missing.
+  bool budget_exhausted = false;
+  /// Why the answer is not complete, in words ("" when complete): the work budget, lengths far
+  /// beyond the anchors' size, paths at infinity or singular (e.g. a non-generic 3-3 layout).
+  std::string reason;
 };
 
 struct AllSolutionsResult {
-  Status status = Status::Ok;           ///< Ok, or InvalidInput (non-finite or non-positive lengths)
+  /// Ok; InvalidInput (non-finite or non-positive lengths); MaxIterations (the work budget ran out).
+  Status status = Status::Ok;
   std::vector<AssemblyMode> solutions;  ///< real solutions, sorted by descending z of the tool
   AllSolutionsReport report;
 };
+
+/// Default AllSolutionsOptions::max_path_steps.
+inline constexpr long long kDefaultMaxPathSteps = 40000;
 
 struct AllSolutionsOptions {
   int max_attempts = 3;              ///< tracking rounds (1..4) while fewer than 40 finite (see attempts)
@@ -52,6 +64,10 @@ struct AllSolutionsOptions {
   double imaginary_tolerance = 1e-5; ///< relative imaginary part below which an end point is a real candidate
   int num_threads = 1;               ///< threads that share the 40 paths of one solve (the result does
                                      ///< not depend on it); solve_all_batch uses 1 per solve
+  /// Work budget of one solve: path-tracker steps over all paths and attempts (a typical solve
+  /// takes 2,000-6,000; without it, up to 4 * 40 * 2000 = 320,000). Each attempt gives every path
+  /// at most its share of what is left; when that ends the tracking, report.budget_exhausted is set.
+  long long max_path_steps = kDefaultMaxPathSteps;
 };
 
 /// Every real solution for `lengths`. Lengths with no real solution give an empty list and
@@ -83,6 +99,7 @@ struct NearbyAssemblyMode {
 
 /// The assembly modes for `lengths` sorted by distance from `current` (the first one is normally
 /// the branch the current pose is on). For a tracker that flags an ambiguous branch.
+/// InvalidOptions when max_distance is NaN or negative.
 std::vector<NearbyAssemblyMode> nearby_assembly_modes(const StewartPlatform& platform, const LegVector& lengths,
                                                       const Pose& current,
                                                       double max_distance = std::numeric_limits<double>::infinity(),

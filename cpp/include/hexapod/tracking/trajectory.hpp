@@ -34,8 +34,12 @@ inline constexpr double kPaperDuration = 4.0;
 /// The paper's sampling period T = 1 ms.
 inline constexpr double kPaperPeriod = 1e-3;
 
+/// Largest number of samples of sample_paper_trajectory / sample_trajectory (2.8 hours at 1 kHz).
+inline constexpr std::size_t kMaxTrajectorySamples = 10'000'000;
+
 namespace detail {
-/// Number of samples k = 0 .. round(duration / period); validates both (throws InvalidGeometry).
+/// Number of samples k = 0 .. round(duration / period); validates both (throws InvalidGeometry,
+/// also beyond kMaxTrajectorySamples).
 std::size_t sample_count(double period, double duration);
 }  // namespace detail
 
