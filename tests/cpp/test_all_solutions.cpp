@@ -176,7 +176,7 @@ TEST_CASE("bad input: defined results") {
     for (double length : {1e-6, 1e6, 1e12}) {
       const LegVector Lx = LegVector::Constant(length);
       const AllSolutionsResult result = solve_all(paper, Lx);
-      // 1e6 and 1e12 take 50,000-90,000 path steps unbounded: the work budget (40,000) ends them.
+      // 1e6 takes 90,000 path steps unbounded: the work budget (80,000) ends it (status MaxIterations).
       CHECK((result.status == Status::Ok || result.status == Status::MaxIterations));
       CHECK(result.report.budget_exhausted == (result.status == Status::MaxIterations));
       CHECK_FALSE(result.report.complete);

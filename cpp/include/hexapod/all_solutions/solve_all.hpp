@@ -55,7 +55,7 @@ struct AllSolutionsResult {
 };
 
 /// Default AllSolutionsOptions::max_path_steps.
-inline constexpr long long kDefaultMaxPathSteps = 40000;
+inline constexpr long long kDefaultMaxPathSteps = 80000;
 
 struct AllSolutionsOptions {
   int max_attempts = 3;              ///< tracking rounds (1..4) while fewer than 40 finite (see attempts)
@@ -65,8 +65,9 @@ struct AllSolutionsOptions {
   int num_threads = 1;               ///< threads that share the 40 paths of one solve (the result does
                                      ///< not depend on it); solve_all_batch uses 1 per solve
   /// Work budget of one solve: path-tracker steps over all paths and attempts (a typical solve
-  /// takes 2,000-6,000; without it, up to 4 * 40 * 2000 = 320,000). Each attempt gives every path
-  /// at most its share of what is left; when that ends the tracking, report.budget_exhausted is set.
+  /// takes 1,500-6,000; without it, up to 4 * 40 * 2000 = 320,000). Each attempt gives every path
+  /// at most its share of what is left (the default lets a whole first attempt run); when that ends
+  /// the tracking, status is MaxIterations and report.budget_exhausted is set.
   long long max_path_steps = kDefaultMaxPathSteps;
 };
 
