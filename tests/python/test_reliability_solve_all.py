@@ -52,3 +52,10 @@ def test_the_work_budget_bounds_the_steps_and_is_reported(p):
 def test_invalid_lengths_give_a_reason_too(p):
     r = hx.solve_all(p, [np.nan] * 6)
     assert r.status == hx.Status.INVALID_INPUT and r.report.reason == "the lengths must be finite and > 0"
+
+
+def test_the_cli_prints_why_and_does_not_call_a_budget_stop_invalid_lengths(capsys):
+    from hexapod.cli import main
+    assert main(["solutions", "paper-type1", "--lengths", *["65e6"] * 6]) == 0
+    out = capsys.readouterr().out
+    assert "why: " in out and "times the anchors' size" in out

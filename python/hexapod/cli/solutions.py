@@ -36,7 +36,7 @@ def run(args) -> int:
         x = np.asarray(args.from_pose, float)
         lengths = platform.inverse_kinematics(hx.pose_from_xyz_rpy(np.concatenate([x[:3], np.radians(x[3:])])))
     result = hx.solve_all(platform, lengths)
-    if result.status != hx.Status.OK:
+    if result.status == hx.Status.INVALID_INPUT:  # MAX_ITERATIONS (the work budget) is an answer: see reason
         raise hx.HexapodError(f"lengths {lengths.tolist()} are not valid (must be finite and > 0): {result.status}")
     r = result.report
     rows = []
@@ -47,7 +47,8 @@ def run(args) -> int:
     if args.json:
         print(json.dumps({"lengths": lengths.tolist(), "solutions": rows,
                           "report": {k: getattr(r, k) for k in ("num_paths", "num_finite", "num_real", "num_at_infinity",
-                                                                "num_singular", "num_failed", "attempts", "complete")}},
+                                                                "num_singular", "num_failed", "attempts", "complete",
+                                                                "path_steps", "budget_exhausted", "reason")}},
                          indent=2))
     else:
         print("lengths: " + " ".join(f"{v:.6g}" for v in lengths))
@@ -61,6 +62,8 @@ def run(args) -> int:
         print(f"{r.num_real} real of {r.num_finite} finite complex solutions; {r.num_at_infinity} paths at "
               f"infinity, {r.num_singular} singular, {r.num_failed} failed; "
               f"{'complete (40 of 40)' if r.complete else 'not certified complete (fewer than 40 finite: special design or failed paths)'}")
+        if r.reason:
+            print(f"why: {r.reason}")
     if args.plot:
         from ..assembly_plot import draw_assembly_modes
 
