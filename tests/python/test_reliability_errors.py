@@ -103,3 +103,31 @@ def test_trajectory_samples_are_capped():
     with pytest.raises(hx.HexapodError, match="period must be finite and > 0"):
         trajectory_poses(lambda t: np.eye(4), float("nan"), 1.0)
     assert hx.sample_paper_trajectory("A", 1e-3, 0.01).shape == (11, 4, 4)
+
+
+OOM_CHILD = r"""
+import resource
+import numpy as np
+import hexapod as hx
+p = hx.StewartPlatform.paper_type1()
+poses = np.zeros((2**22, 4, 4), np.float32)          # 256 MiB; its float64 copy needs 512 MiB
+with open("/proc/self/status") as f:
+    size = next(int(line.split()[1]) * 1024 for line in f if line.startswith("VmSize"))
+resource.setrlimit(resource.RLIMIT_AS, (size + 128 * 2**20, resource.RLIM_INFINITY))
+try:
+    p.inverse_kinematics(poses)
+except MemoryError as error:
+    print(error)
+"""
+
+
+@pytest.mark.skipif(__import__("os").environ.get("HEXAPOD_SANITIZED") == "1",
+                    reason="AddressSanitizer reserves terabytes of shadow memory: no address-space limit")
+def test_a_real_out_of_memory_during_conversion_says_so():
+    import os
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-c", OOM_CHILD], capture_output=True, text=True, timeout=60,
+                          env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "poses: out of memory while converting the input to a float64 array of 67108864 numbers"
