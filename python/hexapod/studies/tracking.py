@@ -7,6 +7,7 @@ tables and draws the plots (matplotlib imported lazily).
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,6 +18,7 @@ import numpy as np
 from ..files import atomic_path, write_text
 
 from .._core import (
+    HexapodError,
     Predictor,
     StewartPlatform,
     TrackerOptions,
@@ -26,6 +28,7 @@ from .._core import (
     simulate_tracking,
 )
 
+MAX_TRAJECTORY_SAMPLES = 10_000_000  # kMaxTrajectorySamples (tracking/trajectory.hpp)
 COORDINATES = ("x", "y", "z", "alpha", "beta", "gamma")
 STATUS_NAMES = {int(s.value): s.name for s in TrackStatus.__members__.values()}
 
@@ -74,7 +77,13 @@ def trajectory_poses(trajectory: Trajectory, period: float = 1e-3, duration: flo
     if isinstance(trajectory, str):
         return sample_paper_trajectory(trajectory, period, duration)
     if callable(trajectory):
+        if not (math.isfinite(period) and period > 0 and math.isfinite(duration) and duration >= 0):
+            raise HexapodError(f"period must be finite and > 0 and duration finite and >= 0 "
+                               f"(got period = {period!r}, duration = {duration!r})")
         n = int(round(duration / period)) + 1
+        if n > MAX_TRAJECTORY_SAMPLES:  # the C++ sampler's limit (kMaxTrajectorySamples)
+            raise HexapodError(f"duration / period gives {n} samples, more than the largest accepted "
+                               f"{MAX_TRAJECTORY_SAMPLES}")
         return np.stack([np.asarray(trajectory(k * period), dtype=float) for k in range(n)])
     return np.asarray(trajectory, dtype=float)
 
