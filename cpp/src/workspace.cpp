@@ -500,7 +500,7 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
     }
   };
   // Joined on every path; threads that cannot be started leave their lines to the others.
-  run_threads(threads, failed, worker);
+  detail::run_threads(threads, failed, worker);
 
   result.cancelled = stopped.load();
   for (std::size_t s : spun) result.spun_orientations += s;
