@@ -8,7 +8,7 @@ import pytest
 
 import hexapod as hx
 from hexapod.evaluation import parse_orientations
-from hexapod.tracking import trajectory_poses
+from hexapod.studies.tracking import trajectory_poses
 
 
 @pytest.fixture(scope="module")

@@ -78,4 +78,4 @@ def test_cli_exits_130_without_a_traceback():
             child.kill()
             child.wait()
     assert child.returncode == 130
-    assert "Traceback" not in err and "hexapod: interrupted" in err
+    assert "Traceback" not in err and "hexapod: error: interrupted" in err
