@@ -124,7 +124,32 @@ def _pct(ours: float, ref: float) -> str:
     return f"{100.0 * (ours - ref) / ref:+.1f}%"
 
 
-def render_markdown(results: dict) -> str:
+def _fit_section(fit: Optional[dict]) -> list[str]:
+    """The joint-search paragraph (docs/evaluation/fit.json of ``hexapod.fidelity_study``)."""
+    if not fit:
+        return []
+    from .fidelity_report import describe
+
+    c, t1, t2 = fit["common"], fit["type1"], fit["type2"]
+    worst = lambda d: max(abs(x) for x in d.values())  # noqa: E731
+    return [
+        "## The closest reading of the paper (joint search, [fit.md](fit.md))",
+        "",
+        f"The defaults above are this project's reading, chosen before the comparison. A joint search over the "
+        f"open points (`python -m hexapod.fidelity_study`, {fit['readings_tried']} readings at step "
+        f"{fit['search_step']:g}, the best confirmed at step {fit['confirm_step']:g}) finds one set of settings "
+        f"for both types — {describe(c['settings'], {})} of each hexapod, preset "
+        f"geometries — that puts the eight TABLE I/II numbers within {100 * c['score']:.1f} % "
+        f"(type 1 worst {100 * worst(c['diffs']['type1']):.1f} %, type 2 worst {100 * worst(c['diffs']['type2']):.1f} %). "
+        f"Fitted separately: type 1 within {100 * t1['score']:.1f} % ({describe(t1['settings'], t1['geometry_reading'])}), "
+        f"type 2 within {100 * t2['score']:.1f} % ({describe(t2['settings'], t2['geometry_reading'])}). "
+        "The decisive choice is reading φ_max = 45° as the apex angle of the cone of tool axes (half-angle "
+        "22.5°); the defaults are unchanged. fit.md has the runners-up and the sensitivity around the fit.",
+        "",
+    ]
+
+
+def render_markdown(results: dict, fit: Optional[dict] = None) -> str:
     s = results["settings"]
     p1, p2 = (results["presets"][n] for n in PRESETS)
     L1, L2 = p1["characteristic_length"], p2["characteristic_length"]
@@ -152,6 +177,7 @@ def render_markdown(results: dict) -> str:
         f"Working-area points: type 1 {p1['default']['points']}, type 2 {p2['default']['points']} "
         f"(volume = points × step³).",
         "",
+        *_fit_section(fit),
         "## Assumptions (the paper leaves these open; each is a parameter)",
         "",
         "| assumption | default | where |",
@@ -233,7 +259,8 @@ def _discussion(results: dict) -> list[str]:
         f"({_pct(d1['volume'], 16919)} vs 16919) and the type-2 volume {d2['volume']:.0f} "
         f"({_pct(d2['volume'], 16677)} vs 16677). The orientation sampling and the spin rule dominate: without "
         f"the spin search the volumes drop to {ns1['volume']:.0f} / {ns2['volume']:.0f}; the rim-only samplings "
-        "move them by tens of per cent. We found no single reading of the paper that gives both volumes. "
+        "move them by tens of per cent. No single change of one assumption gives both volumes (the joint "
+        "search above does). "
         "The paper's type-2 volume is below its type-1 volume; ours is below only in these rows: "
         + ("; ".join(smaller) if smaller else "none") + ".",
         f"- **Normalisation.** The raw Jacobian gives type-1 κ = {raw1['kappa']['mean']:.1f} (the PAPER.md "
@@ -255,6 +282,11 @@ def _discussion(results: dict) -> list[str]:
     return out
 
 
+def _load_fit(out: Path) -> Optional[dict]:
+    path = out / "fit.json"
+    return json.loads(path.read_text(encoding="utf-8")) if path.exists() else None
+
+
 def main(argv: Optional[list[str]] = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("out", type=Path, help="output directory (docs/evaluation)")
@@ -264,12 +296,12 @@ def main(argv: Optional[list[str]] = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     if args.render_only:
         results = json.loads((args.out / "results.json").read_text(encoding="utf-8"))
-        (args.out / "README.md").write_text(render_markdown(results), encoding="utf-8")
+        (args.out / "README.md").write_text(render_markdown(results, _load_fit(args.out)), encoding="utf-8")
         return 0
     step, map_step = (2.0, 2.0) if args.quick else (1.0, 0.5)
     results = run_study(step=step, map_step=map_step, out=args.out)
     (args.out / "results.json").write_text(json.dumps(results, indent=1, default=float) + "\n", encoding="utf-8")
-    (args.out / "README.md").write_text(render_markdown(results), encoding="utf-8")
+    (args.out / "README.md").write_text(render_markdown(results, _load_fit(args.out)), encoding="utf-8")
     print(f"wrote {args.out / 'README.md'}, results.json and the maps")
     return 0
 
