@@ -69,6 +69,38 @@ void bind_tracker(py::module_& m, const char* name, const char* doc) {
 
 }  // namespace
 
+/// simulate_tracking's result as a dict of per-cycle arrays, for either hexapod type.
+template <class Model>
+py::dict simulate_tracking_dict(const Model& platform, const py::handle& poses, double period,
+                                const TrackerOptions& options, double wrong_branch_error) {
+  const std::vector<Pose> truth = poses_from(poses);
+  TrackingRun run;
+  {
+    py::gil_scoped_release release;
+    run = simulate_tracking(platform, truth, period, options, wrong_branch_error);
+  }
+  const std::size_t n = run.time.size();
+  py::array_t<double> error({static_cast<py::ssize_t>(n), py::ssize_t{6}});
+  auto e = error.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < n; ++k)
+    for (int i = 0; i < 6; ++i) e(static_cast<py::ssize_t>(k), i) = run.error[k][i];
+  py::dict out;
+  out["time"] = column<double>(n, [&](std::size_t k) { return run.time[k]; });
+  out["estimate"] = poses_to_array(run.estimate);
+  out["error"] = error;
+  out["status"] = column<int>(n, [&](std::size_t k) { return static_cast<int>(run.status[k]); });
+  out["iterations"] = column<int>(n, [&](std::size_t k) { return run.iterations[k]; });
+  out["sigma_min"] = column<double>(n, [&](std::size_t k) { return run.sigma_min[k]; });
+  out["disagreement"] = column<double>(n, [&](std::size_t k) { return run.disagreement[k]; });
+  out["allowed_disagreement"] = column<double>(n, [&](std::size_t k) { return run.allowed_disagreement[k]; });
+  out["silent_wrong"] = run.silent_wrong;
+  out["wrong"] = run.wrong;
+  out["flagged"] = run.flagged;
+  out["max_error"] = run.max_error;
+  out["max_iterations"] = run.max_iterations;
+  return out;
+}
+
 void bind_tracking(py::module_& m) {
   py::enum_<Predictor>(m, "Predictor", "Initial-guess predictor (eqs. 22-24 and quadratic).")
       .value("previous", Predictor::Previous)
@@ -134,40 +166,14 @@ void bind_tracking(py::module_& m) {
       },
       py::arg("which"), py::arg("period") = kPaperPeriod, py::arg("duration") = kPaperDuration, "(N, 4, 4) samples.");
   m.def("division_point_hexapod", &division_point_hexapod, "The planar 6-6 of movements A and B (docs/tracking).");
-  m.def(
-      "simulate_tracking",
-      [](const StewartPlatform& platform, const py::handle& poses, double period, const TrackerOptions& options,
-         double wrong_branch_error) {
-        const std::vector<Pose> truth = poses_from(poses);
-        TrackingRun run;
-        {
-          py::gil_scoped_release release;
-          run = simulate_tracking(platform, truth, period, options, wrong_branch_error);
-        }
-        const std::size_t n = run.time.size();
-        py::array_t<double> error({static_cast<py::ssize_t>(n), py::ssize_t{6}});
-        auto e = error.mutable_unchecked<2>();
-        for (std::size_t k = 0; k < n; ++k)
-          for (int i = 0; i < 6; ++i) e(static_cast<py::ssize_t>(k), i) = run.error[k][i];
-        py::dict out;
-        out["time"] = column<double>(n, [&](std::size_t k) { return run.time[k]; });
-        out["estimate"] = poses_to_array(run.estimate);
-        out["error"] = error;
-        out["status"] = column<int>(n, [&](std::size_t k) { return static_cast<int>(run.status[k]); });
-        out["iterations"] = column<int>(n, [&](std::size_t k) { return run.iterations[k]; });
-        out["sigma_min"] = column<double>(n, [&](std::size_t k) { return run.sigma_min[k]; });
-        out["disagreement"] = column<double>(n, [&](std::size_t k) { return run.disagreement[k]; });
-        out["allowed_disagreement"] = column<double>(n, [&](std::size_t k) { return run.allowed_disagreement[k]; });
-        out["silent_wrong"] = run.silent_wrong;
-        out["wrong"] = run.wrong;
-        out["flagged"] = run.flagged;
-        out["max_error"] = run.max_error;
-        out["max_iterations"] = run.max_iterations;
-        return out;
-      },
-      py::arg("platform"), py::arg("poses"), py::arg("period") = kPaperPeriod, py::arg("options") = TrackerOptions{},
-      py::arg("wrong_branch_error") = kWrongBranchError,
-      "True poses (N,4,4) -> IK lengths -> tracker; per-cycle arrays (cycles 1..N-1) and counts.");
+  m.def("simulate_tracking", &simulate_tracking_dict<StewartPlatform>, py::arg("platform"), py::arg("poses"),
+        py::arg("period") = kPaperPeriod, py::arg("options") = TrackerOptions{},
+        py::arg("wrong_branch_error") = kWrongBranchError,
+        "True poses (N,4,4) -> IK lengths -> tracker; per-cycle arrays (cycles 1..N-1) and counts.");
+  m.def("simulate_tracking", &simulate_tracking_dict<GuidewayHexapod>, py::arg("platform"), py::arg("poses"),
+        py::arg("period") = kPaperPeriod, py::arg("options") = TrackerOptions{},
+        py::arg("wrong_branch_error") = kWrongBranchError,
+        "The same for a GuidewayHexapod: true poses -> slider parameters -> GuidewayTracker.");
 }
 
 }  // namespace hexapod::bindings

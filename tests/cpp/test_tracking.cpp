@@ -238,3 +238,33 @@ TEST_CASE("a tracker refuses a non-rigid start or reset pose") {
   CHECK(tracker.update(q, out) == TrackStatus::Ok);  // the refused resets left a usable state
   CHECK(pose_error(out.T_base_platform, industrial_home()).norm() < 1e-12);
 }
+
+TEST_CASE("simulate_tracking runs the guideway tracker: the same answers as the tracker by hand") {
+  const GuidewayHexapod g = GuidewayHexapod::paper_type2();
+  const Pose home = g.home_pose();
+  std::vector<Pose> truth;
+  for (int k = 0; k <= 300; ++k) {
+    Vector6d v;
+    const double t = 1e-3 * k;
+    v << 3.0 * std::sin(2.0 * t), 2.0 * std::cos(1.5 * t) - 2.0, 2.0 * std::sin(t), 0.05 * std::sin(1.3 * t),
+        0.04 * std::sin(0.7 * t), 0.5 * t;
+    truth.push_back(retract(home, v));
+  }
+  const TrackingRun run = simulate_tracking(g, truth, 1e-3);
+  REQUIRE(run.time.size() == truth.size() - 1);
+  CHECK(run.max_error < 1e-9);
+  CHECK(run.flagged == 0);
+  CHECK(run.wrong == 0);
+  GuidewayTracker tracker(g, truth[0]);
+  TrackResult r;
+  for (std::size_t k = 1; k < truth.size(); ++k) {
+    LegVector s;
+    REQUIRE(g.inverse_kinematics(truth[k], s) == Status::Ok);
+    tracker.update(s, r);
+    CHECK(pose_error(r.T_base_platform, run.estimate[k - 1]).norm() < 1e-15);  // same loop (log map rounding)
+  }
+  std::vector<Pose> off = {home, home};
+  off[1].translation.z() += 100.0;  // every slider beyond its guideway
+  CHECK_THROWS_AS(simulate_tracking(g, off, 1e-3), InvalidGeometry);
+  CHECK_THROWS_AS(simulate_tracking(g, std::vector<Pose>{home}, 1e-3), InvalidGeometry);
+}

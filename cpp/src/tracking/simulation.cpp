@@ -7,14 +7,19 @@
 
 namespace hexapod {
 
-TrackingRun simulate_tracking(const StewartPlatform& platform, const std::vector<Pose>& truth, double period,
-                              const TrackerOptions& options, double wrong_branch_error) {
+namespace {
+
+/// The loop for either hexapod type: `Model::inverse_kinematics` gives the measured joint values
+/// (strut lengths or slider parameters) that `Tracker::update` turns back into a pose.
+template <class Tracker, class Model>
+TrackingRun simulate(const Model& model, const std::vector<Pose>& truth, double period, const TrackerOptions& options,
+                     double wrong_branch_error, const char* range) {
   if (truth.size() < 2) throw InvalidGeometry("truth must hold at least two poses (got " + std::to_string(truth.size()) + ")");
   std::vector<LegVector> lengths(truth.size());
   for (std::size_t k = 0; k < truth.size(); ++k)
-    if (platform.inverse_kinematics(truth[k], lengths[k]) != Status::Ok)
-      throw InvalidGeometry("truth[" + std::to_string(k) + "] is out of stroke or not finite");
-  StewartTracker tracker(platform, truth[0], options);
+    if (model.inverse_kinematics(truth[k], lengths[k]) != Status::Ok)
+      throw InvalidGeometry("truth[" + std::to_string(k) + "] is " + range + " or not finite");
+  Tracker tracker(model, truth[0], options);
   TrackingRun run;
   const std::size_t n = truth.size() - 1;
   for (auto* v : {&run.sigma_min, &run.disagreement, &run.allowed_disagreement, &run.time}) v->reserve(n);
@@ -42,6 +47,19 @@ TrackingRun simulate_tracking(const StewartPlatform& platform, const std::vector
     run.flagged += r.status != TrackStatus::Ok;
   }
   return run;
+}
+
+}  // namespace
+
+TrackingRun simulate_tracking(const StewartPlatform& platform, const std::vector<Pose>& truth, double period,
+                              const TrackerOptions& options, double wrong_branch_error) {
+  return simulate<StewartTracker>(platform, truth, period, options, wrong_branch_error, "out of stroke");
+}
+
+TrackingRun simulate_tracking(const GuidewayHexapod& hexapod, const std::vector<Pose>& truth, double period,
+                              const TrackerOptions& options, double wrong_branch_error) {
+  return simulate<GuidewayTracker>(hexapod, truth, period, options, wrong_branch_error,
+                                   "off a guideway (a slider parameter outside [0, 1])");
 }
 
 }  // namespace hexapod

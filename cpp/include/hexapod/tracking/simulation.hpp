@@ -36,4 +36,10 @@ inline constexpr double kWrongBranchError = 1e-6;
 TrackingRun simulate_tracking(const StewartPlatform& platform, const std::vector<Pose>& truth, double period,
                               const TrackerOptions& options = {}, double wrong_branch_error = kWrongBranchError);
 
+/// The same for the guideway hexapod: true pose -> slider parameters s (its IK, on its branch) ->
+/// GuidewayTracker. Throws InvalidGeometry for fewer than two poses or a pose with a slider off
+/// its guideway.
+TrackingRun simulate_tracking(const GuidewayHexapod& hexapod, const std::vector<Pose>& truth, double period,
+                              const TrackerOptions& options = {}, double wrong_branch_error = kWrongBranchError);
+
 }  // namespace hexapod
