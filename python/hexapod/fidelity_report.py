@@ -142,7 +142,23 @@ def render(report: dict) -> str:
               f"- geometry readings: {s['geometry']}",
               f"- joint grid: every layout × cone × sampling × spin rule; L fitted for the (at most 20) readings "
               f"whose volume is within ±{s['volume_shortlist']:.0%} of the paper's; then κ cut-off × spin step "
-              "(halved) around the best 4.", ""]
+              "(halved) around the best 4.",
+              "",
+              "Not searched, and why:",
+              "",
+              "- *leg pairing, type 1*: with α = β = 0 the joints coincide in pairs, and the only non-degenerate "
+              "pairing is the octahedral 3-3 of the preset (any other puts two legs on the same pair of points).",
+              "- *orientation weighting*: the evaluation averages uniformly over the sampled axes (the paper: "
+              "\"calculated as average value\"); a solid-angle weighting would need a C++ option, and it would "
+              "weight the outer, worse-conditioned axes more, away from the paper's κ.",
+              "- *tilt parametrisation*: the pose of a tool axis is the smallest rotation taking +z to it; a "
+              "roll-pitch parametrisation differs by a twist about the tool axis of second order in the tilt "
+              "(under 1° at 22.5°).",
+              "- *volume units*: volume = number of grid points × step³ (step 1 = the paper's unit); the "
+              "confirmation tables show how much the step moves it.",
+              "- *the type-2 Jacobian in normalised s* is derived, not evaluated: all six guideways have the same "
+              "length G, so it is J / G (κ unchanged, σ_min / G, |det J| / G⁶).",
+              ""]
     return "\n".join(lines)
 
 
@@ -177,9 +193,11 @@ def _plain_words(report: dict) -> list:
         f"- **With the project's reading of φ_max (half-angle 45°)** no reading tried comes close: best worst "
         f"difference {100 * t1['half_angle_45']['best_score']:.0f} % (type 1) / "
         f"{100 * t2['half_angle_45']['best_score']:.0f} % (type 2) over {t1['half_angle_45']['readings']} / "
-        f"{t2['half_angle_45']['readings']} readings; the mean κ stays at least "
-        f"{100 * t1['half_angle_45']['best_kappa_diff']:.0f} % / {100 * t2['half_angle_45']['best_kappa_diff']:.0f} % "
-        "above the paper's unless the working area is far off (tilts of 45° condition the Jacobian too badly).",
+        f"{t2['half_angle_45']['readings']} readings. Among those whose volume is within 25 % of the paper's, the "
+        f"mean κ is at best {100 * t1['half_angle_45']['best_kappa_diff_volume_within_25']:.0f} % / "
+        f"{100 * t2['half_angle_45']['best_kappa_diff_volume_within_25']:.0f} % off: tool axes tilted up to 45° "
+        "condition the Jacobian too badly for the paper's averages (κ comes close only with the vertical axis "
+        "alone, whose working area is 3-4 times the paper's).",
         f"- **What matters most** (around the best reading, one choice at a time): the cone reading (half-angle "
         f"45° instead of 22.5°: worst {100 * _min_score(a1, 'cone'):.0f} % / {100 * _min_score(a2, 'cone'):.0f} %), "
         f"any spin search (the volume grows: even the mildest, ±5°, gives worst {100 * _min_score(a1, 'spin'):.0f} % / "

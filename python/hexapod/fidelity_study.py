@@ -329,7 +329,11 @@ def around_best(search: Search, kind: str, step: float, best: dict) -> list[dict
                      "result": r, "score": worst, "diffs": diffs, "refit_score": None, "refit_L": None})
     for (group, label, g, s), r in zip(variants, results):
         worst, diffs = score(kind, r)
-        refit = search.fit_L(kind, g, s, step) if group != "L" else None
+        refit = None
+        if group != "L":  # the better of the coarse L grid and a fine one around the best reading's L
+            fine = [round(s0["characteristic_length"] / own * x, 4) for x in (0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15)]
+            refit = min((search.fit_L(kind, g, s, step), search.fit_L(kind, g, s, step, factors=fine)),
+                        key=lambda f: f["score"])
         rows.append({"group": group, "label": label, "geometry": g, "settings": s, "result": r, "score": worst,
                      "diffs": diffs, "refit_score": refit["score"] if refit else None,
                      "refit_L": refit["settings"]["characteristic_length"] if refit else None})
@@ -437,7 +441,8 @@ def run(out: Path, step: float, confirm_step: float, workers: int, cache: Option
             {"geometry_reading": top[i]["geometry"], "settings": top[i]["settings"], "coarse_score": top[i]["score"],
              "score": score(kind, fine[i])[0], "diffs": score(kind, fine[i])[1]} for i in order]
         report[kind]["screen"] = [dict(_reading_json(kind, r), group=r["group"], label=r["label"]) for r in screened]
-        report[kind]["runners_up"] = [_reading_json(kind, f) for f in fits[1:11]]
+        others = [f for f in fits if (f["geometry"], f["settings"]) != (best["geometry"], best["settings"])]
+        report[kind]["runners_up"] = [_reading_json(kind, f) for f in others[:10]]
         report[kind]["joint_readings"] = len(fits)
         report[kind]["around_best"] = [
             {"group": r["group"], "label": r["label"], "score": r["score"], "diffs": r["diffs"],
@@ -463,7 +468,10 @@ def run(out: Path, step: float, confirm_step: float, workers: int, cache: Option
                 and json.loads(k)[2].get("cone_deg", 45.0) == 45.0 and json.loads(k)[3] == step]
         report[kind]["half_angle_45"] = {
             "best_score": min(score(kind, v)[0] for _, v in half),
-            "best_kappa_diff": min(abs(score(kind, v)[1]["kappa"]) for _, v in half), "readings": len(half)}
+            "best_kappa_diff": min(abs(score(kind, v)[1]["kappa"]) for _, v in half),
+            "best_kappa_diff_volume_within_25": min((abs(score(kind, v)[1]["kappa"]) for _, v in half
+                                                     if abs(score(kind, v)[1]["volume"]) <= 0.25), default=math.inf),
+            "readings": len(half)}
     report["readings_tried"] = len(search.tried)
     #: single-thread wall time of every evaluation of this run (cached ones included, as measured)
     report["evaluation_seconds"] = sum(search.results[k]["seconds"] for k in search.tried)
@@ -478,10 +486,14 @@ def main(argv=None) -> int:
     parser.add_argument("--confirm-step", type=float, default=1.0, help="grid step of the confirmation (paper: 1)")
     parser.add_argument("--workers", type=int, default=2, help="processes (default 2, one thread each)")
     parser.add_argument("--cache", type=Path, default=None, help="JSON-lines cache of evaluations (resumable)")
+    parser.add_argument("--render-only", action="store_true", help="rewrite fit.md from OUT/fit.json")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    report = run(args.out, args.step, args.confirm_step, args.workers, args.cache)
-    (args.out / "fit.json").write_text(json.dumps(report, indent=1, default=str) + "\n")
+    if args.render_only:
+        report = json.loads((args.out / "fit.json").read_text())
+    else:
+        report = run(args.out, args.step, args.confirm_step, args.workers, args.cache)
+        (args.out / "fit.json").write_text(json.dumps(report, indent=1, default=str) + "\n")
     from .fidelity_report import render
     (args.out / "fit.md").write_text(render(report))
     return 0

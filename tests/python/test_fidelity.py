@@ -35,7 +35,9 @@ def test_fit_json_is_consistent(kind):
     spec = resolve_geometry(ROOT / geometry if (ROOT / geometry).exists() else geometry)
     assert spec == build_spec(kind, r["geometry_reading"]) or spec.values == build_spec(kind, r["geometry_reading"]).values
     assert FIT["readings_tried"] > 100
-    assert all(f["score"] >= r["coarse"]["score"] - 1e-12 for f in r["runners_up"])
+    # the stored reading is the best of those confirmed at the paper's step
+    assert r["score"] == pytest.approx(min(f["score"] for f in r["confirmed"]))
+    assert r["confirmed"][0]["settings"] == {k: v for k, v in r["settings"].items() if k != "step"}
 
 
 @pytest.mark.parametrize("kind", list(TYPES))
