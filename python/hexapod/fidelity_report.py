@@ -50,8 +50,8 @@ def render(report: dict) -> str:
         "on 2 processes). Do not edit by hand; `fit.json` holds every number.",
         "",
         f"**Readings tried: {report['readings_tried']}** evaluations of distinct (geometry, settings) pairs at "
-        f"step {report['search_step']:g}, plus the confirmation of the best reading of each type at step "
-        f"{report['confirm_step']:g}. Score of a reading = its worst |relative difference| over the four paper "
+        f"step {report['search_step']:g}; the best few of each type (and of the common reading) re-evaluated at "
+        f"step {report['confirm_step']:g}. Score of a reading = its worst |relative difference| over the four paper "
         "numbers of its type. Each type is fitted separately.",
         "",
         "## Best readings (at the paper's step)",
@@ -207,11 +207,13 @@ def _plain_words(report: dict) -> list:
         "directions) change nothing here; the other type-2 layout readings (outer end higher, the other slider "
         "root, both legs of a pair to one platform joint) leave no working area or a near-singular one, and the "
         "Jacobian in the normalised slider parameter s (ds/dx) puts σ_min and |det J| off by ~99 %.",
-        "- **Uniqueness.** The cone, spin and L choices are sharp: every runner-up shares them. The orientation "
-        "sampling is not identified: several samplings with 4 azimuths per ring are equivalent within a few per "
-        "cent, and the paper's Fig. 4 (which shows its set) did not survive the text extraction. With two knobs "
-        "fitted per type (sampling, L) for four numbers, a fit within a few per cent is evidence for the "
-        "reading, not proof.",
+        "- **Uniqueness.** The cone, spin and L choices are sharp: every runner-up shares them, and L lands on "
+        "the platform radius without being asked to. The orientation sampling is not identified: the number "
+        "of rings moves κ by a few per cent, the number of azimuths on the rim moves the volume by ±5-10 % "
+        "(it decides which points at the edge pass), and the paper's Fig. 4, which shows its set, did not "
+        "survive the text extraction. So the sampling is fitted here (rings × azimuths are free knobs), and a "
+        "volume within 1-2 % is partly that fit; κ, σ_min and |det J| stay within a few per cent of the paper "
+        "for every sampling of the 22.5° cone in the tables below.",
     ]
     if t1["score"] > 0.05 or t2["score"] > 0.05:
         off = [k for k in ("type1", "type2") if report[k]["score"] > 0.05]

@@ -73,6 +73,8 @@ CONES = [45.0, 22.5]
 JOINT_ORIENTATIONS = [(0, 1), (1, 8), (2, 8), (3, 16), (4, 16), (6, 32)]
 JOINT_SPINS = [None, (5.0, 5.0), (10.0, 5.0), (15.0, 5.0), (30.0, 5.0), (45.0, 5.0), (60.0, 5.0), (120.0, 10.0)]
 JOINT_SHORTLIST = 20
+#: Azimuth counts tried around the best samplings (every count from 4 to 8, then 12 and 16).
+NEIGHBOUR_AZIMUTHS = (4, 5, 6, 7, 8, 12, 16)
 #: How many of the best coarse readings are re-evaluated at the paper's step to pick the best.
 CONFIRM_TOP = 6
 #: L as multiples of the hexapod's own length (mean platform joint radius: 25 / 30), coarse grid;
@@ -281,7 +283,7 @@ def refine(search: Search, kind: str, step: float, fits: list[dict], keep: int =
                 t["spin_step_deg"] = spin_step
             out.append(search.fit_L(kind, f["geometry"], t, step, factors=fine))
         if s["tilt_levels"] > 0:  # the neighbouring orientation samplings
-            for rings, az in itertools.product(range(max(1, s["tilt_levels"] - 1), s["tilt_levels"] + 2), (4, 6, 8, 12, 16)):
+            for rings, az in itertools.product(range(max(1, s["tilt_levels"] - 1), s["tilt_levels"] + 2), NEIGHBOUR_AZIMUTHS):
                 t = dict(s, tilt_levels=rings, azimuths=az)
                 out.append(search.fit_L(kind, f["geometry"], t, step, factors=fine))
         for axis in ("strut_diameter", "cones"):  # the geometry readings that only trim the volume
@@ -354,7 +356,7 @@ def common_reading(search: Search, step: float) -> list[dict]:
     out.sort(key=lambda f: f["score"])
     best = out[0]["settings"]
     if best["tilt_levels"] > 0:  # the neighbouring samplings of the best
-        for rings, az in itertools.product(range(max(1, best["tilt_levels"] - 1), best["tilt_levels"] + 2), (4, 6, 8, 12, 16)):
+        for rings, az in itertools.product(range(max(1, best["tilt_levels"] - 1), best["tilt_levels"] + 2), NEIGHBOUR_AZIMUTHS):
             s = dict(best, tilt_levels=rings, azimuths=az)
             if any(f["settings"] == s for f in out):
                 continue
@@ -412,7 +414,8 @@ def run(out: Path, step: float, confirm_step: float, workers: int, cache: Option
     search = Search(cache, workers, log)
     report: dict[str, Any] = {"machine": machine_description(), "search_step": step, "confirm_step": confirm_step,
                               "space": {"orientations": ORIENTATIONS, "spins": SPINS, "cones": CONES,
-                                        "joint_orientations": JOINT_ORIENTATIONS, "joint_spins": JOINT_SPINS, "kappa_cuts": KAPPA_CUTS,
+                                        "joint_orientations": JOINT_ORIENTATIONS, "joint_spins": JOINT_SPINS,
+                                        "neighbour_azimuths": NEIGHBOUR_AZIMUTHS, "kappa_cuts": KAPPA_CUTS,
                                         "L_factors": L_FACTORS, "geometry": GEOMETRY_AXES,
                                         "volume_shortlist": VOLUME_SHORTLIST}}
     t0 = time.perf_counter()
