@@ -23,7 +23,8 @@ Besides the per-type fits, one set of settings for both types (L = each hexapod'
 searched over the joint grid (``common`` in fit.json), and the sensitivity around each best reading
 (one choice changed at a time) is recorded.
 
-Run (about 15 min on 2 busy cores; results are cached, a rerun only evaluates what is new)::
+Run (about 7 min on 2 busy cores, 12 min of single-thread evaluations; with ``--cache FILE`` a
+rerun only evaluates what is new; a fresh run reproduces the committed fit.json exactly)::
 
     PYTHONPATH=python nice -n 10 python3 -m hexapod.fidelity_study docs/evaluation
 
@@ -418,6 +419,7 @@ def run(out: Path, step: float, confirm_step: float, workers: int, cache: Option
                                         "neighbour_azimuths": NEIGHBOUR_AZIMUTHS, "kappa_cuts": KAPPA_CUTS,
                                         "L_factors": L_FACTORS, "geometry": GEOMETRY_AXES,
                                         "volume_shortlist": VOLUME_SHORTLIST}}
+    report["space"] = json.loads(json.dumps(report["space"]))  # tuples as lists, as fit.json stores them
     t0 = time.perf_counter()
     for kind in TYPES:
         screened = screen(search, kind, step)
