@@ -6,11 +6,12 @@ from pathlib import Path
 from hexapod.cli import main
 
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results" / "evaluation"
+FIT = Path(__file__).resolve().parents[2] / "docs" / "evaluation" / "fit.json"
 
 
 def test_render_only_reproduces_the_committed_readme(tmp_path, capsys):
     shutil.copy(RESULTS / "results.json", tmp_path / "results.json")
-    assert main(["evaluate", "--sensitivity", "--render-only", "--out", str(tmp_path), "-q"]) == 0
+    assert main(["evaluate", "--sensitivity", "--render-only", "--out", str(tmp_path), "--fit", str(FIT), "-q"]) == 0
     assert (tmp_path / "README.md").read_text(encoding="utf-8") == (RESULTS / "README.md").read_text(encoding="utf-8")
     assert capsys.readouterr().err == ""
 

@@ -51,6 +51,9 @@ def register(subparsers) -> None:
                         "results.json and maps in --out)")
     c.add_out_dir_argument(g, "evaluation", "study (with --sensitivity)")
     g.add_argument("--quick", action="store_true", help="with --sensitivity: grid step 2 everywhere (a smoke run)")
+    g.add_argument("--fit", metavar="FIT.json",
+                   help="with --sensitivity: add the paragraph of a fidelity fit (docs/evaluation/fit.json, "
+                        "written by python -m hexapod.studies.fidelity_study)")
     g.add_argument("--render-only", action="store_true", help="with --sensitivity: rewrite README.md from "
                    "--out/results.json")
     c.add_quiet(p)
@@ -144,14 +147,18 @@ def run_sensitivity(args) -> int:
 
     if args.geometry is not None:
         raise c.UsageError("--sensitivity runs on the two paper presets; it takes no GEOMETRY")
+    if args.fit is not None:
+        c.check_input(args.fit, "--fit")
     out = c.prepare_out_dir(c.default_out("evaluation", args.out))
-    from ..studies.evaluation_study import render_markdown, run_study, variant_count
+    from ..studies.evaluation_study import load_fit, render_markdown, run_study, variant_count
+
+    fit = load_fit(args.fit) if args.fit is not None else None
 
     if args.render_only:
         source = out / "results.json"
         c.check_input(str(source), "--render-only: results")
         results = json.loads(source.read_text(encoding="utf-8"))
-        write_text(out / "README.md", render_markdown(results))
+        write_text(out / "README.md", render_markdown(results, fit))
         c.message(args, f"wrote {out / 'README.md'}")
         return 0
     c.require_module("matplotlib", "--sensitivity (the Fig. 5 maps)")
@@ -159,7 +166,7 @@ def run_sensitivity(args) -> int:
     with c.progress(args, variant_count(), "sensitivity study") as bar:
         results = run_study(step=step, map_step=map_step, out=out, progress=bar.advance)
     write_text(out / "results.json", json.dumps(results, indent=1, default=float) + "\n")
-    write_text(out / "README.md", render_markdown(results))
+    write_text(out / "README.md", render_markdown(results, fit))
     c.message(args, f"wrote {out / 'README.md'}, results.json and the maps")
     return 0
 
