@@ -106,10 +106,7 @@ void bind_fk(py::module_& m) {
              o.residual_tolerance = residual_tolerance, o.step_tolerance = step_tolerance;
              o.accept_tolerance = accept_tolerance, o.check_stroke = check_stroke;
              o.compute_sigma_min = compute_sigma_min, o.near_singular_sigma = near_singular_sigma;
-             if (check_fk_options(o) != Status::Ok)
-               throw InvalidArgument("FkOptions: max_iterations and max_evaluations must be >= 1 and tolerances "
-                                     "finite and >= 0 (got max_iterations=" + std::to_string(max_iterations) +
-                                     ", max_evaluations=" + std::to_string(max_evaluations) + ")");
+             validate_fk_options(o);
              return o;
            }),
            py::arg("formulation") = Formulation::LengthSO3, py::arg("algorithm") = Algorithm::NewtonRaphson,

@@ -373,3 +373,35 @@ TEST_CASE("regression (fuzz): F2 'converged' on its own error is Ok only when th
       if (st == Status::Ok || st == Status::NearSingular) CHECK(r.residual_norm <= bound);
     }
 }
+
+TEST_CASE("catalogue: FkOptions out of range: one rule set, one message for both FK constructors") {
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  const GuidewayHexapod g = GuidewayHexapod::paper_type2();
+  auto message = [&](const FkOptions& o) {
+    CHECK(check_fk_options(o) == Status::InvalidInput);
+    std::string stewart, guideway;
+    try {
+      ForwardKinematics fk(s, o);
+    } catch (const InvalidGeometry& e) {
+      stewart = e.what();
+    }
+    try {
+      GuidewayForwardKinematics fk(g, o);
+    } catch (const InvalidGeometry& e) {
+      guideway = e.what();
+    }
+    CHECK(stewart == guideway);
+    return stewart;
+  };
+  FkOptions o;
+  CHECK(check_fk_options(o) == Status::Ok);
+  CHECK_NOTHROW(validate_fk_options(o));
+  o.max_iterations = 0;
+  CHECK(message(o) == "FkOptions out of range (max_iterations 0: must be >= 1)");
+  o = FkOptions{};
+  o.accept_tolerance = -kInf;
+  CHECK(message(o) == "FkOptions out of range (accept_tolerance -inf: must be finite and >= 0)");
+  o = FkOptions{};
+  o.algorithm = static_cast<Algorithm>(kNumAlgorithms);
+  CHECK(message(o) == "FkOptions out of range (algorithm 6: is not an Algorithm)");
+}

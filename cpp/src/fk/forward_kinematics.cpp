@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <string>
+#include <sstream>
+#include <utility>
 
 #include "fk/canonical.hpp"
 #include "fk/solve_checks.hpp"
@@ -35,13 +36,43 @@ const char* to_string(Algorithm algorithm) noexcept {
   return "unknown";
 }
 
-Status check_fk_options(const FkOptions& o) noexcept {
+namespace {
+
+/// An option out of range: its field, its value and the rule it breaks (field == nullptr: none).
+struct BadOption {
+  const char* field = nullptr;
+  double value = 0.0;
+  const char* rule = "";
+};
+
+/// The one list of rules behind check_fk_options (real time) and validate_fk_options (set-up).
+BadOption first_bad_option(const FkOptions& o) noexcept {
   const int f = static_cast<int>(o.formulation), a = static_cast<int>(o.algorithm);
-  if (f < 0 || f >= kNumFormulations || a < 0 || a >= kNumAlgorithms) return Status::InvalidInput;
-  if (o.max_iterations < 1 || o.max_evaluations < 1) return Status::InvalidInput;
-  for (const double t : {o.residual_tolerance, o.step_tolerance, o.accept_tolerance, o.near_singular_sigma})
-    if (!(t >= 0.0) || !std::isfinite(t)) return Status::InvalidInput;
-  return Status::Ok;
+  if (f < 0 || f >= kNumFormulations) return {"formulation", double(f), "is not a Formulation"};
+  if (a < 0 || a >= kNumAlgorithms) return {"algorithm", double(a), "is not an Algorithm"};
+  if (o.max_iterations < 1) return {"max_iterations", double(o.max_iterations), "must be >= 1"};
+  if (o.max_evaluations < 1) return {"max_evaluations", double(o.max_evaluations), "must be >= 1"};
+  const std::pair<const char*, double> tolerances[] = {{"residual_tolerance", o.residual_tolerance},
+                                                       {"step_tolerance", o.step_tolerance},
+                                                       {"accept_tolerance", o.accept_tolerance},
+                                                       {"near_singular_sigma", o.near_singular_sigma}};
+  for (const auto& [field, t] : tolerances)
+    if (!(t >= 0.0) || !std::isfinite(t)) return {field, t, "must be finite and >= 0"};
+  return {};
+}
+
+}  // namespace
+
+Status check_fk_options(const FkOptions& o) noexcept {
+  return first_bad_option(o).field ? Status::InvalidInput : Status::Ok;
+}
+
+void validate_fk_options(const FkOptions& o) {
+  const BadOption bad = first_bad_option(o);
+  if (!bad.field) return;
+  std::ostringstream message;  // default stream format: 0, 2.5e-07, nan
+  message << "FkOptions out of range (" << bad.field << " " << bad.value << ": " << bad.rule << ")";
+  throw InvalidGeometry(message.str());
 }
 
 namespace detail {
@@ -179,11 +210,7 @@ Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const F
 }  // namespace detail
 
 ForwardKinematics::ForwardKinematics(const StewartPlatform& platform, const FkOptions& options) : options_(options) {
-  if (check_fk_options(options) != Status::Ok)
-    throw InvalidGeometry("FkOptions out of range (formulation " + std::to_string(static_cast<int>(options.formulation)) +
-                          ", algorithm " + std::to_string(static_cast<int>(options.algorithm)) + ", max_iterations " +
-                          std::to_string(options.max_iterations) + ", max_evaluations " +
-                          std::to_string(options.max_evaluations) + "; tolerances must be finite and >= 0)");
+  validate_fk_options(options);
   detail::build_fk_model(platform.base_anchors(), platform.platform_anchors(), platform.min_length(),
                          platform.max_length(), platform.characteristic_length(), true, model_);
 }

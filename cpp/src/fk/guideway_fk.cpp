@@ -2,18 +2,12 @@
 
 #include <cmath>
 #include <limits>
-#include <string>
-
-#include "hexapod/errors.hpp"
 
 namespace hexapod {
 
 GuidewayForwardKinematics::GuidewayForwardKinematics(const GuidewayHexapod& hexapod, const FkOptions& options)
     : hexapod_(hexapod), options_(options) {
-  if (check_fk_options(options) != Status::Ok)
-    throw InvalidGeometry("FkOptions out of range (max_iterations " + std::to_string(options.max_iterations) +
-                          ", max_evaluations " + std::to_string(options.max_evaluations) +
-                          "; tolerances must be finite and >= 0)");
+  validate_fk_options(options);
 }
 
 Status GuidewayForwardKinematics::solve(const LegVector& s, const Pose& guess, FkResult& out) const noexcept {

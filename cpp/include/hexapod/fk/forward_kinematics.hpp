@@ -48,8 +48,11 @@ class ForwardKinematics {
 FkResult solve_forward_kinematics(const StewartPlatform& platform, const LegVector& lengths,
                                   const Pose& initial_guess, const FkOptions& options = {});
 
-/// Validity of options for solve(): Ok or InvalidInput. Real-time safe.
+/// Validity of options for solve(): Ok or InvalidInput. Real-time safe: no allocation, no exceptions.
 Status check_fk_options(const FkOptions& options) noexcept;
+/// Set-up path: the same rules as check_fk_options; throws InvalidGeometry naming the first field
+/// out of range and its value ("FkOptions out of range (max_iterations 0: must be >= 1)").
+void validate_fk_options(const FkOptions& options);
 
 namespace detail {
 /// The solve itself, on a prepared model (used by ForwardKinematics and GuidewayForwardKinematics).
