@@ -11,6 +11,7 @@
 
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/metrics.hpp"
+#include "pose_distance.hpp"
 
 namespace hexapod {
 namespace {
@@ -95,11 +96,6 @@ double polish(const StewartPlatform& platform, const LegVector& lengths, Pose& T
   }
   platform.inverse_kinematics(T, q);
   return std::min(residual, (q - lengths).cwiseAbs().maxCoeff());
-}
-
-double pose_distance(const Pose& a, const Pose& b, double characteristic_length) {
-  const Vector6d e = pose_error(a, b);
-  return std::hypot(e.head<3>().norm(), characteristic_length * e.tail<3>().norm());
 }
 
 }  // namespace
@@ -195,7 +191,7 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
     if (std::any_of(result.solutions.begin(), result.solutions.end(), [&](const AssemblyMode& m) {
           // pose_distance >= |translation difference|: most pairs are told apart without a rotation log
           return (m.T_base_tool.translation - T.translation).norm() <= merge &&
-                 pose_distance(m.T_base_tool, T, lc) <= merge;
+                 detail::pose_distance(m.T_base_tool, T, lc) <= merge;
         }))
       continue;
     AssemblyMode mode;
@@ -244,7 +240,7 @@ std::vector<NearbyAssemblyMode> nearby_assembly_modes(const StewartPlatform& pla
     NearbyAssemblyMode nearby;
     nearby.mode = m;
     nearby.error = pose_error(m.T_base_tool, current);
-    nearby.distance = std::hypot(nearby.error.head<3>().norm(), lc * nearby.error.tail<3>().norm());
+    nearby.distance = detail::twist_norm(nearby.error, lc);
     if (nearby.distance <= max_distance) modes.push_back(nearby);
   }
   std::sort(modes.begin(), modes.end(),

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fk/formulations.hpp"
+#include "pose_distance.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 
@@ -22,11 +23,8 @@ struct Candidate {
   bool converged = false;
 };
 
-/// Norm of a twist, rotations scaled by the characteristic length L.
-double twist_norm(const Vector6d& e, double L) noexcept {
-  return std::sqrt(e.head<3>().squaredNorm() + L * L * e.tail<3>().squaredNorm());
-}
-double pose_distance(const Pose& a, const Pose& b, double L) noexcept { return twist_norm(pose_error(a, b), L); }
+using detail::pose_distance;
+using detail::twist_norm;
 
 /// The equivalent 6-6 of one measurement: base anchors, platform anchors, strut lengths. For the
 /// Stewart platform the model is the FK's own; for the guideway it is rebuilt from the sliders.
