@@ -3,7 +3,26 @@
 #include <cmath>
 #include <limits>
 
+#include "fk/guideway_equivalent.hpp"
+
 namespace hexapod {
+
+namespace detail {
+
+Status guideway_equivalent(const GuidewayHexapod& hexapod, const LegVector& s, EquivalentParts parts,
+                           FkModel& model) noexcept {
+  const double l = hexapod.strut_length();
+  if (parts != EquivalentParts::Anchors)
+    return build_fk_model(hexapod.slider_points(s), hexapod.platform_anchors(), l, l, hexapod.characteristic_length(),
+                          parts == EquivalentParts::WithCanonical, model);
+  model.base = hexapod.slider_points(s);
+  model.platform = hexapod.platform_anchors();
+  model.min_length = model.max_length = l;
+  model.characteristic_length = hexapod.characteristic_length();
+  return Status::Ok;
+}
+
+}  // namespace detail
 
 GuidewayForwardKinematics::GuidewayForwardKinematics(const GuidewayHexapod& hexapod, const FkOptions& options)
     : hexapod_(hexapod), options_(options) {
@@ -27,11 +46,11 @@ Status GuidewayForwardKinematics::solve(const LegVector& s, const Pose& guess, c
   if (options.check_stroke && ((s.array() < 0.0).any() || (s.array() > 1.0).any()))
     return out.status = Status::Unreachable;
   detail::FkModel model;
+  const detail::EquivalentParts parts = options.formulation == Formulation::Canonical
+                                            ? detail::EquivalentParts::WithCanonical
+                                            : detail::EquivalentParts::ForSolve;
+  if (detail::guideway_equivalent(hexapod_, s, parts, model) != Status::Ok) return out.status = Status::InvalidInput;
   const double l = hexapod_.strut_length();
-  if (detail::build_fk_model(hexapod_.slider_points(s), hexapod_.platform_anchors(), l, l,
-                             hexapod_.characteristic_length(), options.formulation == Formulation::Canonical,
-                             model) != Status::Ok)
-    return out.status = Status::InvalidInput;
   FkOptions inner = options;
   inner.check_stroke = false;  // every strut has length l exactly
   return detail::solve_fk(model, LegVector::Constant(l), guess, inner, out);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fk/formulations.hpp"
+#include "fk/guideway_equivalent.hpp"
 #include "pose_distance.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
@@ -129,20 +130,18 @@ struct StewartModel {
 
 struct GuidewayModel {
   const GuidewayHexapod& hexapod;
-  detail::FkModel& storage;  // the tracker's workspace
+  detail::FkModel& equivalent_model;  ///< the tracker's, overwritten every cycle
 
   TrackStatus check(const LegVector& s) const noexcept {
     if (!s.allFinite()) return TrackStatus::InvalidInput;
     if ((s.array() < 0.0).any() || (s.array() > 1.0).any()) return TrackStatus::OutOfStroke;
     return TrackStatus::Ok;
   }
-  /// Sliders held at s: base anchors B_i(s_i), every strut l long. sigma_min is then that of the
-  /// equivalent 6-6's J_q_x, zero exactly at the FK singularities.
+  /// The equivalent 6-6 of the sliders (fk/guideway_equivalent.hpp): sigma_min is then that of its
+  /// J_q_x, zero exactly at the FK singularities.
   Equivalent equivalent(const LegVector& s) const noexcept {
-    storage.base = hexapod.slider_points(s);
-    storage.platform = hexapod.platform_anchors();
-    storage.characteristic_length = hexapod.characteristic_length();
-    return {&storage, LegVector::Constant(hexapod.strut_length())};
+    detail::guideway_equivalent(hexapod, s, detail::EquivalentParts::Anchors, equivalent_model);
+    return {&equivalent_model, LegVector::Constant(hexapod.strut_length())};
   }
   double characteristic_length() const noexcept { return hexapod.characteristic_length(); }
 };
@@ -384,7 +383,7 @@ GuidewayTracker::GuidewayTracker(const GuidewayHexapod& hexapod, const Pose& ini
 }
 
 TrackStatus GuidewayTracker::update(const LegVector& sliders, TrackResult& out) noexcept {
-  const GuidewayModel model{hexapod_, workspace_};
+  const GuidewayModel model{hexapod_, equivalent_model_};
   return track_cycle(model, options_, max_step_, state_, sliders, out);
 }
 

@@ -162,7 +162,7 @@ class GuidewayTracker {
  private:
   GuidewayHexapod hexapod_;
   TrackerOptions options_;
-  detail::FkModel workspace_;  ///< the equivalent 6-6 of the current sliders
+  detail::FkModel equivalent_model_;  ///< the equivalent 6-6 of the current sliders, rebuilt each cycle
   double max_step_;
   detail::TrackerState state_;
 };
