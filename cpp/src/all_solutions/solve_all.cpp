@@ -7,9 +7,11 @@
 #include <cmath>
 #include <thread>
 
-#include <Eigen/LU>
-
+#include "fk/formulations.hpp"
+#include "fk/newton.hpp"
 #include "hexapod/all_solutions/homotopy.hpp"
+#include "hexapod/fk/model.hpp"
+#include "hexapod/fk/options.hpp"
 #include "hexapod/metrics.hpp"
 #include "pose_distance.hpp"
 
@@ -72,30 +74,26 @@ bool real_pose(const StudyVector& x, const Normalisation& n, double imaginary_to
   return T.is_finite();
 }
 
-// Newton on the length residuals q(T) - L in the pose's twist coordinates.
-double polish(const StewartPlatform& platform, const LegVector& lengths, Pose& T) {
-  LegVector q;
-  double residual = HUGE_VAL;
-  for (int iteration = 0; iteration < 20; ++iteration) {
-    platform.inverse_kinematics(T, q);
-    const double r = (q - lengths).cwiseAbs().maxCoeff();
-    if (!std::isfinite(r)) return HUGE_VAL;
-    if (r >= residual && r < 1e-12 * lengths.maxCoeff()) break;  // converged to rounding level
-    residual = r;
-    Matrix6d J;
-    if (platform.jacobian(T, J) != Status::Ok) return HUGE_VAL;
-    const Eigen::PartialPivLU<Matrix6d> lu(J);
-    const Vector6d dx = lu.solve(lengths - q);
-    if (!dx.allFinite()) break;
-    T = retract(T, dx);
-    if (dx.norm() <= 1e-15 * lengths.maxCoeff()) {
-      platform.inverse_kinematics(T, q);
-      residual = (q - lengths).cwiseAbs().maxCoeff();
-      break;
-    }
+// Newton on the length residuals from a real end point: the FK's (fk/newton.hpp) on its length
+// formulation, with the FK's tolerance. Returns max_i |q_i(T) - L_i| at the returned T, and J_q_x
+// there in `J` (HUGE_VAL when the pose leaves the domain, e.g. a zero-length strut).
+double polish(const detail::FkModel& model, const LegVector& lengths, Pose& T, Matrix6d& J) noexcept {
+  const detail::LengthSO3Problem problem{model, lengths};
+  detail::SolverSettings settings;
+  settings.max_iterations = 20;
+  settings.residual_tolerance = FkOptions{}.residual_tolerance * std::max(1.0, lengths.maxCoeff());
+  settings.step_tolerance = 1e-15 * lengths.maxCoeff();
+  detail::SolverCounters counters;
+  detail::NewtonState<detail::LengthSO3Problem> newton;
+  detail::newton(problem, T, settings, detail::NewtonRules{}, counters, newton);
+  Vector6d r;
+  if (newton.at_answer.valid) {
+    r = newton.at_answer.r;
+    J = newton.at_answer.J;
+  } else if (!problem.jacobian(T, r, J)) {
+    return HUGE_VAL;
   }
-  platform.inverse_kinematics(T, q);
-  return std::min(residual, (q - lengths).cwiseAbs().maxCoeff());
+  return r.cwiseAbs().maxCoeff();
 }
 
 }  // namespace
@@ -183,10 +181,14 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
   const double tolerance = options.max_residual * std::max(1.0, n.scale);
   const double merge = 1e-7 * n.scale;
   const double lc = platform.characteristic_length();
+  detail::FkModel model;
+  detail::build_fk_model(platform.base_anchors(), platform.platform_anchors(), platform.min_length(),
+                         platform.max_length(), lc, false, model);
   for (const StudyVector& x : candidates) {
     Pose T;
     if (!real_pose(x, n, options.imaginary_tolerance, T)) continue;
-    const double residual = polish(platform, lengths, T);
+    Matrix6d J;
+    const double residual = polish(model, lengths, T, J);
     if (!(residual <= tolerance)) continue;
     if (std::any_of(result.solutions.begin(), result.solutions.end(), [&](const AssemblyMode& m) {
           // pose_distance >= |translation difference|: most pairs are told apart without a rotation log
@@ -197,9 +199,7 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
     AssemblyMode mode;
     mode.T_base_tool = T;
     mode.residual_norm = residual;
-    Matrix6d J;
-    // A zero-length strut leaves J unwritten (SingularJacobian): that mode is singular, sigma_min = 0.
-    mode.sigma_min = platform.jacobian(T, J) == Status::Ok ? kinematic_metrics(J, lc).sigma_min : 0.0;
+    mode.sigma_min = kinematic_metrics(J, lc).sigma_min;
     mode.feasible = platform.check_constraints(T) == Constraint::None;
     result.solutions.push_back(mode);
   }

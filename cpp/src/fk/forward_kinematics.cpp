@@ -8,6 +8,7 @@
 #include "fk/canonical.hpp"
 #include "fk/solve_checks.hpp"
 #include "fk/formulations.hpp"
+#include "fk/newton.hpp"
 #include "fk/solvers.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
@@ -187,10 +188,10 @@ Status solve_fk(const FkModel& m, const LegVector& q, const Pose& guess, const F
   Pose answer = guess;
   SolverExit exit = SolverExit::MaxIterations;
   if (o.formulation == Formulation::LengthSO3 && o.algorithm == Algorithm::NewtonRaphson) {  // the fast path
-    Evaluation<LengthSO3Problem> at_answer;
+    NewtonState<LengthSO3Problem> newton_state;
     answer = guess;
-    exit = newton(LengthSO3Problem{m, q}, answer, s, false, c, &at_answer);
-    return finish_fk(m, q, answer, exit, c, o, out, &at_answer);
+    exit = newton(LengthSO3Problem{m, q}, answer, s, NewtonRules{}, c, newton_state);
+    return finish_fk(m, q, answer, exit, c, o, out, &newton_state.at_answer);
   }
   switch (o.formulation) {
     case Formulation::LengthSO3: exit = run_problem(LengthSO3Problem{m, q}, guess, o.algorithm, s, c, answer); break;

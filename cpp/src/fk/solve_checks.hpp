@@ -3,7 +3,7 @@
 // before a solve and the judging of its answer after it, so that every solver reports alike.
 
 #include "fk/formulations.hpp"
-#include "fk/solvers.hpp"
+#include "fk/newton.hpp"
 #include "hexapod/fk/model.hpp"
 #include "hexapod/fk/options.hpp"
 

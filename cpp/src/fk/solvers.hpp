@@ -1,100 +1,19 @@
 #pragma once
 // The hand-written forward-kinematics solvers, generic over a problem (fk/formulations.hpp).
-// Private header. Newton-type methods (NR, NR with a constant Jacobian, Levenberg-Marquardt) are
+// Private header; Newton itself, shared with the tracker and the all-modes polish, is fk/newton.hpp.
+// Newton-type methods (NR, NR with a constant Jacobian, Levenberg-Marquardt) are
 // bounded by max_iterations; the derivative-free and line-search methods (Hooke-Jeeves, steepest
 // descent, Fletcher-Powell) by max_evaluations (and all by both). Fixed-size Eigen only: no solver
 // allocates or throws. The scalar objective of the minimisers is F = r . r.
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
+#include "fk/newton.hpp"
 #include "hexapod/pose.hpp"
 
 namespace hexapod::detail {
-
-enum class SolverExit { Converged, Stalled, MaxIterations, Singular, NonFinite };
-
-struct SolverSettings {
-  int max_iterations = 50;
-  int max_evaluations = 20000;
-  double residual_tolerance = 1e-13;  ///< on P::error(r), length units (already scaled)
-  double accept_tolerance = 1e-9;     ///< a stalled solve below this still counts as converged
-  double step_tolerance = 1e-15;
-};
-
-struct SolverCounters {
-  int iterations = 0;
-  int evaluations = 0;
-};
-
-inline bool is_finite_state(const Pose& x) noexcept { return x.is_finite(); }
-template <class Derived>
-bool is_finite_state(const Eigen::MatrixBase<Derived>& x) noexcept {
-  return x.allFinite();
-}
-
-template <class Mat>
-bool lu_is_singular(const Eigen::PartialPivLU<Mat>& lu) noexcept {
-  const auto d = lu.matrixLU().diagonal().cwiseAbs();
-  const double largest = d.maxCoeff();
-  return !(largest > 0.0) || !(d.minCoeff() > 1e-13 * largest);
-}
-
-inline SolverExit stalled_exit(double error, const SolverSettings& s) noexcept {
-  return error <= s.accept_tolerance ? SolverExit::Converged : SolverExit::Stalled;
-}
-
-/// Newton-Raphson on the square system J dx = -r; with `constant_jacobian` the Jacobian of the
-/// initial guess is factorised once and kept (linear convergence, one residual per iteration).
-/// When `at_answer` is given and the solve converges on a fresh Jacobian, it receives r and J at the
-/// returned x (saves the caller one evaluation) and `at_answer->valid` is set.
-template <class P>
-struct Evaluation {
-  bool valid = false;
-  typename P::Vec r;
-  typename P::Mat J;
-};
-
-template <class P>
-SolverExit newton(const P& p, typename P::State& x, const SolverSettings& s, bool constant_jacobian,
-                  SolverCounters& c, Evaluation<P>* at_answer = nullptr) noexcept {
-  typename P::Vec r, dx;
-  typename P::Mat J;
-  Eigen::PartialPivLU<typename P::Mat> lu;
-  typename P::State next;
-  for (c.iterations = 0; c.iterations < s.max_iterations && c.evaluations < s.max_evaluations; ++c.iterations) {
-    const bool fresh = !constant_jacobian || c.iterations == 0;
-    if (!(fresh ? p.jacobian(x, r, J) : p.residual(x, r))) return SolverExit::NonFinite;
-    c.evaluations += fresh ? 2 : 1;
-    const double error = p.error(r);
-    if (error <= s.residual_tolerance) {
-      if (at_answer && fresh) {
-        at_answer->valid = true;
-        at_answer->r = r;
-        at_answer->J = J;
-      }
-      return SolverExit::Converged;
-    }
-    if (fresh) {
-      lu.compute(J);
-      if (lu_is_singular(lu)) return SolverExit::Singular;
-    }
-    dx.noalias() = lu.solve(-r);
-    if (!dx.allFinite()) return SolverExit::Singular;
-    p.plus(x, dx, next);
-    if (!is_finite_state(next)) return SolverExit::NonFinite;
-    x = next;
-    if (dx.norm() <= s.step_tolerance) {
-      ++c.iterations;
-      if (!p.residual(x, r)) return SolverExit::NonFinite;
-      ++c.evaluations;
-      return stalled_exit(p.error(r), s);
-    }
-  }
-  return SolverExit::MaxIterations;
-}
 
 /// Levenberg-Marquardt: (J^T J + lambda I) dx = -J^T r, lambda divided by 10 after a successful
 /// step and multiplied by 10 after a failed one.

@@ -8,6 +8,7 @@
 
 #include "fk/formulations.hpp"
 #include "fk/guideway_equivalent.hpp"
+#include "fk/newton.hpp"
 #include "pose_distance.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
@@ -34,59 +35,41 @@ struct Equivalent {
   LegVector lengths;
 };
 
-/// Newton on SO(3) with the FK's length formulation (detail::LengthSO3Problem): the same
-/// residuals, Jacobian and exponential-map update as ForwardKinematics, in a loop that keeps its
-/// last factorisation for the monitor instead of recomputing the Jacobian at the answer. The step
-/// is solved in normalised coordinates (rotation times L), the same matrix the monitor needs.
-/// `lu` holds the factorisation of the last step (or of the answer when no step was needed).
-void newton(const Equivalent& e, const Pose& seed, const TrackerOptions& o, double L, Candidate& c,
-            Eigen::PartialPivLU<Matrix6d>& lu, Matrix6d& J) noexcept {
+using Newton = detail::NewtonState<detail::LengthSO3Problem>;
+
+/// Newton on SO(3) with the FK's length formulation (detail::LengthSO3Problem) and the FK's Newton
+/// (fk/newton.hpp) in its tracker loop: at least one step, the step solved in normalised coordinates
+/// (rotation times L), and the last factorisation kept in `newton` for the monitor instead of a
+/// Jacobian at the answer. A solve that ran out of iterations counts when below accept_residual.
+void solve(const Equivalent& e, const Pose& seed, const TrackerOptions& o, double L, Candidate& c,
+           Newton& newton) noexcept {
   const detail::LengthSO3Problem problem{*e.model, e.lengths};
   const double scale = std::max(1.0, e.lengths.maxCoeff());
-  const double tolerance = o.residual_tolerance * scale;
-  Vector6d r;
+  detail::SolverSettings settings;
+  settings.max_iterations = o.max_iterations;
+  settings.max_evaluations = std::numeric_limits<int>::max();  // bounded by max_iterations
+  settings.residual_tolerance = o.residual_tolerance * scale;
+  settings.accept_tolerance = o.accept_residual * scale;
+  settings.step_tolerance = 0.0;
+  detail::NewtonRules rules;
+  rules.loop = detail::NewtonLoop::StepThenTest;
+  rules.rotation_scale = L;
+  detail::SolverCounters counters;
   c.pose = seed;
-  c.iterations = 0;
-  c.converged = false;
-  c.residual = std::numeric_limits<double>::infinity();
-  if (!problem.jacobian(seed, r, J)) return;
-  bool have_jacobian = true, factorised = false;
-  for (;;) {
-    c.residual = problem.error(r);
-    // At least one step: with a good prediction the residual may already meet the tolerance, and
-    // one step (whose factorisation the monitor needs anyway) takes the answer to rounding level.
-    if (c.residual <= tolerance && c.iterations > 0) {
-      c.converged = true;
-      break;
-    }
-    if (c.iterations == o.max_iterations) break;
-    if (!have_jacobian && !problem.jacobian(c.pose, r, J)) return;
-    J.rightCols<3>() /= L;
-    lu.compute(J);
-    factorised = true;
-    Vector6d step = lu.solve(-r);
-    step.tail<3>() /= L;
-    if (!step.allFinite()) return;
-    c.pose = retract(c.pose, step);
-    ++c.iterations;
-    if (!problem.residual(c.pose, r)) return;
-    have_jacobian = false;
-  }
-  if (!c.converged) c.converged = c.residual <= o.accept_residual * scale;
-  if (c.converged && !factorised) {
-    if (!have_jacobian && !problem.jacobian(c.pose, r, J)) return;
-    J.rightCols<3>() /= L;
-    lu.compute(J);
-  }
+  const detail::SolverExit exit = detail::newton(problem, c.pose, settings, rules, counters, newton);
+  c.iterations = counters.iterations;
+  c.residual = newton.error;
+  c.converged = exit == detail::SolverExit::Converged ||
+                (exit == detail::SolverExit::MaxIterations && newton.error <= settings.accept_tolerance);
 }
 
 /// Normalised sigma_min of J from its factorisation by warm-started inverse iteration on J^T J:
 /// an upper bound, tight near a singularity where it matters; below `exact_below` the exact SVD.
 /// `direction` (normalised coordinates) is the warm start and the output.
-double sigma_min_estimate(const Eigen::PartialPivLU<Matrix6d>& lu, const Matrix6d& J, int iterations,
-                          double exact_below, Vector6d& direction) noexcept {
-  const auto d = lu.matrixLU().diagonal().cwiseAbs();
-  if (!(d.minCoeff() > 1e-12 * d.maxCoeff())) return 0.0;
+double sigma_min_estimate(const Newton& newton, int iterations, double exact_below, Vector6d& direction) noexcept {
+  const Eigen::PartialPivLU<Matrix6d>& lu = newton.lu;
+  const Matrix6d& J = newton.J;
+  if (!newton.factorised || detail::lu_is_singular(lu)) return 0.0;
   // (J^T J)^-1 = J^-1 J^-T = U^-1 L^-1 P P^T L^-T U^-T = U^-1 L^-1 L^-T U^-T with P J = L U: the
   // permutation cancels. Four 6x6 triangular solves on the factors, reciprocal pivots computed once.
   const Matrix6d& f = lu.matrixLU();
@@ -149,9 +132,8 @@ struct GuidewayModel {
 /// Solves from `seed` and scores the candidate against the predicted increment (to first order
 /// |answer - prediction|, with one so3_log that also gives the increment for the history).
 void try_seed(const Equivalent& e, const Pose& seed, const Pose& previous, const Vector6d& predicted,
-              const TrackerOptions& o, double L, TrackResult& out, Candidate& trial, Eigen::PartialPivLU<Matrix6d>& lu,
-              Matrix6d& J) noexcept {
-  newton(e, seed, o, L, trial, lu, J);
+              const TrackerOptions& o, double L, TrackResult& out, Candidate& trial, Newton& newton) noexcept {
+  solve(e, seed, o, L, trial, newton);
   ++out.solves;
   out.iterations += trial.iterations;
   trial.disagreement = std::numeric_limits<double>::infinity();
@@ -204,15 +186,14 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
   // 2.-3. Predict and solve.
   const Equivalent e = m.equivalent(q);
   Candidate best, trial;
-  Eigen::PartialPivLU<Matrix6d> lu, trial_lu;
-  Matrix6d J, trial_J;
+  Newton newton, trial_newton;
   const Pose seed = o.predictor == o.monitor_predictor ? reference : predict(o.predictor, st.history, steps);
-  try_seed(e, seed, previous, predicted, o, L, out, best, lu, J);
+  try_seed(e, seed, previous, predicted, o, L, out, best, newton);
 
   Vector6d direction = st.singular_direction;
   double sigma = 0.0;
   const double exact_below = 4.0 * o.near_singular_sigma;
-  if (best.converged) sigma = sigma_min_estimate(lu, J, o.sigma_iterations, exact_below, direction);
+  if (best.converged) sigma = sigma_min_estimate(newton, o.sigma_iterations, exact_below, direction);
 
   // 4. Guard: alternative seeds when the answer disagrees with the motion or sits near a fold.
   const bool suspicious = !best.converged || (judge_motion && best.disagreement > out.allowed_disagreement) ||
@@ -236,7 +217,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
       } else {
         alternative = retract(reference, (k == 2 ? h : -h) * twist);
       }
-      try_seed(e, alternative, previous, predicted, o, L, out, trial, trial_lu, trial_J);
+      try_seed(e, alternative, previous, predicted, o, L, out, trial, trial_newton);
       if (!trial.converged) continue;
       if (trial.disagreement <= out.allowed_disagreement &&
           (fits == 0 || pose_distance(trial.pose, fitting, L) > floor)) {
@@ -248,13 +229,12 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
       const bool same_root = best.converged && pose_distance(trial.pose, best.pose, L) <= floor;
       if (same_root ? trial.residual < best.residual : trial.disagreement < best.disagreement) {
         best = trial;
-        lu = trial_lu;
-        J = trial_J;
+        newton = trial_newton;
       }
     }
     out.candidates = fits;
     if (best.converged && !(best.pose.translation == first.translation && best.pose.rotation == first.rotation))
-      sigma = sigma_min_estimate(lu, J, o.sigma_iterations, exact_below, direction);
+      sigma = sigma_min_estimate(newton, o.sigma_iterations, exact_below, direction);
   } else {
     out.candidates = best.converged && best.disagreement <= out.allowed_disagreement;
   }

@@ -9,8 +9,8 @@
 //
 // Each cycle: (1) check the measurement (NaN, stroke, jump, stalled sensor); (2) predict the pose
 // from the last three answers (predictor.hpp); (3) solve FK from the prediction: Newton on SO(3)
-// with the FK's length formulation (detail::LengthSO3Problem, the residuals, Jacobian and update of
-// fk/forward_kinematics.hpp Formulation::LengthSO3), always at least one step, in a loop that keeps
+// with the FK's length formulation and the FK's Newton (Formulation::LengthSO3: the same residuals,
+// Jacobian, update and iteration code, cpp/src/fk/newton.hpp), always at least one step, keeping
 // the step's LU factors for the monitor; (4) monitor: residual, sigma_min of J (the warning light
 // for a division point) and whether the step taken agrees with the predicted motion.
 //
