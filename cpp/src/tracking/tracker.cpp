@@ -332,8 +332,10 @@ void validate_tracker_options(const TrackerOptions& o) {
 
 // --- StewartTracker ---
 StewartTracker::StewartTracker(const StewartPlatform& platform, const Pose& initial_pose, const TrackerOptions& options)
-    : platform_(platform), fk_(platform), options_(options) {
+    : platform_(platform), options_(options) {
   validate_tracker_options(options);
+  detail::build_fk_model(platform.base_anchors(), platform.platform_anchors(), platform.min_length(),
+                         platform.max_length(), platform.characteristic_length(), false, model_);
   if (!is_rigid_matrix(initial_pose.matrix()))
     throw InvalidGeometry("initial_pose is not a rigid pose (non-finite, or its rotation is not orthonormal with det +1)");
   max_step_ = std::isnan(options.max_measurement_step) ? 0.05 * (platform.max_length() - platform.min_length())
@@ -342,7 +344,7 @@ StewartTracker::StewartTracker(const StewartPlatform& platform, const Pose& init
 }
 
 TrackStatus StewartTracker::update(const LegVector& lengths, TrackResult& out) noexcept {
-  const StewartModel model{platform_, fk_.model()};
+  const StewartModel model{platform_, model_};
   return track_cycle(model, options_, max_step_, state_, lengths, out);
 }
 

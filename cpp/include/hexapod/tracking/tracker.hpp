@@ -32,7 +32,8 @@
 
 #include <limits>
 
-#include "hexapod/fk/forward_kinematics.hpp"
+#include "hexapod/fk/model.hpp"
+#include "hexapod/fk/options.hpp"
 #include "hexapod/guideway.hpp"
 #include "hexapod/stewart.hpp"
 #include "hexapod/tracking/predictor.hpp"
@@ -116,7 +117,8 @@ struct TrackerState {
 }  // namespace detail
 
 /// Tracker for the standard Stewart platform: measured strut lengths -> pose. The solver is the FK's
-/// Newton on SO(3) (fk/options.hpp Formulation::LengthSO3) on the FK's precomputed model.
+/// Newton on SO(3) (fk/options.hpp Formulation::LengthSO3) on the FK's precomputed model of the
+/// platform (fk/model.hpp).
 class StewartTracker {
  public:
   /// Set-up path: validates the options (InvalidGeometry naming the field) and starts at a known pose.
@@ -139,7 +141,7 @@ class StewartTracker {
 
  private:
   StewartPlatform platform_;
-  ForwardKinematics fk_;
+  detail::FkModel model_;  ///< the FK's precomputed geometry (what the Newton solves read)
   TrackerOptions options_;
   double max_step_;
   detail::TrackerState state_;
