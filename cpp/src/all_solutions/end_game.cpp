@@ -1,4 +1,4 @@
-// How a path ends (see all_solutions/homotopy.hpp, docs/all_solutions.md §4 "End game"): Newton
+// How a path ends (see all_solutions/path_tracker.hpp, docs/all_solutions.md §4 "End game"): Newton
 // refinement at the target and the classification of the end point as finite, at infinity,
 // singular or failed.
 

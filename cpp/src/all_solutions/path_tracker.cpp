@@ -1,4 +1,4 @@
-// Predictor-corrector path tracking for the parameter homotopy (see all_solutions/homotopy.hpp),
+// Predictor-corrector path tracking for the parameter homotopy (see all_solutions/path_tracker.hpp),
 // eight paths at a time: every path owns a lane of the numerical kernels (all_solutions/lanes.hpp),
 // and a lane whose path ends takes the next one. The control below runs per lane; all arithmetic on
 // the paths' points runs on all lanes at once.

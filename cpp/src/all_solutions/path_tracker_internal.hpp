@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "hexapod/all_solutions/homotopy.hpp"
+#include "hexapod/all_solutions/path_tracker.hpp"
 #include "all_solutions/lanes.hpp"
 
 namespace hexapod::all_solutions::detail {

@@ -9,7 +9,8 @@
 
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
-#include "hexapod/all_solutions/homotopy.hpp"
+#include "hexapod/all_solutions/path_tracker.hpp"
+#include "hexapod/all_solutions/start_system.hpp"
 #include "hexapod/fk/model.hpp"
 #include "hexapod/fk/options.hpp"
 #include "hexapod/metrics.hpp"

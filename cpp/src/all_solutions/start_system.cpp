@@ -2,7 +2,7 @@
 //   build/tools/make_start_system cpp/src/all_solutions/start_system.cpp [seed]
 // A generic complex instance of the 6-6 forward kinematics and its 40 solutions.
 
-#include "hexapod/all_solutions/homotopy.hpp"
+#include "hexapod/all_solutions/start_system.hpp"
 
 namespace hexapod::all_solutions {
 namespace {

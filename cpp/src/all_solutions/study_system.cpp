@@ -1,4 +1,4 @@
-// The Study-parameter system of the 6-6 forward kinematics (see all_solutions/homotopy.hpp).
+// The Study-parameter system of the 6-6 forward kinematics (see all_solutions/study_system.hpp).
 
 #include <cmath>
 #include <cstring>

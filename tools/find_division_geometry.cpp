@@ -1,6 +1,5 @@
-// One-off search for the preset `division_point_hexapod()` (kept for reproducibility, not built by CMake):
-//   g++ -O2 -std=c++17 -I cpp/include -I /usr/include/eigen3 docs/tracking/find_division_geometry.cpp \
-//       build/cpp/libhexapod.a -o /tmp/find_geometry && /tmp/find_geometry [samples] [seed]
+// One-off search for the preset `division_point_hexapod()` (kept for reproducibility; docs/tracking/README.md):
+//   cmake --build build/dev --target find_division_geometry && build/dev/tools/find_division_geometry [samples] [seed]
 // Random planar 6-6 geometries in the frames of the paper's eq. 18 (b1 = p1 = 0, b2 and p2 on the
 // x axis), coordinates on a 0.5 grid. Kept: det J keeps its sign along movement A (no singularity)
 // and changes sign along movement B (B crosses the singular surface: a division point where two
