@@ -10,11 +10,7 @@
 
 using namespace hexapod;
 
-static_assert(noexcept(std::declval<StewartTracker&>().update(std::declval<const LegVector&>(), std::declval<TrackResult&>())));
-static_assert(noexcept(std::declval<GuidewayTracker&>().update(std::declval<const LegVector&>(), std::declval<TrackResult&>())));
-static_assert(noexcept(std::declval<StewartTracker&>().reset(std::declval<const Pose&>())));
-static_assert(noexcept(predict(Predictor::Quadratic, std::declval<const PoseHistory&>())));
-static_assert(noexcept(paper_trajectory_pose(PaperTrajectory::B, 0.0)));
+// The noexcept of these entry points is checked at compile time in tests/cpp/test_realtime_signatures.cpp.
 
 TEST_CASE("tracker cycles do not allocate (movement B, bad input, guard)") {
   const StewartPlatform s = division_point_hexapod();
