@@ -65,7 +65,7 @@ void bind_metrics(py::module_& m) {
              if (!base_axes.is_none()) limits.base_axes = anchors_from_object(base_axes, "base_axes");
              if (!platform_axes.is_none()) limits.platform_axes = anchors_from_object(platform_axes, "platform_axes");
              limits.strut_diameter = strut_diameter;
-             detail::validate_joint_limits(limits);
+             validate_joint_limits(limits);
              return limits;
            }),
            py::arg("base_half_angle") = kNoJointLimit, py::arg("platform_half_angle") = kNoJointLimit,

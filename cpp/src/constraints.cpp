@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "constraint_checks.hpp"
 #include "hexapod/errors.hpp"
 
 namespace hexapod {
@@ -80,6 +81,8 @@ Constraint check_joints_and_collisions(const JointLimits& limits, const Anchors&
   return Constraint::None;
 }
 
+}  // namespace detail
+
 void validate_joint_limits(const JointLimits& limits) {
   auto fail = [](const std::string& what) { throw InvalidGeometry(what); };
   if (!(limits.base_half_angle > 0.0)) fail("joint_limits.base_half_angle must be > 0 (got " + std::to_string(limits.base_half_angle) + ")");
@@ -94,6 +97,8 @@ void validate_joint_limits(const JointLimits& limits) {
       fail("joint_limits.platform_axes[" + std::to_string(i) + "] must be a finite unit vector");
   }
 }
+
+namespace detail {
 
 void validate_anchors(const Anchors& anchors, const char* name) {
   for (int i = 0; i < kNumLegs; ++i) {

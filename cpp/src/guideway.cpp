@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "constraint_checks.hpp"
 #include "hexapod/errors.hpp"
 #include "paired_layout.hpp"
 #include "safe_norm.hpp"
@@ -12,7 +13,7 @@ namespace hexapod {
 
 GuidewayHexapod::GuidewayHexapod(const GuidewayGeometry& g) : geometry_(g) {
   detail::validate_anchors(g.platform_anchors, "platform_anchors");
-  detail::validate_joint_limits(g.joint_limits);
+  validate_joint_limits(g.joint_limits);
   for (int i = 0; i < kNumLegs; ++i) {
     if (!g.guide_start.col(i).allFinite() || !g.guide_end.col(i).allFinite())
       throw InvalidGeometry("guideway " + std::to_string(i) + " has a non-finite end point");

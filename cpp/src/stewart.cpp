@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "constraint_checks.hpp"
 #include "hexapod/errors.hpp"
 #include "paired_layout.hpp"
 #include "safe_norm.hpp"
@@ -13,7 +14,7 @@ namespace hexapod {
 StewartPlatform::StewartPlatform(const StewartGeometry& geometry) : geometry_(geometry) {
   detail::validate_anchors(geometry.base_anchors, "base_anchors");
   detail::validate_anchors(geometry.platform_anchors, "platform_anchors");
-  detail::validate_joint_limits(geometry.joint_limits);
+  validate_joint_limits(geometry.joint_limits);
   if (!std::isfinite(geometry.min_length) || !std::isfinite(geometry.max_length))
     throw InvalidGeometry("min_length and max_length must be finite (got " + detail::number(geometry.min_length) + ", " +
                           detail::number(geometry.max_length) + ")");

@@ -3,6 +3,7 @@
 #include <hexapod/hexapod.hpp>
 #include <limits>
 
+#include "constraint_checks.hpp"
 #include "test_support.hpp"
 
 using namespace hexapod;

@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "fk/canonical.hpp"
-#include "fk/solve_checks.hpp"
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
+#include "fk/solve_steps.hpp"
 #include "fk/solvers.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "fk/guideway_equivalent.hpp"
+#include "fk/solve_steps.hpp"
 
 namespace hexapod {
 

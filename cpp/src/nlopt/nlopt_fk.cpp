@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fk/canonical.hpp"
-#include "fk/solve_checks.hpp"
+#include "fk/solve_steps.hpp"
 #include "fk/formulations.hpp"
 
 namespace hexapod::nlopt {

@@ -54,11 +54,4 @@ Status check_fk_options(const FkOptions& options) noexcept;
 /// out of range and its value ("FkOptions out of range (max_iterations 0: must be >= 1)").
 void validate_fk_options(const FkOptions& options);
 
-namespace detail {
-/// The solve itself, on a prepared model (used by ForwardKinematics and GuidewayForwardKinematics).
-/// Real-time safe: no allocation, no exceptions.
-Status solve_fk(const FkModel& model, const LegVector& lengths, const Pose& initial_guess, const FkOptions& options,
-                FkResult& out) noexcept;
-}  // namespace detail
-
 }  // namespace hexapod

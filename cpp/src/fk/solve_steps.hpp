@@ -1,6 +1,7 @@
 #pragma once
-// Shared by the hand-written solvers and the NLopt comparators (private header): the input checks
-// before a solve and the judging of its answer after it, so that every solver reports alike.
+// The steps of one forward-kinematics solve on a prepared model (private header): the input checks
+// before it (prepare_fk), the whole hand-written solve (solve_fk) and the judging of its answer
+// (finish_fk). Shared by both FK classes and the NLopt comparators, so that every solver reports alike.
 
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
@@ -13,6 +14,11 @@ namespace hexapod::detail {
 /// status (already written into out, with out.T_base_platform = guess). Real-time safe.
 Status prepare_fk(const FkModel& model, const LegVector& lengths, const Pose& guess, const FkOptions& options,
                   SolverSettings& settings, FkResult& out) noexcept;
+
+/// The solve itself, on a prepared model (ForwardKinematics and GuidewayForwardKinematics).
+/// Real-time safe: no allocation, no exceptions.
+Status solve_fk(const FkModel& model, const LegVector& lengths, const Pose& initial_guess, const FkOptions& options,
+                FkResult& out) noexcept;
 
 /// Writes answer, counters and status into out; residual_norm and sigma_min at the answer.
 /// Real-time safe.
