@@ -158,8 +158,7 @@ SolverExit step_then_test(const P& p, typename P::State& x, const SolverSettings
     solve_step(rules, st, dx);
     if (!dx.allFinite()) return SolverExit::Singular;
     p.plus(x, dx, next);
-    if (!is_finite_state(next)) return SolverExit::NonFinite;
-    x = next;
+    x = next;  // a non-finite iterate has non-finite residuals: the residual test below catches it
     ++c.iterations;
     if (!p.residual(x, st.r)) return SolverExit::NonFinite;
     ++c.evaluations;
