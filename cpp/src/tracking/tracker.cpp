@@ -69,7 +69,7 @@ void solve(const Equivalent& e, const Pose& seed, const TrackerOptions& o, doubl
 double sigma_min_estimate(const Newton& newton, int iterations, double exact_below, Vector6d& direction) noexcept {
   const Eigen::PartialPivLU<Matrix6d>& lu = newton.lu;
   const Matrix6d& J = newton.J;
-  if (!newton.factorised || detail::lu_is_singular(lu)) return 0.0;
+  if (!newton.factorised) return 0.0;  // the core refuses singular factors (kSingularPivotRatio)
   // (J^T J)^-1 = J^-1 J^-T = U^-1 L^-1 P P^T L^-T U^-T = U^-1 L^-1 L^-T U^-T with P J = L U: the
   // permutation cancels. Four 6x6 triangular solves on the factors, reciprocal pivots computed once.
   const Matrix6d& f = lu.matrixLU();
