@@ -13,6 +13,7 @@
 #include "hexapod/metrics.hpp"
 #include "hexapod/move_validation.hpp"
 #include "hexapod/stewart.hpp"
+#include "constraint_checks.hpp"
 
 namespace hexapod::detail {
 

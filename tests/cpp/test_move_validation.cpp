@@ -10,6 +10,7 @@
 #include "controller_test_util.hpp"
 #include "hexapod/frames.hpp"
 #include "hexapod/metrics.hpp"
+#include "constraint_checks.hpp"
 #include "hexapod/move_validation.hpp"
 
 using namespace hexapod;

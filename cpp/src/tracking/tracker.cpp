@@ -7,6 +7,9 @@
 #include <string>
 
 #include "fk/formulations.hpp"
+#include "fk/guideway_equivalent.hpp"
+#include "fk/newton.hpp"
+#include "pose_distance.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 
@@ -22,11 +25,8 @@ struct Candidate {
   bool converged = false;
 };
 
-/// Norm of a twist, rotations scaled by the characteristic length L.
-double twist_norm(const Vector6d& e, double L) noexcept {
-  return std::sqrt(e.head<3>().squaredNorm() + L * L * e.tail<3>().squaredNorm());
-}
-double pose_distance(const Pose& a, const Pose& b, double L) noexcept { return twist_norm(pose_error(a, b), L); }
+using detail::pose_distance;
+using detail::twist_norm;
 
 /// The equivalent 6-6 of one measurement: base anchors, platform anchors, strut lengths. For the
 /// Stewart platform the model is the FK's own; for the guideway it is rebuilt from the sliders.
@@ -35,60 +35,42 @@ struct Equivalent {
   LegVector lengths;
 };
 
-/// Newton on SO(3) with the FK's length formulation (detail::LengthSO3Problem): the same
-/// residuals, Jacobian and exponential-map update as ForwardKinematics, in a loop that keeps its
-/// last factorisation for the monitor instead of recomputing the Jacobian at the answer. The step
-/// is solved in normalised coordinates (rotation times L), the same matrix the monitor needs.
-/// `lu` holds the factorisation of the last step (or of the answer when no step was needed).
-void newton(const Equivalent& e, const Pose& seed, const TrackerOptions& o, double L, Candidate& c,
-            Eigen::PartialPivLU<Matrix6d>& lu, Matrix6d& J) noexcept {
+using Newton = detail::NewtonState<detail::LengthSO3Problem>;
+
+/// Newton on SO(3) with the FK's length formulation (detail::LengthSO3Problem) and the FK's Newton
+/// (fk/newton.hpp) in its tracker loop: at least one step, the step solved in normalised coordinates
+/// (rotation times L), and the last factorisation kept in `newton` for the monitor instead of a
+/// Jacobian at the answer. A solve that ran out of iterations counts when below accept_residual.
+void solve(const Equivalent& e, const Pose& seed, const TrackerOptions& o, double L, Candidate& c,
+           Newton& newton) noexcept {
   const detail::LengthSO3Problem problem{*e.model, e.lengths};
   const double scale = std::max(1.0, e.lengths.maxCoeff());
-  const double tolerance = o.residual_tolerance * scale;
-  Vector6d r;
+  detail::SolverSettings settings;
+  // Capped independently of the options: the work bound holds even for options never validated.
+  settings.max_iterations = std::clamp(o.max_iterations, 1, kMaxTrackerIterations);
+  settings.max_evaluations = std::numeric_limits<int>::max();  // bounded by max_iterations
+  settings.residual_tolerance = o.residual_tolerance * scale;
+  settings.accept_tolerance = o.accept_residual * scale;
+  settings.step_tolerance = 0.0;
+  detail::NewtonRules rules;
+  rules.loop = detail::NewtonLoop::StepThenTest;
+  rules.rotation_scale = L;
+  detail::SolverCounters counters;
   c.pose = seed;
-  c.iterations = 0;
-  c.converged = false;
-  c.residual = std::numeric_limits<double>::infinity();
-  if (!problem.jacobian(seed, r, J)) return;
-  bool have_jacobian = true, factorised = false;
-  for (;;) {
-    c.residual = problem.error(r);
-    // At least one step: with a good prediction the residual may already meet the tolerance, and
-    // one step (whose factorisation the monitor needs anyway) takes the answer to rounding level.
-    if (c.residual <= tolerance && c.iterations > 0) {
-      c.converged = true;
-      break;
-    }
-    // Capped independently of the options: the work bound holds even for options never validated.
-    if (c.iterations >= std::clamp(o.max_iterations, 1, kMaxTrackerIterations)) break;
-    if (!have_jacobian && !problem.jacobian(c.pose, r, J)) return;
-    J.rightCols<3>() /= L;
-    lu.compute(J);
-    factorised = true;
-    Vector6d step = lu.solve(-r);
-    step.tail<3>() /= L;
-    if (!step.allFinite()) return;
-    c.pose = retract(c.pose, step);
-    ++c.iterations;
-    if (!problem.residual(c.pose, r)) return;
-    have_jacobian = false;
-  }
-  if (!c.converged) c.converged = c.residual <= o.accept_residual * scale;
-  if (c.converged && !factorised) {
-    if (!have_jacobian && !problem.jacobian(c.pose, r, J)) return;
-    J.rightCols<3>() /= L;
-    lu.compute(J);
-  }
+  const detail::SolverExit exit = detail::newton(problem, c.pose, settings, rules, counters, newton);
+  c.iterations = counters.iterations;
+  c.residual = newton.error;
+  c.converged = exit == detail::SolverExit::Converged ||
+                (exit == detail::SolverExit::MaxIterations && newton.error <= settings.accept_tolerance);
 }
 
 /// Normalised sigma_min of J from its factorisation by warm-started inverse iteration on J^T J:
 /// an upper bound, tight near a singularity where it matters; below `exact_below` the exact SVD.
 /// `direction` (normalised coordinates) is the warm start and the output.
-double sigma_min_estimate(const Eigen::PartialPivLU<Matrix6d>& lu, const Matrix6d& J, int iterations,
-                          double exact_below, Vector6d& direction) noexcept {
-  const auto d = lu.matrixLU().diagonal().cwiseAbs();
-  if (!(d.minCoeff() > 1e-12 * d.maxCoeff())) return 0.0;
+double sigma_min_estimate(const Newton& newton, int iterations, double exact_below, Vector6d& direction) noexcept {
+  const Eigen::PartialPivLU<Matrix6d>& lu = newton.lu;
+  const Matrix6d& J = newton.J;
+  if (!newton.factorised) return 0.0;  // the core refuses singular factors (kSingularPivotRatio)
   // (J^T J)^-1 = J^-1 J^-T = U^-1 L^-1 P P^T L^-T U^-T = U^-1 L^-1 L^-T U^-T with P J = L U: the
   // permutation cancels. Four 6x6 triangular solves on the factors, reciprocal pivots computed once.
   const Matrix6d& f = lu.matrixLU();
@@ -134,20 +116,18 @@ struct StewartModel {
 
 struct GuidewayModel {
   const GuidewayHexapod& hexapod;
-  detail::FkModel& storage;  // the tracker's workspace
+  detail::FkModel& equivalent_model;  ///< the tracker's, overwritten every cycle
 
   TrackStatus check(const LegVector& s) const noexcept {
     if (!s.allFinite()) return TrackStatus::InvalidInput;
     if ((s.array() < 0.0).any() || (s.array() > 1.0).any()) return TrackStatus::OutOfStroke;
     return TrackStatus::Ok;
   }
-  /// Sliders held at s: base anchors B_i(s_i), every strut l long. sigma_min is then that of the
-  /// equivalent 6-6's J_q_x, zero exactly at the FK singularities.
+  /// The equivalent 6-6 of the sliders (fk/guideway_equivalent.hpp): sigma_min is then that of its
+  /// J_q_x, zero exactly at the FK singularities.
   Equivalent equivalent(const LegVector& s) const noexcept {
-    storage.base = hexapod.slider_points(s);
-    storage.platform = hexapod.platform_anchors();
-    storage.characteristic_length = hexapod.characteristic_length();
-    return {&storage, LegVector::Constant(hexapod.strut_length())};
+    detail::guideway_equivalent(hexapod, s, detail::EquivalentParts::Anchors, equivalent_model);
+    return {&equivalent_model, LegVector::Constant(hexapod.strut_length())};
   }
   double characteristic_length() const noexcept { return hexapod.characteristic_length(); }
 };
@@ -155,9 +135,8 @@ struct GuidewayModel {
 /// Solves from `seed` and scores the candidate against the predicted increment (to first order
 /// |answer - prediction|, with one so3_log that also gives the increment for the history).
 void try_seed(const Equivalent& e, const Pose& seed, const Pose& previous, const Vector6d& predicted,
-              const TrackerOptions& o, double L, TrackResult& out, Candidate& trial, Eigen::PartialPivLU<Matrix6d>& lu,
-              Matrix6d& J) noexcept {
-  newton(e, seed, o, L, trial, lu, J);
+              const TrackerOptions& o, double L, TrackResult& out, Candidate& trial, Newton& newton) noexcept {
+  solve(e, seed, o, L, trial, newton);
   ++out.solves;
   out.iterations += trial.iterations;
   trial.disagreement = std::numeric_limits<double>::infinity();
@@ -210,15 +189,14 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
   // 2.-3. Predict and solve.
   const Equivalent e = m.equivalent(q);
   Candidate best, trial;
-  Eigen::PartialPivLU<Matrix6d> lu, trial_lu;
-  Matrix6d J, trial_J;
+  Newton newton, trial_newton;
   const Pose seed = o.predictor == o.monitor_predictor ? reference : predict(o.predictor, st.history, steps);
-  try_seed(e, seed, previous, predicted, o, L, out, best, lu, J);
+  try_seed(e, seed, previous, predicted, o, L, out, best, newton);
 
   Vector6d direction = st.singular_direction;
   double sigma = 0.0;
   const double exact_below = 4.0 * o.near_singular_sigma;
-  if (best.converged) sigma = sigma_min_estimate(lu, J, o.sigma_iterations, exact_below, direction);
+  if (best.converged) sigma = sigma_min_estimate(newton, o.sigma_iterations, exact_below, direction);
 
   // 4. Guard: alternative seeds when the answer disagrees with the motion or sits near a fold.
   const bool suspicious = !best.converged || (judge_motion && best.disagreement > out.allowed_disagreement) ||
@@ -242,7 +220,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
       } else {
         alternative = retract(reference, (k == 2 ? h : -h) * twist);
       }
-      try_seed(e, alternative, previous, predicted, o, L, out, trial, trial_lu, trial_J);
+      try_seed(e, alternative, previous, predicted, o, L, out, trial, trial_newton);
       if (!trial.converged) continue;
       if (trial.disagreement <= out.allowed_disagreement &&
           (fits == 0 || pose_distance(trial.pose, fitting, L) > floor)) {
@@ -254,13 +232,12 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
       const bool same_root = best.converged && pose_distance(trial.pose, best.pose, L) <= floor;
       if (same_root ? trial.residual < best.residual : trial.disagreement < best.disagreement) {
         best = trial;
-        lu = trial_lu;
-        J = trial_J;
+        newton = trial_newton;
       }
     }
     out.candidates = fits;
     if (best.converged && !(best.pose.translation == first.translation && best.pose.rotation == first.rotation))
-      sigma = sigma_min_estimate(lu, J, o.sigma_iterations, exact_below, direction);
+      sigma = sigma_min_estimate(newton, o.sigma_iterations, exact_below, direction);
   } else {
     out.candidates = best.converged && best.disagreement <= out.allowed_disagreement;
   }
@@ -361,8 +338,10 @@ void validate_tracker_options(const TrackerOptions& o) {
 
 // --- StewartTracker ---
 StewartTracker::StewartTracker(const StewartPlatform& platform, const Pose& initial_pose, const TrackerOptions& options)
-    : platform_(platform), fk_(platform), options_(options) {
+    : platform_(platform), options_(options) {
   validate_tracker_options(options);
+  detail::build_fk_model(platform.base_anchors(), platform.platform_anchors(), platform.min_length(),
+                         platform.max_length(), platform.characteristic_length(), false, model_);
   if (!is_rigid_matrix(initial_pose.matrix()))
     throw InvalidGeometry("initial_pose is not a rigid pose (non-finite, or its rotation is not orthonormal with det +1)");
   max_step_ = std::isnan(options.max_measurement_step) ? 0.05 * (platform.max_length() - platform.min_length())
@@ -371,7 +350,7 @@ StewartTracker::StewartTracker(const StewartPlatform& platform, const Pose& init
 }
 
 TrackStatus StewartTracker::update(const LegVector& lengths, TrackResult& out) noexcept {
-  const StewartModel model{platform_, fk_.model()};
+  const StewartModel model{platform_, model_};
   return track_cycle(model, options_, max_step_, state_, lengths, out);
 }
 
@@ -399,7 +378,7 @@ GuidewayTracker::GuidewayTracker(const GuidewayHexapod& hexapod, const Pose& ini
 }
 
 TrackStatus GuidewayTracker::update(const LegVector& sliders, TrackResult& out) noexcept {
-  const GuidewayModel model{hexapod_, workspace_};
+  const GuidewayModel model{hexapod_, equivalent_model_};
   return track_cycle(model, options_, max_step_, state_, sliders, out);
 }
 

@@ -9,8 +9,8 @@
 //
 // Each cycle: (1) check the measurement (NaN, stroke, jump, stalled sensor); (2) predict the pose
 // from the last three answers (predictor.hpp); (3) solve FK from the prediction: Newton on SO(3)
-// with the FK's length formulation (detail::LengthSO3Problem, the residuals, Jacobian and update of
-// fk/forward_kinematics.hpp Formulation::LengthSO3), always at least one step, in a loop that keeps
+// with the FK's length formulation and the FK's Newton (Formulation::LengthSO3: the same residuals,
+// Jacobian, update and iteration code, cpp/src/fk/newton.hpp), always at least one step, keeping
 // the step's LU factors for the monitor; (4) monitor: residual, sigma_min of J (the warning light
 // for a division point) and whether the step taken agrees with the predicted motion.
 //
@@ -33,7 +33,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "hexapod/fk/forward_kinematics.hpp"
+#include "hexapod/fk/model.hpp"
+#include "hexapod/fk/options.hpp"
 #include "hexapod/guideway.hpp"
 #include "hexapod/stewart.hpp"
 #include "hexapod/tracking/predictor.hpp"
@@ -123,7 +124,8 @@ struct TrackerState {
 }  // namespace detail
 
 /// Tracker for the standard Stewart platform: measured strut lengths -> pose. The solver is the FK's
-/// Newton on SO(3) (fk/options.hpp Formulation::LengthSO3) on the FK's precomputed model.
+/// Newton on SO(3) (fk/options.hpp Formulation::LengthSO3) on the FK's precomputed model of the
+/// platform (fk/model.hpp).
 class StewartTracker {
  public:
   /// Set-up path: validates the options (InvalidGeometry naming the field) and starts at a known pose.
@@ -150,7 +152,7 @@ class StewartTracker {
 
  private:
   StewartPlatform platform_;
-  ForwardKinematics fk_;
+  detail::FkModel model_;  ///< the FK's precomputed geometry (what the Newton solves read)
   TrackerOptions options_;
   double max_step_;
   detail::TrackerState state_;
@@ -175,7 +177,7 @@ class GuidewayTracker {
  private:
   GuidewayHexapod hexapod_;
   TrackerOptions options_;
-  detail::FkModel workspace_;  ///< the equivalent 6-6 of the current sliders
+  detail::FkModel equivalent_model_;  ///< the equivalent 6-6 of the current sliders, rebuilt each cycle
   double max_step_;
   detail::TrackerState state_;
 };
