@@ -21,7 +21,7 @@ for k in range(1, 2001):  # 2 s at 1 kHz
     if k == 1000:
         lengths[3] = np.nan  # a sensor glitch
     result = tracker.update(lengths)
-    if result.status != hx.TrackStatus.ok:  # near_singular / branch_jump / stalled / rejected
+    if result.status != hx.TrackStatus.OK:  # near_singular / branch_jump / stalled / rejected
         flagged += 1
         continue
     ok += 1

@@ -13,7 +13,7 @@ lengths = platform.inverse_kinematics(truth)
 far_gap = hx.nearby_assembly_modes(platform, lengths[0], truth[0])[1].distance
 for k, q in enumerate(lengths):
     r = tracker.update(q)
-    if r.status not in (hx.TrackStatus.near_singular, hx.TrackStatus.branch_jump):
+    if r.status not in (hx.TrackStatus.NEAR_SINGULAR, hx.TrackStatus.BRANCH_JUMP):
         continue
     # Set-up path call (allocates, ~10 ms): only when the monitor warns, not every cycle.
     modes = hx.nearby_assembly_modes(platform, q, r.pose)

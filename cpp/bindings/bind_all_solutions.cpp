@@ -6,6 +6,7 @@
 #include <string>
 
 #include "convert.hpp"
+#include "value_class.hpp"
 #include "hexapod/all_solutions/homotopy.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 
@@ -24,23 +25,35 @@ AllSolutionsOptions make_options(int max_attempts, int num_threads = 1) {
   return options;
 }
 
+py::dict mode_state(const AssemblyMode& a) {
+  return py::dict(py::arg("pose") = pose_to_array(a.T_base_tool), py::arg("residual_norm") = a.residual_norm,
+                  py::arg("sigma_min") = a.sigma_min, py::arg("feasible") = a.feasible);
+}
+
+AssemblyMode mode_from_state(const py::dict& d) {
+  AssemblyMode a;
+  a.T_base_tool = pose_from_state(d["pose"], "pose");
+  a.residual_norm = d["residual_norm"].cast<double>();
+  a.sigma_min = d["sigma_min"].cast<double>();
+  a.feasible = d["feasible"].cast<bool>();
+  return a;
+}
+
 }  // namespace
 
 void bind_all_solutions(py::module_& m) {
-  py::class_<AssemblyMode>(m, "AssemblyMode", "One real forward-kinematics solution.")
-      .def_property_readonly("pose", [](const AssemblyMode& a) { return pose_to_array(a.T_base_tool); },
+  py::class_<AssemblyMode> mode(m, "AssemblyMode", "One real forward-kinematics solution.");
+  mode.def_property_readonly("pose", [](const AssemblyMode& a) { return pose_to_array(a.T_base_tool); },
                              "T_base_tool, 4x4")
       .def_readonly("residual_norm", &AssemblyMode::residual_norm, "max_i |q_i(T) - L_i|")
       .def_readonly("sigma_min", &AssemblyMode::sigma_min,
                     "smallest singular value of J_q_x (rotation / characteristic length); 0 = singular")
       .def_readonly("feasible", &AssemblyMode::feasible, "check_constraints(pose) == NONE")
-      .def("__repr__", [](const AssemblyMode& a) {
-        const Vector3d& t = a.T_base_tool.translation;
-        return "AssemblyMode(t=(" + std::to_string(t.x()) + ", " + std::to_string(t.y()) + ", " +
-               std::to_string(t.z()) + "), sigma_min=" + std::to_string(a.sigma_min) + ")";
-      });
-  py::class_<AllSolutionsReport>(m, "AllSolutionsReport", "How complete a solve_all answer is.")
-      .def_readonly("num_paths", &AllSolutionsReport::num_paths)
+      .def(py::pickle(&mode_state, &mode_from_state));
+  def_copy(mode);
+  def_repr(mode, {"residual_norm", "sigma_min", "feasible", "pose"});
+  py::class_<AllSolutionsReport> report(m, "AllSolutionsReport", "How complete a solve_all answer is.");
+  report.def_readonly("num_paths", &AllSolutionsReport::num_paths)
       .def_readonly("num_finite", &AllSolutionsReport::num_finite, "distinct finite nonsingular complex solutions")
       .def_readonly("num_real", &AllSolutionsReport::num_real)
       .def_readonly("num_at_infinity", &AllSolutionsReport::num_at_infinity)
@@ -48,14 +61,26 @@ void bind_all_solutions(py::module_& m) {
       .def_readonly("num_failed", &AllSolutionsReport::num_failed)
       .def_readonly("attempts", &AllSolutionsReport::attempts)
       .def_readonly("complete", &AllSolutionsReport::complete, "40 distinct nonsingular finite solutions found")
-      .def("__repr__", [](const AllSolutionsReport& r) {
-        return "AllSolutionsReport(finite=" + std::to_string(r.num_finite) + ", real=" + std::to_string(r.num_real) +
-               ", at_infinity=" + std::to_string(r.num_at_infinity) + ", singular=" +
-               std::to_string(r.num_singular) + ", failed=" + std::to_string(r.num_failed) +
-               ", complete=" + (r.complete ? "True" : "False") + ")";
-      });
-  py::class_<AllSolutionsResult>(m, "AllSolutionsResult")
-      .def_readonly("status", &AllSolutionsResult::status)
+      .def(py::pickle(
+          [](const AllSolutionsReport& r) {
+            return py::dict(py::arg("num_paths") = r.num_paths, py::arg("num_finite") = r.num_finite,
+                            py::arg("num_real") = r.num_real, py::arg("num_at_infinity") = r.num_at_infinity,
+                            py::arg("num_singular") = r.num_singular, py::arg("num_failed") = r.num_failed,
+                            py::arg("attempts") = r.attempts, py::arg("complete") = r.complete);
+          },
+          [](const py::dict& d) {
+            AllSolutionsReport r;
+            r.num_paths = d["num_paths"].cast<int>(), r.num_finite = d["num_finite"].cast<int>();
+            r.num_real = d["num_real"].cast<int>(), r.num_at_infinity = d["num_at_infinity"].cast<int>();
+            r.num_singular = d["num_singular"].cast<int>(), r.num_failed = d["num_failed"].cast<int>();
+            r.attempts = d["attempts"].cast<int>(), r.complete = d["complete"].cast<bool>();
+            return r;
+          }));
+  def_copy(report);
+  def_repr(report, {"num_paths", "num_finite", "num_real", "num_at_infinity", "num_singular", "num_failed", "attempts",
+                    "complete"});
+  py::class_<AllSolutionsResult> result(m, "AllSolutionsResult", "Every real assembly mode of one length set.");
+  result.def_readonly("status", &AllSolutionsResult::status)
       .def_readonly("solutions", &AllSolutionsResult::solutions, "real solutions, by descending z")
       .def_readonly("report", &AllSolutionsResult::report)
       .def_property_readonly("poses", [](const AllSolutionsResult& r) {
@@ -68,9 +93,22 @@ void bind_all_solutions(py::module_& m) {
         }
         return out;
       }, "(N,4,4) poses of the real solutions")
-      .def("__len__", [](const AllSolutionsResult& r) { return r.solutions.size(); });
-  py::class_<NearbyAssemblyMode>(m, "NearbyAssemblyMode")
-      .def_readonly("mode", &NearbyAssemblyMode::mode)
+      .def("__len__", [](const AllSolutionsResult& r) { return r.solutions.size(); })
+      .def(py::pickle(
+          [](const AllSolutionsResult& r) {
+            return py::dict(py::arg("status") = r.status, py::arg("solutions") = r.solutions, py::arg("report") = r.report);
+          },
+          [](const py::dict& d) {
+            AllSolutionsResult r;
+            r.status = d["status"].cast<Status>();
+            r.solutions = d["solutions"].cast<std::vector<AssemblyMode>>();
+            r.report = d["report"].cast<AllSolutionsReport>();
+            return r;
+          }));
+  def_copy(result);
+  def_repr(result, {"status", "report", "solutions"});
+  py::class_<NearbyAssemblyMode> nearby(m, "NearbyAssemblyMode", "An assembly mode and its distance from the current pose.");
+  nearby.def_readonly("mode", &NearbyAssemblyMode::mode)
       .def_property_readonly("pose", [](const NearbyAssemblyMode& n) { return pose_to_array(n.mode.T_base_tool); })
       .def_property_readonly("error", [](const NearbyAssemblyMode& n) {
         py::array_t<double> out(6);
@@ -78,10 +116,24 @@ void bind_all_solutions(py::module_& m) {
         return out;
       }, "pose_error(mode, current): (dt, rotation vector)")
       .def_readonly("distance", &NearbyAssemblyMode::distance,
-                    "sqrt(|dt|^2 + (characteristic_length |dtheta|)^2)");
+                    "sqrt(|dt|^2 + (characteristic_length |dtheta|)^2)")
+      .def(py::pickle(
+          [](const NearbyAssemblyMode& n) {
+            return py::dict(py::arg("mode") = n.mode, py::arg("error") = legs_to_array(n.error),
+                            py::arg("distance") = n.distance);
+          },
+          [](const py::dict& d) {
+            NearbyAssemblyMode n;
+            n.mode = d["mode"].cast<AssemblyMode>();
+            n.error = legs_from_object(d["error"], "error");
+            n.distance = d["distance"].cast<double>();
+            return n;
+          }));
+  def_copy(nearby);
+  def_repr(nearby, {"distance", "error", "mode"});
 
   m.def("solve_all",
-        [](const StewartPlatform& platform, const py::handle& lengths, int max_attempts, int num_threads) {
+        [](const StewartPlatform& platform, const ArrayLike& lengths, int max_attempts, int num_threads) {
           const LegVector L = legs_from_object(lengths, "lengths");
           const AllSolutionsOptions options = make_options(max_attempts, num_threads);
           py::gil_scoped_release release;
@@ -93,7 +145,7 @@ void bind_all_solutions(py::module_& m) {
         "Lengths with no real solution give an empty list; NaN/Inf/non-positive lengths give\n"
         "status INVALID_INPUT. num_threads threads share the 40 paths (same result).");
   m.def("solve_all_batch",
-        [](const StewartPlatform& platform, const py::handle& lengths, int num_threads, int max_attempts) {
+        [](const StewartPlatform& platform, const ArrayLike& lengths, int num_threads, int max_attempts) {
           const Array a = as_array(lengths, "lengths");
           if (a.ndim() != 2 || a.shape(1) != 6)
             throw InvalidArgument("lengths must have shape (N, 6), got " + shape_string(a));
@@ -111,7 +163,7 @@ void bind_all_solutions(py::module_& m) {
         "or 'sse2' (the environment variable HEXAPOD_LANE_KERNELS=baseline|avx2|avx512, read once, can\n"
         "choose another).");
   m.def("nearby_assembly_modes",
-        [](const StewartPlatform& platform, const py::handle& lengths, const py::handle& current, double max_distance) {
+        [](const StewartPlatform& platform, const ArrayLike& lengths, const ArrayLike& current, double max_distance) {
           const LegVector L = legs_from_object(lengths, "lengths");
           const Pose T = pose_from_object(current, "current");
           py::gil_scoped_release release;

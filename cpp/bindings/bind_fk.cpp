@@ -1,10 +1,15 @@
 // Forward kinematics: options/result types, single solves, and batch solves with the loop in C++
 // (GIL released), each solve timed with a steady clock for the static study.
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
 
 #include <chrono>
 
 #include "convert.hpp"
+#include "value_class.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
 #include "hexapod/fk/guideway_fk.hpp"
 #ifdef HEXAPOD_WITH_NLOPT
@@ -26,7 +31,7 @@ Array lengths_batch(const py::handle& object, const char* name) {
 /// Runs `solve(k, lengths, guess, result)` for every row; guesses are one pose or N poses, or with
 /// warm_start the previous answer (the first row starts from the first guess).
 template <class Solve>
-py::dict batch(const char* name, const py::handle& lengths_object, const py::handle& guesses, bool warm_start,
+py::dict batch(const char* name, const ArrayLike& lengths_object, const ArrayLike& guesses, bool warm_start,
                Solve solve) {
   const Array lengths = lengths_batch(lengths_object, name);
   const py::ssize_t n = lengths.shape(0);
@@ -82,127 +87,138 @@ const char* kBatchDoc =
 }  // namespace
 
 void bind_fk(py::module_& m) {
-  py::enum_<Formulation>(m, "Formulation", "Forward-kinematics formulation (unknowns and residuals).")
+  py::native_enum<Formulation>(m, "Formulation", "enum.Enum",
+                               "Forward-kinematics formulation (unknowns and residuals); str() is the short name.")
       .value("LENGTH_SO3", Formulation::LengthSO3)
       .value("SQUARED_RPY", Formulation::SquaredRpy)
       .value("CANONICAL", Formulation::Canonical)
       .value("SQUARED_QUATERNION", Formulation::SquaredQuaternion)
-      .def("__str__", [](Formulation f) { return to_string(f); });
-  py::enum_<Algorithm>(m, "Algorithm", "Hand-written, real-time-safe forward-kinematics algorithm.")
+      .finalize();
+  set_enum_method(m.attr("Formulation"), "__str__", [](Formulation f) { return to_string(f); });
+  py::native_enum<Algorithm>(m, "Algorithm", "enum.Enum",
+                             "Hand-written, real-time-safe forward-kinematics algorithm; str() is the short name.")
       .value("NEWTON_RAPHSON", Algorithm::NewtonRaphson)
       .value("NEWTON_CONSTANT_JACOBIAN", Algorithm::NewtonConstantJacobian)
       .value("HOOKE_JEEVES", Algorithm::HookeJeeves)
       .value("STEEPEST_DESCENT", Algorithm::SteepestDescent)
       .value("FLETCHER_POWELL", Algorithm::FletcherPowell)
       .value("LEVENBERG_MARQUARDT", Algorithm::LevenbergMarquardt)
-      .def("__str__", [](Algorithm a) { return to_string(a); });
+      .finalize();
+  set_enum_method(m.attr("Algorithm"), "__str__", [](Algorithm a) { return to_string(a); });
 
-  py::class_<FkOptions>(m, "FkOptions", "Options of a forward-kinematics solve (see fk/options.hpp).")
-      .def(py::init([](Formulation f, Algorithm a, int max_iterations, int max_evaluations, double residual_tolerance,
-                       double step_tolerance, double accept_tolerance, bool check_stroke, bool compute_sigma_min,
-                       double near_singular_sigma) {
-             FkOptions o;
-             o.formulation = f, o.algorithm = a, o.max_iterations = max_iterations, o.max_evaluations = max_evaluations;
-             o.residual_tolerance = residual_tolerance, o.step_tolerance = step_tolerance;
-             o.accept_tolerance = accept_tolerance, o.check_stroke = check_stroke;
-             o.compute_sigma_min = compute_sigma_min, o.near_singular_sigma = near_singular_sigma;
-             if (check_fk_options(o) != Status::Ok)
-               throw InvalidArgument("FkOptions: max_iterations and max_evaluations must be >= 1 and tolerances "
-                                     "finite and >= 0 (got max_iterations=" + std::to_string(max_iterations) +
-                                     ", max_evaluations=" + std::to_string(max_evaluations) + ")");
-             return o;
-           }),
-           py::arg("formulation") = Formulation::LengthSO3, py::arg("algorithm") = Algorithm::NewtonRaphson,
-           py::arg("max_iterations") = FkOptions{}.max_iterations, py::arg("max_evaluations") = FkOptions{}.max_evaluations,
-           py::arg("residual_tolerance") = FkOptions{}.residual_tolerance,
-           py::arg("step_tolerance") = FkOptions{}.step_tolerance, py::arg("accept_tolerance") = FkOptions{}.accept_tolerance,
-           py::arg("check_stroke") = true, py::arg("compute_sigma_min") = true,
-           py::arg("near_singular_sigma") = FkOptions{}.near_singular_sigma)
-      .def_readwrite("formulation", &FkOptions::formulation)
-      .def_readwrite("algorithm", &FkOptions::algorithm)
-      .def_readwrite("max_iterations", &FkOptions::max_iterations)
-      .def_readwrite("max_evaluations", &FkOptions::max_evaluations)
-      .def_readwrite("residual_tolerance", &FkOptions::residual_tolerance)
-      .def_readwrite("step_tolerance", &FkOptions::step_tolerance)
-      .def_readwrite("accept_tolerance", &FkOptions::accept_tolerance)
-      .def_readwrite("check_stroke", &FkOptions::check_stroke)
-      .def_readwrite("compute_sigma_min", &FkOptions::compute_sigma_min)
-      .def_readwrite("near_singular_sigma", &FkOptions::near_singular_sigma);
+  py::class_<FkOptions> options(m, "FkOptions", "Options of a forward-kinematics solve (see fk/options.hpp).");
+  def_options(
+      options,
+      [](const FkOptions& o) {
+        if (check_fk_options(o) != Status::Ok)
+          throw InvalidArgument("FkOptions: max_iterations and max_evaluations must be >= 1 and tolerances "
+                                "finite and >= 0 (got max_iterations=" + std::to_string(o.max_iterations) +
+                                ", max_evaluations=" + std::to_string(o.max_evaluations) + ")");
+      },
+      field("formulation", &FkOptions::formulation), field("algorithm", &FkOptions::algorithm),
+      field("max_iterations", &FkOptions::max_iterations, "bound on Newton-type iterations"),
+      field("max_evaluations", &FkOptions::max_evaluations, "bound on residual evaluations (every algorithm)"),
+      field("residual_tolerance", &FkOptions::residual_tolerance),
+      field("step_tolerance", &FkOptions::step_tolerance), field("accept_tolerance", &FkOptions::accept_tolerance),
+      field("check_stroke", &FkOptions::check_stroke), field("compute_sigma_min", &FkOptions::compute_sigma_min),
+      field("near_singular_sigma", &FkOptions::near_singular_sigma));
 
-  py::class_<FkResult>(m, "FkResult", "Answer of a forward-kinematics solve; check status before using pose.")
-      .def_property_readonly("pose", [](const FkResult& r) { return pose_to_array(r.T_base_platform); })
+  py::class_<FkResult> result(m, "FkResult", "Answer of a forward-kinematics solve; check status before using pose.");
+  result.def_property_readonly("pose", [](const FkResult& r) { return pose_to_array(r.T_base_platform); })
       .def_readonly("status", &FkResult::status)
       .def_readonly("iterations", &FkResult::iterations)
       .def_readonly("evaluations", &FkResult::evaluations)
       .def_readonly("residual_norm", &FkResult::residual_norm)
       .def_readonly("sigma_min", &FkResult::sigma_min)
-      .def("__repr__", [](const FkResult& r) {
-        return std::string("FkResult(status=") + to_string(r.status) + ", iterations=" + std::to_string(r.iterations) +
-               ", residual_norm=" + std::to_string(r.residual_norm) + ")";
-      });
+      .def(py::pickle(
+          [](const FkResult& r) {
+            return py::dict(py::arg("pose") = pose_to_array(r.T_base_platform), py::arg("status") = r.status,
+                            py::arg("iterations") = r.iterations, py::arg("evaluations") = r.evaluations,
+                            py::arg("residual_norm") = r.residual_norm, py::arg("sigma_min") = r.sigma_min);
+          },
+          [](const py::dict& d) {
+            FkResult r;
+            r.T_base_platform = pose_from_state(d["pose"], "pose");
+            r.status = d["status"].cast<Status>();
+            r.iterations = d["iterations"].cast<int>();
+            r.evaluations = d["evaluations"].cast<int>();
+            r.residual_norm = d["residual_norm"].cast<double>();
+            r.sigma_min = d["sigma_min"].cast<double>();
+            return r;
+          }));
+  def_copy(result);
+  def_repr(result, {"status", "iterations", "evaluations", "residual_norm", "sigma_min", "pose"});
 
-  py::class_<ForwardKinematics>(m, "ForwardKinematics", "Forward kinematics of a StewartPlatform (lengths -> pose).")
-      .def(py::init<const StewartPlatform&, const FkOptions&>(), py::arg("platform"), py::arg("options") = FkOptions{})
+  py::class_<ForwardKinematics> fk(m, "ForwardKinematics", "Forward kinematics of a StewartPlatform (lengths -> pose).");
+  fk.def(py::init<const StewartPlatform&, const FkOptions&>(), py::arg("platform"), py::arg("options") = FkOptions{})
       .def_property_readonly("options", &ForwardKinematics::options)
       .def("supports", &ForwardKinematics::supports, py::arg("formulation"))
       .def(
           "solve",
-          [](const ForwardKinematics& fk, const py::handle& lengths, const py::handle& guess, py::object options) {
+          [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guess, const std::optional<FkOptions>& options) {
             const LegVector q = legs_from_object(lengths, "lengths");
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;
-            if (options.is_none()) fk.solve(q, g, r);
-            else fk.solve(q, g, options.cast<FkOptions>(), r);
+            if (options) fk.solve(q, g, *options, r);
+            else fk.solve(q, g, r);
             return r;
           },
           py::arg("lengths"), py::arg("initial_guess"), py::arg("options") = py::none(),
           "One solve; non-convergence is result.status, not an exception.")
       .def(
           "solve_batch",
-          [](const ForwardKinematics& fk, const py::handle& lengths, const py::handle& guesses, py::object options,
+          [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guesses, const std::optional<FkOptions>& options,
              bool warm_start) {
-            const FkOptions o = options.is_none() ? fk.options() : options.cast<FkOptions>();
+            const FkOptions o = options ? *options : fk.options();
             return batch("lengths", lengths, guesses, warm_start,
                          [&](const LegVector& q, const Pose& g, FkResult& r) { fk.solve(q, g, o, r); });
           },
           py::arg("lengths"), py::arg("initial_guesses"), py::arg("options") = py::none(), py::arg("warm_start") = false,
           kBatchDoc);
+  def_copy(fk);
+  def_repr(fk, {"options"});
 
-  py::class_<GuidewayForwardKinematics>(m, "GuidewayForwardKinematics",
-                                        "Forward kinematics of a GuidewayHexapod (slider parameters -> pose).")
+  py::class_<GuidewayForwardKinematics> guideway_fk(m, "GuidewayForwardKinematics",
+                                                    "Forward kinematics of a GuidewayHexapod (slider parameters -> pose).");
+  guideway_fk
+      .def_property_readonly("options", &GuidewayForwardKinematics::options)
       .def(py::init<const GuidewayHexapod&, const FkOptions&>(), py::arg("hexapod"), py::arg("options") = FkOptions{})
       .def(
           "solve",
-          [](const GuidewayForwardKinematics& fk, const py::handle& sliders, const py::handle& guess, py::object options) {
+          [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guess, const std::optional<FkOptions>& options) {
             const LegVector s = legs_from_object(sliders, "sliders");
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;
-            if (options.is_none()) fk.solve(s, g, r);
-            else fk.solve(s, g, options.cast<FkOptions>(), r);
+            if (options) fk.solve(s, g, *options, r);
+            else fk.solve(s, g, r);
             return r;
           },
           py::arg("sliders"), py::arg("initial_guess"), py::arg("options") = py::none())
       .def(
           "solve_batch",
-          [](const GuidewayForwardKinematics& fk, const py::handle& sliders, const py::handle& guesses,
-             py::object options, bool warm_start) {
-            const FkOptions o = options.is_none() ? fk.options() : options.cast<FkOptions>();
+          [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guesses,
+             const std::optional<FkOptions>& options, bool warm_start) {
+            const FkOptions o = options ? *options : fk.options();
             return batch("sliders", sliders, guesses, warm_start,
                          [&](const LegVector& s, const Pose& g, FkResult& r) { fk.solve(s, g, o, r); });
           },
           py::arg("sliders"), py::arg("initial_guesses"), py::arg("options") = py::none(), py::arg("warm_start") = false,
           kBatchDoc);
+  def_copy(guideway_fk);
+  def_repr(guideway_fk, {"options"});
 
 #ifdef HEXAPOD_WITH_NLOPT
-  py::enum_<nlopt::NloptAlgorithm>(m, "NloptAlgorithm", "NLopt comparator (not real-time).")
+  py::native_enum<nlopt::NloptAlgorithm>(m, "NloptAlgorithm", "enum.Enum",
+                                         "NLopt comparator (not real-time); str() is the short name.")
       .value("PRAXIS", nlopt::NloptAlgorithm::Praxis)
       .value("BOBYQA", nlopt::NloptAlgorithm::Bobyqa)
-      .value("NELDERMEAD", nlopt::NloptAlgorithm::NelderMead)
+      .value("NELDER_MEAD", nlopt::NloptAlgorithm::NelderMead)
       .value("LBFGS", nlopt::NloptAlgorithm::Lbfgs)
-      .def("__str__", [](nlopt::NloptAlgorithm a) { return nlopt::to_string(a); });
+      .finalize();
+  set_enum_method(m.attr("NloptAlgorithm"), "__str__", [](nlopt::NloptAlgorithm a) { return nlopt::to_string(a); });
   m.def(
       "solve_nlopt_batch",
-      [](const ForwardKinematics& fk, const py::handle& lengths, const py::handle& guesses,
+      [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guesses,
          nlopt::NloptAlgorithm algorithm, const FkOptions& options, unsigned long seed) {
         nlopt::NloptFkOptions o;
         o.algorithm = algorithm;

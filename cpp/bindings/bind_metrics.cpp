@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "hexapod/constraints.hpp"
 #include "hexapod/metrics.hpp"
+#include "value_class.hpp"
 
 namespace hexapod::bindings {
 
@@ -11,21 +12,46 @@ namespace {
 
 Matrix6d matrix6_from_array(const double* data) { return Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(data); }
 
+JointLimits joint_limits_from(double base_half_angle, double platform_half_angle, const OptionalArrayLike& base_axes,
+                              const OptionalArrayLike& platform_axes, double strut_diameter) {
+  JointLimits limits;
+  limits.base_half_angle = base_half_angle;
+  limits.platform_half_angle = platform_half_angle;
+  if (!base_axes.is_none()) limits.base_axes = anchors_from_object(base_axes, "base_axes");
+  if (!platform_axes.is_none()) limits.platform_axes = anchors_from_object(platform_axes, "platform_axes");
+  limits.strut_diameter = strut_diameter;
+  detail::validate_joint_limits(limits);
+  return limits;
+}
+
 }  // namespace
 
 void bind_metrics(py::module_& m) {
-  py::class_<KinematicMetrics>(m, "KinematicMetrics", "Singular-value measures of a Jacobian (paper eqs. 9-11).")
-      .def_property_readonly("singular_values", [](const KinematicMetrics& k) { return legs_to_array(k.singular_values); })
+  py::class_<KinematicMetrics> metrics(m, "KinematicMetrics", "Singular-value measures of a Jacobian (paper eqs. 9-11).");
+  metrics.def_property_readonly("singular_values", [](const KinematicMetrics& k) { return legs_to_array(k.singular_values); })
       .def_readonly("condition_number", &KinematicMetrics::condition_number)
       .def_readonly("sigma_min", &KinematicMetrics::sigma_min)
       .def_readonly("sigma_max", &KinematicMetrics::sigma_max)
       .def_readonly("manipulability", &KinematicMetrics::manipulability)
-      .def("__repr__", [](const KinematicMetrics& k) {
-        return "KinematicMetrics(condition_number=" + std::to_string(k.condition_number) +
-               ", sigma_min=" + std::to_string(k.sigma_min) + ", manipulability=" + std::to_string(k.manipulability) + ")";
-      });
+      .def(py::pickle(
+          [](const KinematicMetrics& k) {
+            return py::dict(py::arg("singular_values") = legs_to_array(k.singular_values),
+                            py::arg("condition_number") = k.condition_number, py::arg("sigma_min") = k.sigma_min,
+                            py::arg("sigma_max") = k.sigma_max, py::arg("manipulability") = k.manipulability);
+          },
+          [](const py::dict& d) {
+            KinematicMetrics k;
+            k.singular_values = legs_from_object(d["singular_values"], "singular_values");
+            k.condition_number = d["condition_number"].cast<double>();
+            k.sigma_min = d["sigma_min"].cast<double>();
+            k.sigma_max = d["sigma_max"].cast<double>();
+            k.manipulability = d["manipulability"].cast<double>();
+            return k;
+          }));
+  def_copy(metrics);
+  def_repr(metrics, {"condition_number", "sigma_min", "sigma_max", "manipulability", "singular_values"});
 
-  m.def("kinematic_metrics", [](const py::handle& J, double characteristic_length) -> py::object {
+  m.def("kinematic_metrics", [](const ArrayLike& J, double characteristic_length) -> py::object {
         if (!(characteristic_length > 0.0) || !std::isfinite(characteristic_length))
           throw InvalidArgument("characteristic_length must be finite and > 0 (got " + std::to_string(characteristic_length) + ")");
         const Array a = as_array(J, "jacobian");
@@ -56,25 +82,35 @@ void bind_metrics(py::module_& m) {
       "Metrics of a (6,6) Jacobian, or a dict of arrays for (N,6,6). The rotational columns are divided by\n"
       "characteristic_length first (1.0 = raw Jacobian); non-finite rows of a batch give NaN.");
 
-  py::class_<JointLimits>(m, "JointLimits", "Joint cones (half-angles in radians, axes (6,3)) and strut diameter.")
-      .def(py::init([](double base_half_angle, double platform_half_angle, py::object base_axes, py::object platform_axes,
-                       double strut_diameter) {
-             JointLimits limits;
-             limits.base_half_angle = base_half_angle;
-             limits.platform_half_angle = platform_half_angle;
-             if (!base_axes.is_none()) limits.base_axes = anchors_from_object(base_axes, "base_axes");
-             if (!platform_axes.is_none()) limits.platform_axes = anchors_from_object(platform_axes, "platform_axes");
-             limits.strut_diameter = strut_diameter;
-             detail::validate_joint_limits(limits);
-             return limits;
-           }),
-           py::arg("base_half_angle") = kNoJointLimit, py::arg("platform_half_angle") = kNoJointLimit,
-           py::arg("base_axes") = py::none(), py::arg("platform_axes") = py::none(), py::arg("strut_diameter") = 0.0)
+  py::class_<JointLimits> limits(m, "JointLimits", "Joint cones (half-angles in radians, axes (6,3)) and strut diameter.");
+  limits
+      .def(py::init(&joint_limits_from), py::arg("base_half_angle") = kNoJointLimit,
+           py::arg("platform_half_angle") = kNoJointLimit, py::arg("base_axes") = py::none(),
+           py::arg("platform_axes") = py::none(), py::arg("strut_diameter") = 0.0,
+           "Axes default to +z (base) and -z (platform) for every joint; a half-angle of pi switches a cone off.")
       .def_readonly("base_half_angle", &JointLimits::base_half_angle)
       .def_readonly("platform_half_angle", &JointLimits::platform_half_angle)
       .def_readonly("strut_diameter", &JointLimits::strut_diameter)
       .def_property_readonly("base_axes", [](const JointLimits& l) { return anchors_to_array(l.base_axes); })
-      .def_property_readonly("platform_axes", [](const JointLimits& l) { return anchors_to_array(l.platform_axes); });
+      .def_property_readonly("platform_axes", [](const JointLimits& l) { return anchors_to_array(l.platform_axes); })
+      .def("__eq__", [](const JointLimits& a, const JointLimits& b) {
+        return a.base_half_angle == b.base_half_angle && a.platform_half_angle == b.platform_half_angle &&
+               a.base_axes == b.base_axes && a.platform_axes == b.platform_axes && a.strut_diameter == b.strut_diameter;
+      }, py::arg("other"), py::is_operator())
+      .def(py::pickle(
+          [](const JointLimits& l) {  // state = the constructor's arguments
+            return py::dict(py::arg("base_half_angle") = l.base_half_angle,
+                            py::arg("platform_half_angle") = l.platform_half_angle,
+                            py::arg("base_axes") = anchors_to_array(l.base_axes),
+                            py::arg("platform_axes") = anchors_to_array(l.platform_axes),
+                            py::arg("strut_diameter") = l.strut_diameter);
+          },
+          [](const py::dict& d) {
+            return joint_limits_from(d["base_half_angle"].cast<double>(), d["platform_half_angle"].cast<double>(),
+                                     d["base_axes"], d["platform_axes"], d["strut_diameter"].cast<double>());
+          }));
+  def_copy(limits);
+  def_repr(limits, {"base_half_angle", "platform_half_angle", "strut_diameter", "base_axes", "platform_axes"});
 }
 
 }  // namespace hexapod::bindings

@@ -1,17 +1,37 @@
 // Tracking: trajectories A/B, the trackers, and the simulation runner (thin; the loop is C++).
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "convert.hpp"
+#include "value_class.hpp"
 #include "hexapod/guideway.hpp"
 #include "hexapod/tracking/presets.hpp"
 #include "hexapod/tracking/simulation.hpp"
 
 namespace hexapod::bindings {
+
+/// A trajectory argument: a PaperTrajectory member or its name "A" / "B".
+class TrajectoryArgument : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(TrajectoryArgument, py::object, accept_any_object)
+};
+
+}  // namespace hexapod::bindings
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<hexapod::bindings::TrajectoryArgument> {
+  static constexpr auto name = const_name("PaperTrajectory | str");
+};
+}  // namespace pybind11::detail
+
+namespace hexapod::bindings {
 namespace {
 
 PaperTrajectory trajectory_from(const py::handle& which) {
-  if (py::isinstance<PaperTrajectory>(which)) return which.cast<PaperTrajectory>();
+  py::detail::make_caster<PaperTrajectory> member;
+  if (member.load(which, false)) return py::detail::cast_op<PaperTrajectory>(member);
   const std::string name = py::str(which);
   if (name == "A" || name == "a") return PaperTrajectory::A;
   if (name == "B" || name == "b") return PaperTrajectory::B;
@@ -47,65 +67,77 @@ py::array_t<T> column(std::size_t n, F&& f) {
 
 template <class Tracker, class Model>
 void bind_tracker(py::module_& m, const char* name, const char* doc) {
-  py::class_<Tracker>(m, name, doc)
-      .def(py::init([](const Model& model, const py::handle& pose, const TrackerOptions& options) {
+  py::class_<Tracker> cls(m, name, doc);
+  cls.def(py::init([](const Model& model, const ArrayLike& pose, const TrackerOptions& options) {
              return Tracker(model, pose_from_object(pose, "initial_pose"), options);
            }),
            py::arg("model"), py::arg("initial_pose"), py::arg("options") = TrackerOptions{})
       .def(
           "update",
-          [](Tracker& t, const py::handle& measurement) {
+          [](Tracker& t, const ArrayLike& measurement) {
             TrackResult r;
             t.update(legs_from_object(measurement, "measurement"), r);
             return r;
           },
           py::arg("measurement"), "One control cycle; returns a TrackResult.")
       .def(
-          "reset", [](Tracker& t, const py::handle& pose) { t.reset(pose_from_object(pose, "pose")); },
+          "reset", [](Tracker& t, const ArrayLike& pose) { t.reset(pose_from_object(pose, "pose")); },
           py::arg("pose"))
       .def_property_readonly("pose", [](const Tracker& t) { return pose_to_array(t.pose()); })
       .def_property_readonly("options", &Tracker::options);
+  def_copy(cls);  // a copy carries the whole tracking state (history, latches): it continues identically
+  def_repr(cls, {"pose", "options"});
 }
 
 }  // namespace
 
 void bind_tracking(py::module_& m) {
-  py::enum_<Predictor>(m, "Predictor", "Initial-guess predictor (eqs. 22-24 and quadratic).")
-      .value("previous", Predictor::Previous)
-      .value("linear", Predictor::Linear)
-      .value("skip", Predictor::Skip)
-      .value("midpoint", Predictor::Midpoint)
-      .value("quadratic", Predictor::Quadratic);
-  py::enum_<TrackStatus>(m, "TrackStatus", "Per-cycle verdict of a tracker; negative: measurement rejected.")
-      .value("ok", TrackStatus::Ok)
-      .value("near_singular", TrackStatus::NearSingular)
-      .value("branch_jump", TrackStatus::BranchJump)
-      .value("stalled", TrackStatus::Stalled)
-      .value("invalid_input", TrackStatus::InvalidInput)
-      .value("out_of_stroke", TrackStatus::OutOfStroke)
-      .value("length_jump", TrackStatus::LengthJump)
-      .value("failed", TrackStatus::Failed);
-  py::enum_<PaperTrajectory>(m, "PaperTrajectory").value("A", PaperTrajectory::A).value("B", PaperTrajectory::B);
+  py::native_enum<Predictor>(m, "Predictor", "enum.Enum",
+                             "Initial-guess predictor (eqs. 22-24 and quadratic); str() is the short name.")
+      .value("PREVIOUS", Predictor::Previous)
+      .value("LINEAR", Predictor::Linear)
+      .value("SKIP", Predictor::Skip)
+      .value("MIDPOINT", Predictor::Midpoint)
+      .value("QUADRATIC", Predictor::Quadratic)
+      .finalize();
+  set_enum_method(m.attr("Predictor"), "__str__", [](Predictor p) { return to_string(p); });
+  py::native_enum<TrackStatus>(m, "TrackStatus", "enum.IntEnum",
+                               "Per-cycle verdict of a tracker; negative: measurement rejected.")
+      .value("OK", TrackStatus::Ok)
+      .value("NEAR_SINGULAR", TrackStatus::NearSingular)
+      .value("BRANCH_JUMP", TrackStatus::BranchJump)
+      .value("STALLED", TrackStatus::Stalled)
+      .value("INVALID_INPUT", TrackStatus::InvalidInput)
+      .value("OUT_OF_STROKE", TrackStatus::OutOfStroke)
+      .value("LENGTH_JUMP", TrackStatus::LengthJump)
+      .value("FAILED", TrackStatus::Failed)
+      .finalize();
+  py::native_enum<PaperTrajectory>(m, "PaperTrajectory", "enum.Enum", "The paper's test movements (eqs. 20, 21).")
+      .value("A", PaperTrajectory::A)
+      .value("B", PaperTrajectory::B)
+      .finalize();
+  set_enum_method(m.attr("PaperTrajectory"), "__str__",
+                  [](PaperTrajectory t) { return t == PaperTrajectory::A ? "A" : "B"; });
 
-  py::class_<TrackerOptions>(m, "TrackerOptions", "Options of StewartTracker / GuidewayTracker (see tracker.hpp).")
-      .def(py::init<>())
-      .def_readwrite("predictor", &TrackerOptions::predictor)
-      .def_readwrite("monitor_predictor", &TrackerOptions::monitor_predictor)
-      .def_readwrite("guard_branch", &TrackerOptions::guard_branch)
-      .def_readwrite("latch_branch_jump", &TrackerOptions::latch_branch_jump)
-      .def_readwrite("max_iterations", &TrackerOptions::max_iterations)
-      .def_readwrite("max_solves", &TrackerOptions::max_solves)
-      .def_readwrite("residual_tolerance", &TrackerOptions::residual_tolerance)
-      .def_readwrite("accept_residual", &TrackerOptions::accept_residual)
-      .def_readwrite("near_singular_sigma", &TrackerOptions::near_singular_sigma)
-      .def_readwrite("agreement_ratio", &TrackerOptions::agreement_ratio)
-      .def_readwrite("agreement_floor", &TrackerOptions::agreement_floor)
-      .def_readwrite("max_measurement_step", &TrackerOptions::max_measurement_step)
-      .def_readwrite("max_gap", &TrackerOptions::max_gap)
-      .def_readwrite("sigma_iterations", &TrackerOptions::sigma_iterations);
+  py::class_<TrackerOptions> options(m, "TrackerOptions", "Options of StewartTracker / GuidewayTracker (see tracker.hpp).");
+  def_options(options, [](const TrackerOptions& o) { validate_tracker_options(o); },
+              field("predictor", &TrackerOptions::predictor, "the seed of the first solve"),
+              field("monitor_predictor", &TrackerOptions::monitor_predictor, "the motion the answer is checked against"),
+              field("guard_branch", &TrackerOptions::guard_branch, "re-solve from alternative seeds when the monitor warns"),
+              field("latch_branch_jump", &TrackerOptions::latch_branch_jump, "stay BRANCH_JUMP until reset()"),
+              field("max_iterations", &TrackerOptions::max_iterations, "Newton iterations per solve"),
+              field("max_solves", &TrackerOptions::max_solves, "solves per cycle (1 + alternatives)"),
+              field("residual_tolerance", &TrackerOptions::residual_tolerance),
+              field("accept_residual", &TrackerOptions::accept_residual),
+              field("near_singular_sigma", &TrackerOptions::near_singular_sigma),
+              field("agreement_ratio", &TrackerOptions::agreement_ratio),
+              field("agreement_floor", &TrackerOptions::agreement_floor),
+              field("max_measurement_step", &TrackerOptions::max_measurement_step, "NaN: derived from the geometry"),
+              field("max_gap", &TrackerOptions::max_gap),
+              field("sigma_iterations", &TrackerOptions::sigma_iterations));
 
-  py::class_<TrackResult>(m, "TrackResult")
-      .def_property_readonly("T_base_platform", [](const TrackResult& r) { return pose_to_array(r.T_base_platform); })
+  py::class_<TrackResult> result(m, "TrackResult", "Answer of one tracker cycle; check status before using pose.");
+  result.def_property_readonly("T_base_platform", [](const TrackResult& r) { return pose_to_array(r.T_base_platform); })
       .def_property_readonly("pose", [](const TrackResult& r) { return pose_to_array(r.T_base_platform); })
       .def_property_readonly("prediction", [](const TrackResult& r) { return pose_to_array(r.prediction); })
       .def_readonly("status", &TrackResult::status)
@@ -115,28 +147,54 @@ void bind_tracking(py::module_& m) {
       .def_readonly("residual_norm", &TrackResult::residual_norm)
       .def_readonly("sigma_min", &TrackResult::sigma_min)
       .def_readonly("disagreement", &TrackResult::disagreement)
-      .def_readonly("allowed_disagreement", &TrackResult::allowed_disagreement);
+      .def_readonly("allowed_disagreement", &TrackResult::allowed_disagreement)
+      .def(py::pickle(
+          [](const TrackResult& r) {
+            return py::dict(py::arg("pose") = pose_to_array(r.T_base_platform), py::arg("status") = r.status,
+                            py::arg("prediction") = pose_to_array(r.prediction), py::arg("iterations") = r.iterations,
+                            py::arg("solves") = r.solves, py::arg("candidates") = r.candidates,
+                            py::arg("residual_norm") = r.residual_norm, py::arg("sigma_min") = r.sigma_min,
+                            py::arg("disagreement") = r.disagreement,
+                            py::arg("allowed_disagreement") = r.allowed_disagreement);
+          },
+          [](const py::dict& d) {
+            TrackResult r;
+            r.T_base_platform = pose_from_state(d["pose"], "pose");
+            r.status = d["status"].cast<TrackStatus>();
+            r.prediction = pose_from_state(d["prediction"], "prediction");
+            r.iterations = d["iterations"].cast<int>();
+            r.solves = d["solves"].cast<int>();
+            r.candidates = d["candidates"].cast<int>();
+            r.residual_norm = d["residual_norm"].cast<double>();
+            r.sigma_min = d["sigma_min"].cast<double>();
+            r.disagreement = d["disagreement"].cast<double>();
+            r.allowed_disagreement = d["allowed_disagreement"].cast<double>();
+            return r;
+          }));
+  def_copy(result);
+  def_repr(result, {"status", "iterations", "solves", "candidates", "residual_norm", "sigma_min", "disagreement",
+                    "allowed_disagreement", "pose"});
 
   bind_tracker<StewartTracker, StewartPlatform>(m, "StewartTracker", "Real-time tracker: strut lengths -> pose.");
   bind_tracker<GuidewayTracker, GuidewayHexapod>(m, "GuidewayTracker", "Real-time tracker: slider parameters -> pose.");
 
   m.def(
-      "paper_trajectory", [](const py::handle& which, double t) { return pose_to_array(paper_trajectory_pose(trajectory_from(which), t)); },
+      "paper_trajectory", [](const TrajectoryArgument& which, double t) { return pose_to_array(paper_trajectory_pose(trajectory_from(which), t)); },
       py::arg("which"), py::arg("t"), "Pose (4x4) of movement 'A' (eq. 20) or 'B' (eq. 21) at time t [s].");
   m.def(
       "paper_trajectory_xyz_rpy_deg",
-      [](const py::handle& which, double t) { return legs_to_array(paper_trajectory_xyz_rpy_deg(trajectory_from(which), t)); },
+      [](const TrajectoryArgument& which, double t) { return legs_to_array(paper_trajectory_xyz_rpy_deg(trajectory_from(which), t)); },
       py::arg("which"), py::arg("t"), "(x, y, z, alpha, beta, gamma) with the angles in degrees, as the paper.");
   m.def(
       "sample_paper_trajectory",
-      [](const py::handle& which, double period, double duration) {
+      [](const TrajectoryArgument& which, double period, double duration) {
         return poses_to_array(sample_paper_trajectory(trajectory_from(which), period, duration));
       },
       py::arg("which"), py::arg("period") = kPaperPeriod, py::arg("duration") = kPaperDuration, "(N, 4, 4) samples.");
   m.def("division_point_hexapod", &division_point_hexapod, "The planar 6-6 of movements A and B (docs/tracking).");
   m.def(
       "simulate_tracking",
-      [](const StewartPlatform& platform, const py::handle& poses, double period, const TrackerOptions& options,
+      [](const StewartPlatform& platform, const ArrayLike& poses, double period, const TrackerOptions& options,
          double wrong_branch_error) {
         const std::vector<Pose> truth = poses_from(poses);
         TrackingRun run;

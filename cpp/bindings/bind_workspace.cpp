@@ -3,6 +3,7 @@
 // the GIL held, so a progress bar (or Ctrl-C) works while the workers run.
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
+#include <pybind11/native_enum.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,7 +13,9 @@
 #include <memory>
 #include <thread>
 
+#include "convert.hpp"
 #include "hexapod/workspace.hpp"
+#include "value_class.hpp"
 
 namespace hexapod::bindings {
 
@@ -69,50 +72,100 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
   return result;
 }
 
+template <class T>
+py::array_t<T> copy_of(const std::vector<T>& values) {
+  return py::array_t<T>(static_cast<py::ssize_t>(values.size()), values.data());
+}
+
+template <class T>
+std::vector<T> vector_from_state(const py::handle& object, std::size_t size, const char* name) {
+  const auto array = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(object);
+  if (!array || array.ndim() != 1 || static_cast<std::size_t>(array.size()) != size)
+    throw InvalidArgument(std::string("WorkspaceResult pickle: ") + name + " must have " + std::to_string(size) + " values");
+  return std::vector<T>(array.data(), array.data() + size);
+}
+
+py::dict workspace_state(const WorkspaceResult& r) {
+  py::dict d;
+  d["origin"] = r.origin, d["step"] = r.step, d["shape"] = py::make_tuple(r.shape[0], r.shape[1], r.shape[2]);
+  d["limit"] = copy_of(r.limit), d["condition_number"] = copy_of(r.condition_number);
+  d["sigma_min"] = copy_of(r.sigma_min), d["manipulability"] = copy_of(r.manipulability);
+  d["inside_count"] = r.inside_count, d["volume"] = r.volume, d["orientations"] = r.orientations;
+  d["spun_orientations"] = r.spun_orientations, d["characteristic_length"] = r.characteristic_length;
+  d["condition_number_summary"] = r.condition_number_summary, d["sigma_min_summary"] = r.sigma_min_summary;
+  d["manipulability_summary"] = r.manipulability_summary, d["cancelled"] = r.cancelled;
+  return d;
+}
+
+WorkspaceResult workspace_from_state(const py::dict& d) {
+  WorkspaceResult r;
+  r.origin = d["origin"].cast<Vector3d>();
+  r.step = d["step"].cast<double>();
+  r.shape = d["shape"].cast<std::array<int, 3>>();
+  if (r.shape[0] < 0 || r.shape[1] < 0 || r.shape[2] < 0) throw InvalidArgument("WorkspaceResult pickle: negative shape");
+  const std::size_t n = static_cast<std::size_t>(r.shape[0]) * r.shape[1] * r.shape[2];
+  r.limit = vector_from_state<std::uint8_t>(d["limit"], n, "limit");
+  r.condition_number = vector_from_state<double>(d["condition_number"], n, "condition_number");
+  r.sigma_min = vector_from_state<double>(d["sigma_min"], n, "sigma_min");
+  r.manipulability = vector_from_state<double>(d["manipulability"], n, "manipulability");
+  r.inside_count = d["inside_count"].cast<std::size_t>();
+  r.volume = d["volume"].cast<double>();
+  r.orientations = d["orientations"].cast<int>();
+  r.spun_orientations = d["spun_orientations"].cast<std::size_t>();
+  r.characteristic_length = d["characteristic_length"].cast<double>();
+  r.condition_number_summary = d["condition_number_summary"].cast<MetricSummary>();
+  r.sigma_min_summary = d["sigma_min_summary"].cast<MetricSummary>();
+  r.manipulability_summary = d["manipulability_summary"].cast<MetricSummary>();
+  r.cancelled = d["cancelled"].cast<bool>();
+  return r;
+}
+
 }  // namespace
 
 void bind_workspace(py::module_& m) {
-  py::enum_<PointLimit>(m, "PointLimit", "Why a grid point is outside the working area.")
-      .value("Inside", PointLimit::Inside)
-      .value("Stroke", PointLimit::Stroke)
-      .value("Slider", PointLimit::Slider)
-      .value("BaseJoint", PointLimit::BaseJoint)
-      .value("PlatformJoint", PointLimit::PlatformJoint)
-      .value("Collision", PointLimit::Collision)
-      .value("InvalidPose", PointLimit::InvalidPose)
-      .value("Singular", PointLimit::Singular);
+  py::native_enum<PointLimit>(m, "PointLimit", "enum.IntEnum", "Why a grid point is outside the working area.")
+      .value("INSIDE", PointLimit::Inside)
+      .value("STROKE", PointLimit::Stroke)
+      .value("SLIDER", PointLimit::Slider)
+      .value("BASE_JOINT", PointLimit::BaseJoint)
+      .value("PLATFORM_JOINT", PointLimit::PlatformJoint)
+      .value("COLLISION", PointLimit::Collision)
+      .value("INVALID_POSE", PointLimit::InvalidPose)
+      .value("SINGULAR", PointLimit::Singular)
+      .finalize();
 
-  py::class_<WorkspaceOptions>(m, "WorkspaceOptions",
-                               "Grid, orientation sampling, spin rule and Jacobian normalisation of the "
-                               "kinematic evaluation (angles in radians). See docs/evaluation/README.md.")
-      .def(py::init<>())
-      .def_readwrite("auto_bounds", &WorkspaceOptions::auto_bounds)
-      .def_readwrite("lower", &WorkspaceOptions::lower)
-      .def_readwrite("upper", &WorkspaceOptions::upper)
-      .def_readwrite("step", &WorkspaceOptions::step)
-      .def_readwrite("cone_half_angle", &WorkspaceOptions::cone_half_angle)
-      .def_readwrite("tilt_levels", &WorkspaceOptions::tilt_levels)
-      .def_readwrite("azimuths", &WorkspaceOptions::azimuths)
-      .def_readwrite("spin_search", &WorkspaceOptions::spin_search)
-      .def_readwrite("spin_range", &WorkspaceOptions::spin_range)
-      .def_readwrite("spin_step", &WorkspaceOptions::spin_step)
-      .def_readwrite("characteristic_length", &WorkspaceOptions::characteristic_length)
-      .def_readwrite("max_condition_number", &WorkspaceOptions::max_condition_number)
-      .def_readwrite("threads", &WorkspaceOptions::threads)
-      .def("validate", [](const WorkspaceOptions& o) { validate(o); }, "Raises HexapodError naming a bad field.");
+  py::class_<WorkspaceOptions> options(m, "WorkspaceOptions",
+                                       "Grid, orientation sampling, spin rule and Jacobian normalisation of the "
+                                       "kinematic evaluation (angles in radians). See docs/evaluation/README.md.");
+  def_options(options, [](const WorkspaceOptions& o) { validate(o); },
+              field("auto_bounds", &WorkspaceOptions::auto_bounds, "grid bounds from default_bounds() (else lower/upper)"),
+              field("lower", &WorkspaceOptions::lower), field("upper", &WorkspaceOptions::upper),
+              field("step", &WorkspaceOptions::step), field("cone_half_angle", &WorkspaceOptions::cone_half_angle),
+              field("tilt_levels", &WorkspaceOptions::tilt_levels), field("azimuths", &WorkspaceOptions::azimuths),
+              field("spin_search", &WorkspaceOptions::spin_search), field("spin_range", &WorkspaceOptions::spin_range),
+              field("spin_step", &WorkspaceOptions::spin_step),
+              field("characteristic_length", &WorkspaceOptions::characteristic_length, "0: the platform's own"),
+              field("max_condition_number", &WorkspaceOptions::max_condition_number),
+              field("threads", &WorkspaceOptions::threads, "0: every core"));
+  options.def("validate", [](const WorkspaceOptions& o) { validate(o); }, "Raises HexapodError naming a bad field.");
 
-  py::class_<MetricSummary>(m, "MetricSummary")
+  py::class_<MetricSummary> summary(m, "MetricSummary", "Mean, min and max of a metric over the working area.");
+  summary.def(py::init([](double mean, double min, double max) { return MetricSummary{mean, min, max}; }),
+              py::kw_only(), py::arg("mean") = 0.0, py::arg("min") = 0.0, py::arg("max") = 0.0)
       .def_readonly("mean", &MetricSummary::mean)
       .def_readonly("min", &MetricSummary::min)
       .def_readonly("max", &MetricSummary::max)
-      .def("__repr__", [](const MetricSummary& s) {
-        return "MetricSummary(mean=" + std::to_string(s.mean) + ", min=" + std::to_string(s.min) +
-               ", max=" + std::to_string(s.max) + ")";
-      });
+      .def(py::pickle(
+          [](const MetricSummary& s) { return py::dict(py::arg("mean") = s.mean, py::arg("min") = s.min, py::arg("max") = s.max); },
+          [](const py::dict& d) {
+            return MetricSummary{d["mean"].cast<double>(), d["min"].cast<double>(), d["max"].cast<double>()};
+          }));
+  def_copy(summary);
+  def_repr(summary, {"mean", "min", "max"});
 
-  py::class_<WorkspaceResult>(m, "WorkspaceResult",
-                              "Per-point arrays have shape (nx, ny, nz); point (i, j, k) is origin + step*(i, j, k).")
-      .def_readonly("origin", &WorkspaceResult::origin)
+  py::class_<WorkspaceResult> result(m, "WorkspaceResult",
+                              "Per-point arrays have shape (nx, ny, nz); point (i, j, k) is origin + step*(i, j, k).");
+  result.def_readonly("origin", &WorkspaceResult::origin)
       .def_readonly("step", &WorkspaceResult::step)
       .def_property_readonly("shape", [](const WorkspaceResult& r) { return py::make_tuple(r.shape[0], r.shape[1], r.shape[2]); })
       .def_property_readonly("limit", [](py::object self) {
@@ -139,7 +192,11 @@ void bind_workspace(py::module_& m) {
       .def_readonly("condition_number_summary", &WorkspaceResult::condition_number_summary)
       .def_readonly("sigma_min_summary", &WorkspaceResult::sigma_min_summary)
       .def_readonly("manipulability_summary", &WorkspaceResult::manipulability_summary)
-      .def_readonly("cancelled", &WorkspaceResult::cancelled);
+      .def_readonly("cancelled", &WorkspaceResult::cancelled)
+      .def(py::pickle(&workspace_state, &workspace_from_state));
+  def_copy(result);
+  def_repr(result, {"shape", "inside_count", "volume", "orientations", "spun_orientations", "characteristic_length",
+                    "condition_number_summary", "sigma_min_summary", "manipulability_summary", "cancelled"});
 
   m.def("orientation_samples", [](const WorkspaceOptions& o) { return orientation_samples(o); },
         "Tool-axis rotations R_tilt (vertical first, then ring by ring), a list of 3x3 arrays.");

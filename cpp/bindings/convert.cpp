@@ -67,6 +67,17 @@ Pose pose_from_object(const py::handle& object, const char* name) {
   return pose;
 }
 
+Pose pose_from_state(const py::handle& object, const char* name) {
+  const Array a = as_array(object, name);
+  if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+    throw InvalidArgument(std::string(name) + ": expected shape (4, 4); got " + shape_string(a));
+  const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> m(a.data());
+  Pose pose;
+  pose.rotation = m.topLeftCorner<3, 3>();
+  pose.translation = m.topRightCorner<3, 1>();
+  return pose;
+}
+
 py::array_t<double> pose_to_array(const Pose& pose) {
   py::array_t<double> out({4, 4});
   Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(out.mutable_data()) = pose.matrix();
@@ -110,6 +121,12 @@ Vector3d vector3_from_object(const py::handle& object, const char* name) {
   if (a.ndim() != 1 || a.shape(0) != 3)
     throw InvalidArgument(std::string(name) + ": expected shape (3,); got " + shape_string(a));
   return Eigen::Map<const Vector3d>(a.data());
+}
+
+py::array_t<double> vector3_to_array(const Vector3d& vector) {
+  py::array_t<double> out(3);
+  Eigen::Map<Vector3d>(out.mutable_data()) = vector;
+  return out;
 }
 
 std::vector<py::ssize_t> batch_shape(const PoseBatch& batch, std::vector<py::ssize_t> tail) {

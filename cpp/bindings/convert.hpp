@@ -18,6 +18,21 @@ namespace hexapod::bindings {
 namespace py = pybind11;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+/// Accepts every object: the bindings check arrays themselves (as_array) so that errors name the argument.
+inline bool accept_any_object(PyObject*) { return true; }
+
+/// An array argument: any object numpy can turn into an array (list, tuple, ndarray). Behaves as a
+/// py::object; its only job is the type in signatures and stubs: numpy.typing.ArrayLike.
+class ArrayLike : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(ArrayLike, py::object, accept_any_object)
+};
+/// The same, where None means "not given": numpy.typing.ArrayLike | None.
+class OptionalArrayLike : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(OptionalArrayLike, py::object, accept_any_object)
+};
+
 /// Raised for bad arguments in the bindings; becomes hexapod.HexapodError.
 class InvalidArgument : public std::invalid_argument {
  public:
@@ -30,6 +45,9 @@ std::string shape_string(const Array& array);
 
 /// A pose: a 4x4 homogeneous matrix (rigid within 1e-6) or (x, y, z, roll, pitch, yaw).
 Pose pose_from_object(const py::handle& object, const char* name = "pose");
+/// A pose restored from a pickled 4x4 array as it is (no rigidity check: a failed solve's last iterate
+/// comes back bit for bit). Only the shape is checked.
+Pose pose_from_state(const py::handle& object, const char* name);
 /// A pose as a new 4x4 numpy array.
 py::array_t<double> pose_to_array(const Pose& pose);
 
@@ -80,6 +98,7 @@ py::array_t<double> anchors_to_array(const Anchors& anchors);
 py::array_t<double> legs_to_array(const LegVector& legs);
 py::array_t<double> matrix6_to_array(const Matrix6d& matrix);
 Vector3d vector3_from_object(const py::handle& object, const char* name);
+py::array_t<double> vector3_to_array(const Vector3d& vector);
 
 /// Shape of a result: `single` drops the leading N.
 std::vector<py::ssize_t> batch_shape(const PoseBatch& batch, std::vector<py::ssize_t> tail);
@@ -88,3 +107,14 @@ std::vector<py::ssize_t> batch_shape(const PoseBatch& batch, std::vector<py::ssi
 [[noreturn]] void throw_bad_pose(const char* name, py::ssize_t k, bool single);
 
 }  // namespace hexapod::bindings
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<hexapod::bindings::ArrayLike> {
+  static constexpr auto name = const_name("numpy.typing.ArrayLike");
+};
+template <>
+struct handle_type_name<hexapod::bindings::OptionalArrayLike> {
+  static constexpr auto name = const_name("numpy.typing.ArrayLike | None");
+};
+}  // namespace pybind11::detail

@@ -4,39 +4,42 @@
 #include <pybind11/pybind11.h>
 
 #include "batch.hpp"
+#include "value_class.hpp"
 
 namespace hexapod::bindings {
 
 template <class Model, class PyClass>
 void add_pose_methods(PyClass& cls, const char* ik_doc) {
-  cls.def("inverse_kinematics", [](const Model& m, const py::handle& poses) { return batch_inverse_kinematics(m, poses); },
+  cls.def("inverse_kinematics", [](const Model& m, const ArrayLike& poses) { return batch_inverse_kinematics(m, poses); },
           py::arg("poses"), ik_doc)
-      .def("jacobian", [](const Model& m, const py::handle& poses) { return batch_jacobian(m, poses); }, py::arg("poses"),
+      .def("jacobian", [](const Model& m, const ArrayLike& poses) { return batch_jacobian(m, poses); }, py::arg("poses"),
            "Jacobian (6,6) at one pose, (N,6,6) for N poses (NaN where singular). Twist (v, w) in the base frame.")
       .def("metrics",
-           [](const Model& m, const py::handle& poses, py::object length) { return batch_metrics(m, poses, length); },
+           [](const Model& m, const ArrayLike& poses, py::object length) { return batch_metrics(m, poses, length); },
            py::arg("poses"), py::arg("characteristic_length") = py::none(),
            "KinematicMetrics of the Jacobian at one pose, or a dict of arrays for N poses. The rotational\n"
            "columns are divided by characteristic_length (default: the platform's characteristic_length).")
-      .def("check_constraints", [](const Model& m, const py::handle& poses) { return batch_constraints(m, poses); },
+      .def("check_constraints", [](const Model& m, const ArrayLike& poses) { return batch_constraints(m, poses); },
            py::arg("poses"), "First violated Constraint at one pose, or an int array of Constraint codes for N poses.")
       .def("reachable",
-           [](const Model& m, const py::handle& poses) -> py::object {
+           [](const Model& m, const ArrayLike& poses) -> py::object {
              py::object c = batch_constraints(m, poses);
-             if (py::isinstance<Constraint>(c)) return py::bool_(c.cast<Constraint>() == Constraint::None);
+             if (!py::isinstance<py::array>(c)) return py::bool_(c.cast<Constraint>() == Constraint::None);
              return c.attr("__eq__")(0);
            },
            py::arg("poses"), "True where every constraint holds (stroke or slider range, joint cones, collisions).")
       .def("home_pose", [](const Model& m) { return pose_to_array(m.home_pose()); })
-      .def_property_readonly("platform_anchors", [](const Model& m) { return anchors_to_array(m.platform_anchors()); },
-                             "Platform joints (6,3) in the tool (pose) frame.")
+      .def_property_readonly("platform_anchors", [](const Model& m) { return anchors_to_array(m.geometry().platform_anchors); },
+                             "Platform joints (6,3) in the plate frame, as the constructor takes them.")
+      .def_property_readonly("platform_anchors_in_tool_frame",
+                             [](const Model& m) { return anchors_to_array(m.platform_anchors()); },
+                             "Platform joints (6,3) in the tool (pose) frame: platform_anchors - tool_offset (C++:\n"
+                             "platform_anchors()). The points that inverse_kinematics moves with the pose.")
       .def_property_readonly("characteristic_length", &Model::characteristic_length)
-      .def_property_readonly("tool_offset", [](const Model& m) {
-        py::array_t<double> out(3);
-        Eigen::Map<Vector3d>(out.mutable_data()) = m.geometry().tool_offset;
-        return out;
-      })
+      .def_property_readonly("tool_offset", [](const Model& m) { return vector3_to_array(m.geometry().tool_offset); },
+                             "Tool tip (3,) in the plate frame.")
       .def_property_readonly("joint_limits", [](const Model& m) { return m.geometry().joint_limits; });
+  def_copy(cls);
 }
 
 }  // namespace hexapod::bindings

@@ -15,6 +15,7 @@ void bind_workspace(py::module_& m);
 void bind_fk(py::module_& m);
 void bind_all_solutions(py::module_& m);
 void bind_tracking(py::module_& m);
+void add_text_signatures(py::module_& m);
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -40,4 +41,6 @@ PYBIND11_MODULE(_core, m) {
   bind_fk(m);
   bind_all_solutions(m);
   bind_tracking(m);
+  // Keep last: every function bound above gets a __text_signature__ (inspect.signature works).
+  add_text_signatures(m);
 }

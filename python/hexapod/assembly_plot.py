@@ -18,7 +18,7 @@ def draw_assembly_modes(platform, poses: Sequence[np.ndarray], path: str, max_pl
 
     poses = list(poses)[:max_plots]
     base = np.asarray(platform.base_anchors)
-    plate = np.asarray(platform.platform_anchors)
+    plate = np.asarray(platform.platform_anchors_in_tool_frame)
     n = max(1, len(poses))
     cols = min(5, n)
     rows = math.ceil(n / cols)

@@ -19,7 +19,7 @@ from . import _core
 __all__ = ["EvaluationSettings", "Evaluation", "Section", "evaluate", "cross_section", "parse_map",
            "parse_orientations", "PAPER_TABLE", "LIMIT_NAMES"]
 
-LIMIT_NAMES = {int(v): re.sub(r"(?<!^)(?=[A-Z])", "_", k).lower() for k, v in _core.PointLimit.__members__.items()}
+LIMIT_NAMES = {int(v): k.lower() for k, v in _core.PointLimit.__members__.items()}
 
 # TABLE I (working-area volume) and TABLE II (averages over the working area) of the paper.
 PAPER_TABLE = {

@@ -63,7 +63,7 @@ def home_axis_cones(spec, model, gamma_deg: float):
 
     T = model.home_pose()
     lower = model.base_anchors if hasattr(model, "base_anchors") else model.slider_points(model.inverse_kinematics(T))
-    w = model.platform_anchors @ T[:3, :3].T + T[:3, 3] - lower
+    w = model.platform_anchors_in_tool_frame @ T[:3, :3].T + T[:3, 3] - lower
     w /= np.linalg.norm(w, axis=1)[:, None]
     return spec_from_model(model, spec.name).with_values(
         base_axes=w.tolist(), platform_axes=(-w).tolist(), base_half_angle_deg=gamma_deg,

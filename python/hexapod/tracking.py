@@ -25,7 +25,7 @@ from ._core import (
 )
 
 COORDINATES = ("x", "y", "z", "alpha", "beta", "gamma")
-STATUS_NAMES = {int(s.value): s.name for s in TrackStatus.__members__.values()}
+STATUS_NAMES = {int(s.value): s.name.lower() for s in TrackStatus.__members__.values()}
 
 
 @dataclass(frozen=True)
@@ -45,20 +45,20 @@ class Variant:
         return o
 
 
-PREDICTORS = (Predictor.previous, Predictor.linear, Predictor.skip, Predictor.midpoint, Predictor.quadratic)
+PREDICTORS = (Predictor.PREVIOUS, Predictor.LINEAR, Predictor.SKIP, Predictor.MIDPOINT, Predictor.QUADRATIC)
 PREDICTOR_LABEL = {
-    Predictor.previous: "previous (naive)",
-    Predictor.linear: "eq. 22 linear",
-    Predictor.skip: "eq. 23 skip",
-    Predictor.midpoint: "eq. 24 midpoint (reconstr.)",
-    Predictor.quadratic: "quadratic (ours)",
+    Predictor.PREVIOUS: "previous (naive)",
+    Predictor.LINEAR: "eq. 22 linear",
+    Predictor.SKIP: "eq. 23 skip",
+    Predictor.MIDPOINT: "eq. 24 midpoint (reconstr.)",
+    Predictor.QUADRATIC: "quadratic (ours)",
 }
 
 
 def default_variants() -> List[Variant]:
     """The naive start without and with the latch, each predictor with the monitor only, and each
     predictor with the branch guard."""
-    variants = [Variant("previous, monitor only, no latch", Predictor.previous, guard=False, latch=False)]
+    variants = [Variant("previous, monitor only, no latch", Predictor.PREVIOUS, guard=False, latch=False)]
     variants += [Variant(f"{PREDICTOR_LABEL[p]}, monitor only", p, guard=False) for p in PREDICTORS]
     variants += [Variant(f"{PREDICTOR_LABEL[p]}, guarded", p, guard=True) for p in PREDICTORS]
     return variants

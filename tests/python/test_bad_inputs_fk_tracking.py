@@ -63,8 +63,8 @@ TRACKERS = [(hx.StewartTracker, S, S_HOME, Q, BEYOND_Q), (hx.GuidewayTracker, G,
 @pytest.mark.parametrize("make,model,home,legs,beyond", TRACKERS, ids=IDS)
 def test_tracker_rejects_bad_measurements_and_holds_its_pose(make, model, home, legs, beyond):
     tracker = make(model, home)
-    assert tracker.update(with_nan(legs)).status == hx.TrackStatus.invalid_input
-    assert tracker.update(beyond).status == hx.TrackStatus.out_of_stroke
+    assert tracker.update(with_nan(legs)).status == hx.TrackStatus.INVALID_INPUT
+    assert tracker.update(beyond).status == hx.TrackStatus.OUT_OF_STROKE
     np.testing.assert_allclose(tracker.pose, home, atol=1e-12)  # rejected cycles hold the pose
     with pytest.raises(hx.HexapodError, match=r"^measurement: expected shape \(6,\), one value per leg; got \(3,\)"):
         tracker.update(legs[:3])

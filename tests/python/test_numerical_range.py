@@ -81,7 +81,7 @@ def test_stewart_approaching_a_zero_length_strut():
     once the strut is shorter than 1e-9 of the geometry size (its direction would be rounding noise)."""
     s = paper_stewart(1.0)
     touching = np.eye(4)
-    touching[:3, 3] = s.base_anchors[0] - s.platform_anchors[0]
+    touching[:3, 3] = s.base_anchors[0] - s.platform_anchors_in_tool_frame[0]
     for eps in [1e-2, 1e-4, 1e-6]:
         T = touching.copy()
         T[2, 3] += eps
@@ -105,7 +105,7 @@ def test_guideway_approaching_a_strut_perpendicular_to_its_guideway():
     T = g.home_pose()
     s = g.inverse_kinematics(T)
     joint = g.slider_points(s)[0]
-    w = (T[:3, :3] @ g.platform_anchors[0] + T[:3, 3]) - joint
+    w = (T[:3, :3] @ g.platform_anchors_in_tool_frame[0] + T[:3, 3]) - joint
     w /= np.linalg.norm(w)
     n = np.cross(w, [0.0, 0.0, 1.0])
     n /= np.linalg.norm(n)

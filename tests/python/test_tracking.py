@@ -25,10 +25,10 @@ def test_tracker_update_and_bad_input():
     tracker = _core.StewartTracker(s, poses[0])
     for T in poses[1:]:
         r = tracker.update(s.inverse_kinematics(T))
-        assert r.status == _core.TrackStatus.ok
+        assert r.status == _core.TrackStatus.OK
         assert r.pose.shape == (4, 4)
     assert np.allclose(tracker.pose, poses[-1], atol=1e-12)
-    assert tracker.update([np.nan] * 6).status == _core.TrackStatus.invalid_input
+    assert tracker.update([np.nan] * 6).status == _core.TrackStatus.INVALID_INPUT
     with pytest.raises(hx.HexapodError):
         tracker.update([1.0, 2.0])
     o = _core.TrackerOptions()
@@ -44,7 +44,7 @@ def test_study_on_user_trajectory_and_window_max():
     def circle(t):
         return hx.retract(start, [0.1 * np.sin(t), 0.1 * np.cos(t) - 0.1, 0, 0, 0, 0.05 * t])
 
-    results = run_study(circle, s, [Variant("q", _core.Predictor.quadratic, True)], duration=0.5)
+    results = run_study(circle, s, [Variant("q", _core.Predictor.QUADRATIC, True)], duration=0.5)
     assert results[0]["window_max"].shape == (5, 6)
     assert results[0]["stayed_on_branch"] and results[0]["max_error"] < 1e-11
     assert trajectory_poses(np.stack([start, start])).shape == (2, 4, 4)

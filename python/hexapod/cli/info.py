@@ -26,7 +26,7 @@ def describe(name: str) -> str:
         lines.append("guideway ends (s = 1):\n" + np.array2string(model.guide_end, precision=4))
         lines.append(f"strut length l: {model.strut_length:g}")
         label = "slider parameters s"
-    lines.append("platform anchors (tool frame):\n" + np.array2string(model.platform_anchors, precision=4))
+    lines.append("platform anchors (tool frame):\n" + np.array2string(model.platform_anchors_in_tool_frame, precision=4))
     lines.append("home pose:\n" + np.array2string(home, precision=6, suppress_small=True))
     lines.append(f"{label} at home: " + np.array2string(model.inverse_kinematics(home), precision=6))
     lines.append(f"constraints at home: {model.check_constraints(home)}")

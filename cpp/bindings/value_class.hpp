@@ -1,0 +1,127 @@
+#pragma once
+// The Python habits of a bound C++ value type, in one place so that every bind_*.cpp gets them the
+// same way:
+//   def_repr(cls, {"a", "b"})    __repr__ "Type(a=..., b=...)" from the Python attributes (floats as
+//                                repr(float): 1.4e-14, never %f; enum members as Type.MEMBER)
+//   def_copy(cls)                __copy__ / __deepcopy__ through the C++ copy constructor
+//   def_options(cls, validate, field("name", &T::name, "doc"), ...)
+//                                a whole options struct: keyword-only constructor (defaults from T{},
+//                                unknown keyword -> TypeError), read-write fields, __eq__, __repr__,
+//                                copy and pickle (state = a dict of the fields)
+// Models and results with converted fields (poses, anchors) write their py::pickle by hand (state =
+// a dict of what the constructor takes, or of the fields) and use def_repr / def_copy.
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace hexapod::bindings {
+
+namespace py = pybind11;
+
+/// A value as shown inside a repr: float -> repr(float); enum member -> Type.MEMBER; numpy array ->
+/// nested list on one line (more than 36 values: "array(shape=(...))"); anything else -> repr().
+std::string repr_value(const py::handle& value);
+
+/// "Type(a=..., b=...)": the object's type name and the attributes `names` through repr_value.
+std::string repr_attributes(const py::handle& self, const std::vector<std::string>& names);
+
+template <class Class>
+void def_repr(Class& cls, std::vector<std::string> names) {
+  cls.def("__repr__", [names](const py::object& self) { return repr_attributes(self, names); });
+}
+
+template <class T, class... Extra>
+void def_copy(py::class_<T, Extra...>& cls) {
+  cls.def("__copy__", [](const T& self) { return T(self); });
+  cls.def("__deepcopy__", [](const T& self, const py::dict&) { return T(self); }, py::arg("memo"));
+}
+
+/// One field of an options struct.
+template <class T, class M>
+struct Field {
+  const char* name;
+  M T::*member;
+  const char* doc;
+};
+template <class T, class M>
+Field<T, M> field(const char* name, M T::*member, const char* doc = "") {
+  return {name, member, doc};
+}
+
+/// Field equality for __eq__: NaN equals NaN (a NaN option means "off", e.g. max_measurement_step).
+template <class M>
+bool same_field_value(const M& a, const M& b) {
+  if constexpr (std::is_floating_point_v<M>) return a == b || (std::isnan(a) && std::isnan(b));
+  else if constexpr (std::is_arithmetic_v<M> || std::is_enum_v<M>) return a == b;
+  else return ((a.array() == b.array()) || (a.array().isNaN() && b.array().isNaN())).all();  // Eigen
+}
+
+/// Binds an options struct T whose fields are all plain values (numbers, bools, enums, Eigen
+/// vectors with pybind11/eigen.h included). `validate(const T&)` runs after keyword construction
+/// (throw std::invalid_argument -> HexapodError); attribute assignment is not validated (the C++
+/// call that takes the options checks them, as in C++). __setstate__ restores exactly what was
+/// pickled; keys missing from an older pickle keep their defaults, unknown keys raise ValueError.
+template <class T, class Validate, class... M>
+void def_options(py::class_<T>& cls, Validate validate, Field<T, M>... fields) {
+  const T defaults{};
+  cls.def(py::init([validate, fields...](const M&... values) {
+            T options{};
+            ((options.*(fields.member) = values), ...);
+            validate(options);
+            return options;
+          }),
+          py::kw_only(),
+          py::arg_v(fields.name, defaults.*(fields.member), repr_value(py::cast(defaults.*(fields.member))).c_str())...);
+  (cls.def_readwrite(fields.name, fields.member, fields.doc), ...);
+  cls.def("__eq__", [fields...](const T& a, const T& b) {
+    return (same_field_value(a.*(fields.member), b.*(fields.member)) && ...);
+  }, py::arg("other"), py::is_operator());
+  cls.def(py::pickle(
+      [fields...](const T& options) {
+        py::dict state;
+        ((state[fields.name] = py::cast(options.*(fields.member))), ...);
+        return state;
+      },
+      [fields...](const py::dict& state) {
+        T options{};
+        std::size_t known = 0;
+        auto restore = [&](const auto& f) {
+          if (!state.contains(f.name)) return;
+          using Member = std::remove_reference_t<decltype(options.*(f.member))>;
+          options.*(f.member) = state[f.name].template cast<Member>();
+          ++known;
+        };
+        (restore(fields), ...);
+        if (known != state.size())
+          throw py::value_error(std::string(py::str(py::type::handle_of<T>().attr("__name__"))) +
+                                " pickle: unknown field in " + std::string(py::repr(state)));
+        return options;
+      }));
+  def_copy(cls);
+  def_repr(cls, {fields.name...});
+}
+
+/// Sets `name` on a finished py::native_enum (or any Python class) to a method: `f(member)`.
+template <class F>
+void set_enum_method(const py::object& enum_class, const char* name, F f) {
+  py::cpp_function function(std::move(f), py::name(name));
+  enum_class.attr(name) = py::reinterpret_steal<py::object>(PyInstanceMethod_New(function.ptr()));
+}
+/// Sets `name` on a finished py::native_enum to a read-only property `f(member)`.
+template <class F>
+void set_enum_property(const py::object& enum_class, const char* name, F f, const char* doc) {
+  py::cpp_function getter(std::move(f));
+  enum_class.attr(name) = py::module_::import("builtins").attr("property")(getter, py::none(), py::none(), doc);
+}
+
+/// Gives every function and method of `module` (and of its classes) a __text_signature__ so that
+/// inspect.signature() works: CPython reads it from a first docstring line "name(args)\n--\n\n".
+/// pybind11's typed signature stays the first line of __doc__ (pybind11-stubgen reads it). Call it
+/// last in PYBIND11_MODULE. Overloaded functions keep no text signature (no single one is true).
+void add_text_signatures(py::module_& module);
+
+}  // namespace hexapod::bindings
