@@ -61,6 +61,17 @@ install(TARGETS hexapod EXPORT hexapodTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/hexapod DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# hexapod/version.hpp: HEXAPOD_VERSION* macros generated from project(hexapod VERSION ...).
+set(HEXAPOD_GENERATED_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated/include")
+configure_file("${PROJECT_SOURCE_DIR}/cmake/version.hpp.in" "${HEXAPOD_GENERATED_INCLUDE_DIR}/hexapod/version.hpp" @ONLY)
+target_include_directories(hexapod PUBLIC $<BUILD_INTERFACE:${HEXAPOD_GENERATED_INCLUDE_DIR}>)
+install(FILES "${HEXAPOD_GENERATED_INCLUDE_DIR}/hexapod/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexapod)
+# pkg-config for builds without CMake: pkg-config --cflags --libs hexapod. Relocatable: the prefix
+# is found from the .pc file's own folder (the consumer test installs into a scratch prefix).
+file(RELATIVE_PATH HEXAPOD_PC_RELATIVE_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" HEXAPOD_PC_RELATIVE_PREFIX "${HEXAPOD_PC_RELATIVE_PREFIX}")
+configure_file("${PROJECT_SOURCE_DIR}/cmake/hexapod.pc.in" "${CMAKE_CURRENT_BINARY_DIR}/hexapod.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hexapod.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(EXPORT hexapodTargets NAMESPACE hexapod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
 
 if(HEXAPOD_BUILD_NLOPT AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/nlopt")
@@ -75,6 +86,13 @@ if(HEXAPOD_BUILD_NLOPT AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/nlopt")
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT hexapodNloptTargets NAMESPACE hexapod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
+  if(HEXAPOD_NLOPT_TARGET STREQUAL "NLopt::nlopt_cxx")
+    set(HEXAPOD_NLOPT_PKG nlopt_cxx)
+  else()
+    set(HEXAPOD_NLOPT_PKG nlopt)
+  endif()
+  configure_file("${PROJECT_SOURCE_DIR}/cmake/hexapod-nlopt.pc.in" "${CMAKE_CURRENT_BINARY_DIR}/hexapod-nlopt.pc" @ONLY)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hexapod-nlopt.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()
 
 configure_package_config_file(
@@ -111,5 +129,14 @@ if(HEXAPOD_BUILD_PYTHON)
     # HEXAPOD_PYTHON_OUTPUT_DIR moves it elsewhere (the sanitizer build stages its own package).
     set(HEXAPOD_PYTHON_OUTPUT_DIR "${PROJECT_SOURCE_DIR}/python/hexapod" CACHE PATH "Where the dev build puts _core")
     set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${HEXAPOD_PYTHON_OUTPUT_DIR}")
+    # -DHEXAPOD_STUBS=ON: regenerate python/hexapod/_core.pyi (pybind11-stubgen) after each _core build.
+    # Off by default: the committed stub is checked against the module by tests/python/test_stubs.py.
+    option(HEXAPOD_STUBS "Regenerate hexapod/_core.pyi after building _core (needs pybind11-stubgen)" OFF)
+    if(HEXAPOD_STUBS)
+      get_filename_component(_hexapod_module_dir "${HEXAPOD_PYTHON_OUTPUT_DIR}" DIRECTORY)
+      add_custom_command(TARGET _core POST_BUILD
+        COMMAND "${Python_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/stubs.py" --module-dir "${_hexapod_module_dir}"
+        COMMENT "Generating hexapod/_core.pyi" VERBATIM)
+    endif()
   endif()
 endif()

@@ -5,7 +5,7 @@ import numpy as np
 
 import hexapod as hx
 
-platform = hx.preset("industrial")
+platform = hx.industrial_hexapod()  # the "industrial" preset
 home = np.eye(4)
 home[2, 3] = 0.5
 tracker = hx.StewartTracker(platform, home, hx.TrackerOptions())  # quadratic prediction, guard on

@@ -93,10 +93,6 @@ void bind_metrics(py::module_& m) {
       .def_readonly("strut_diameter", &JointLimits::strut_diameter)
       .def_property_readonly("base_axes", [](const JointLimits& l) { return anchors_to_array(l.base_axes); })
       .def_property_readonly("platform_axes", [](const JointLimits& l) { return anchors_to_array(l.platform_axes); })
-      .def("__eq__", [](const JointLimits& a, const JointLimits& b) {
-        return a.base_half_angle == b.base_half_angle && a.platform_half_angle == b.platform_half_angle &&
-               a.base_axes == b.base_axes && a.platform_axes == b.platform_axes && a.strut_diameter == b.strut_diameter;
-      }, py::arg("other"), py::is_operator())
       .def(py::pickle(
           [](const JointLimits& l) {  // state = the constructor's arguments
             return py::dict(py::arg("base_half_angle") = l.base_half_angle,
@@ -109,6 +105,10 @@ void bind_metrics(py::module_& m) {
             return joint_limits_from(d["base_half_angle"].cast<double>(), d["platform_half_angle"].cast<double>(),
                                      d["base_axes"], d["platform_axes"], d["strut_diameter"].cast<double>());
           }));
+  def_eq(limits, [](const JointLimits& a, const JointLimits& b) {
+    return a.base_half_angle == b.base_half_angle && a.platform_half_angle == b.platform_half_angle &&
+           a.base_axes == b.base_axes && a.platform_axes == b.platform_axes && a.strut_diameter == b.strut_diameter;
+  });
   def_copy(limits);
   def_repr(limits, {"base_half_angle", "platform_half_angle", "strut_diameter", "base_axes", "platform_axes"});
 }

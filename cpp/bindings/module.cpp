@@ -1,7 +1,10 @@
 // hexapod._core: thin bindings. Types are converted, exceptions mapped, the GIL released in batches.
 #include <pybind11/pybind11.h>
 
+#include <cstdlib>
 #include <stdexcept>
+
+#include "hexapod/version.hpp"
 
 namespace py = pybind11;
 
@@ -20,6 +23,7 @@ void add_text_signatures(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "hexapod C++ core: kinematics of Stewart-platform manipulators";
+  m.attr("__version__") = HEXAPOD_VERSION;  // project(hexapod VERSION ...) in CMakeLists.txt
   // Every std::invalid_argument (InvalidGeometry, bad array shapes, bad options) -> HexapodError.
   static PyObject* hexapod_error = PyErr_NewException("hexapod.HexapodError", PyExc_ValueError, nullptr);
   Py_INCREF(hexapod_error);
@@ -42,5 +46,7 @@ PYBIND11_MODULE(_core, m) {
   bind_all_solutions(m);
   bind_tracking(m);
   // Keep last: every function bound above gets a __text_signature__ (inspect.signature works).
-  add_text_signatures(m);
+  // scripts/stubs.py switches it off: pybind11-stubgen would read the untyped text signatures
+  // instead of pybind11's typed ones.
+  if (std::getenv("HEXAPOD_NO_TEXT_SIGNATURES") == nullptr) add_text_signatures(m);
 }

@@ -29,23 +29,31 @@ bool is_literal(const py::handle& value) {
   return false;
 }
 
-/// "name($self, a, b=1.0, *, c=...)" from pybind11's record, or "" when the record cannot say it
-/// (overloads, *args/**kwargs, unnamed arguments).
+/// "name(self, a, b=1.0, *, c=...)" from pybind11's record, or "" when the record cannot say it
+/// (overloads, *args/**kwargs). Arguments bound without py::arg are positional-only "argN", as
+/// pybind11 names them.
 std::string text_signature(const py::detail::function_record& rec) {
-  if (rec.next != nullptr || rec.nargs_pos_only > (rec.is_method ? 1 : 0) || rec.has_args || rec.has_kwargs || rec.args.size() != rec.nargs) return "";
+  if (rec.next != nullptr || rec.nargs_pos_only > (rec.is_method ? 1 : 0) || rec.has_args || rec.has_kwargs) return "";
+  const std::size_t named = rec.args.size() - (rec.is_method && !rec.args.empty() ? 1 : 0);
+  const std::size_t total = rec.nargs - (rec.is_method ? 1 : 0);
+  if (named != 0 && named != total) return "";
   std::string signature = std::string(rec.name) + "(";
-  for (std::size_t i = 0; i < rec.args.size(); ++i) {
-    if (i > 0) signature += ", ";
-    if (i == rec.nargs_pos && i > 0) signature += "*, ";
-    const auto& arg = rec.args[i];
-    if (i == 0 && rec.is_method) {
-      signature += "self";
-    } else {
-      if (arg.name == nullptr || arg.name[0] == '\0') return "";
-      signature += arg.name;
-      if (arg.value) signature += "=" + (is_literal(arg.value) ? std::string(py::repr(arg.value)) : std::string("..."));
+  const char* separator = "";
+  if (rec.is_method) signature += "self", separator = ", ";
+  for (std::size_t k = 0; k < total; ++k) {
+    const std::size_t i = k + (rec.is_method ? 1 : 0);  // index in rec.args
+    signature += separator, separator = ", ";
+    if (named == 0) {
+      signature += "arg" + std::to_string(k);
+      continue;
     }
+    if (i == rec.nargs_pos) signature += "*, ";  // py::kw_only() before this argument
+    const auto& arg = rec.args[i];
+    if (arg.name == nullptr || arg.name[0] == '\0') return "";
+    signature += arg.name;
+    if (arg.value) signature += "=" + (is_literal(arg.value) ? std::string(py::repr(arg.value)) : std::string("..."));
   }
+  if (named == 0 && total > 0) signature += ", /";
   return signature + ")";
 }
 
@@ -71,7 +79,10 @@ void set_text_signatures_of_class(const py::handle& cls) {
   for (const auto item : members) {
     py::handle value = item.second;
     if (PyInstanceMethod_Check(value.ptr())) value = PyInstanceMethod_GET_FUNCTION(value.ptr());
-    else if (py::isinstance(value, py::module_::import("builtins").attr("staticmethod"))) value = value.attr("__func__");
+    if (py::isinstance(value, py::module_::import("builtins").attr("staticmethod"))) {
+      set_text_signature(value.attr("__func__"));
+      continue;
+    }
     set_text_signature(value);
   }
 }

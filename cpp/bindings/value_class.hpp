@@ -40,6 +40,16 @@ void def_copy(py::class_<T, Extra...>& cls) {
   cls.def("__deepcopy__", [](const T& self, const py::dict&) { return T(self); }, py::arg("memo"));
 }
 
+/// __eq__ from `equal(const T&, const T&)`; another type gives NotImplemented (so == is False, as
+/// Python does), and the signature takes `object` as object.__eq__ does.
+template <class T, class Equal>
+void def_eq(py::class_<T>& cls, Equal equal) {
+  cls.def("__eq__", [equal](const T& self, const py::object& other) -> py::object {
+    if (!py::isinstance<T>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+    return py::bool_(equal(self, other.cast<const T&>()));
+  }, py::arg("other"));
+}
+
 /// One field of an options struct.
 template <class T, class M>
 struct Field {
@@ -77,9 +87,9 @@ void def_options(py::class_<T>& cls, Validate validate, Field<T, M>... fields) {
           py::kw_only(),
           py::arg_v(fields.name, defaults.*(fields.member), repr_value(py::cast(defaults.*(fields.member))).c_str())...);
   (cls.def_readwrite(fields.name, fields.member, fields.doc), ...);
-  cls.def("__eq__", [fields...](const T& a, const T& b) {
+  def_eq(cls, [fields...](const T& a, const T& b) {
     return (same_field_value(a.*(fields.member), b.*(fields.member)) && ...);
-  }, py::arg("other"), py::is_operator());
+  });
   cls.def(py::pickle(
       [fields...](const T& options) {
         py::dict state;
@@ -108,8 +118,8 @@ void def_options(py::class_<T>& cls, Validate validate, Field<T, M>... fields) {
 /// Sets `name` on a finished py::native_enum (or any Python class) to a method: `f(member)`.
 template <class F>
 void set_enum_method(const py::object& enum_class, const char* name, F f) {
-  py::cpp_function function(std::move(f), py::name(name));
-  enum_class.attr(name) = py::reinterpret_steal<py::object>(PyInstanceMethod_New(function.ptr()));
+  py::cpp_function method(std::move(f), py::name(name), py::is_method(enum_class));  // an instancemethod already
+  enum_class.attr(name) = method;
 }
 /// Sets `name` on a finished py::native_enum to a read-only property `f(member)`.
 template <class F>

@@ -93,4 +93,33 @@ def forward_kinematics(model, lengths, initial_guess, options=None):
     return solver.solve(lengths, initial_guess, options)
 
 
-__version__ = "0.1.0"
+from ._core import __version__  # noqa: E402  (project(hexapod VERSION ...) in CMakeLists.txt, as HEXAPOD_VERSION)
+
+# The public API (for `from hexapod import *`, type checkers and docs). New public names go here too.
+__all__ = [
+    "__version__",
+    "HexapodError",
+    # poses and rotations
+    "pose_error", "pose_from_quaternion", "pose_from_rotation_vector", "pose_from_rpy", "pose_from_xyz_rpy",
+    "quaternion_from_pose", "quaternion_from_rotation", "retract", "rotation_from_quaternion", "rotation_from_rpy",
+    "rotation_vector_from_pose", "rpy_from_pose", "rpy_from_rotation", "so3_exp", "so3_log", "xyz_rpy_from_pose",
+    "pose_from_scipy", "scipy_rotation",
+    # the two hexapod types, constraints, metrics, reference geometries, presets
+    "Constraint", "GuidewayHexapod", "JointLimits", "KinematicMetrics", "SliderBranch", "Status", "StewartPlatform",
+    "dietmaier_lengths", "dietmaier_platform", "industrial_hexapod", "kinematic_metrics", "PRESETS", "preset",
+    # forward kinematics
+    "Algorithm", "FkOptions", "FkResult", "Formulation", "ForwardKinematics", "GuidewayForwardKinematics",
+    "forward_kinematics",
+    # all assembly modes
+    "AllSolutionsReport", "AllSolutionsResult", "AssemblyMode", "NearbyAssemblyMode", "nearby_assembly_modes",
+    "path_tracker_kernels", "solve_all", "solve_all_batch",
+    # kinematic evaluation
+    "MetricSummary", "PointLimit", "WorkspaceOptions", "WorkspaceResult", "default_bounds", "evaluate_workspace",
+    "orientation_samples",
+    # real-time tracking
+    "GuidewayTracker", "PaperTrajectory", "Predictor", "StewartTracker", "TrackerOptions", "TrackResult",
+    "TrackStatus", "division_point_hexapod", "paper_trajectory", "paper_trajectory_xyz_rpy_deg",
+    "sample_paper_trajectory", "simulate_tracking",
+]
+if "NloptAlgorithm" in globals():  # built with HEXAPOD_BUILD_NLOPT
+    __all__ += ["NloptAlgorithm", "solve_nlopt_batch"]

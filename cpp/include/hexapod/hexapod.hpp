@@ -20,3 +20,4 @@
 #include "hexapod/tracking/tracker.hpp"
 #include "hexapod/tracking/trajectory.hpp"
 #include "hexapod/tracking/simulation.hpp"
+#include "hexapod/version.hpp"  // generated: HEXAPOD_VERSION, HEXAPOD_VERSION_MAJOR/MINOR/PATCH
