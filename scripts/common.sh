@@ -4,6 +4,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="${HEXAPOD_VENV:-$ROOT/.venv}"
 BUILD="${HEXAPOD_BUILD_DIR:-$ROOT/build/dev}"
 APT_PACKAGES="g++ libeigen3-dev libnlopt-cxx-dev doctest-dev python3-venv clang libclang-rt-14-dev"
+APT_PACKAGES="$APT_PACKAGES pkg-config"  # tests/consumer builds against hexapod.pc too
 
 ensure_system_packages() {
   local missing=()

@@ -9,22 +9,8 @@
 #include "hexapod/tracking/presets.hpp"
 #include "hexapod/tracking/simulation.hpp"
 
-namespace hexapod::bindings {
-
 /// A trajectory argument: a PaperTrajectory member or its name "A" / "B".
-class TrajectoryArgument : public py::object {
- public:
-  PYBIND11_OBJECT_DEFAULT(TrajectoryArgument, py::object, accept_any_object)
-};
-
-}  // namespace hexapod::bindings
-
-namespace pybind11::detail {
-template <>
-struct handle_type_name<hexapod::bindings::TrajectoryArgument> {
-  static constexpr auto name = const_name("PaperTrajectory | str");
-};
-}  // namespace pybind11::detail
+HEXAPOD_TYPED_OBJECT(TrajectoryArgument, "PaperTrajectory | str")
 
 namespace hexapod::bindings {
 namespace {

@@ -17,6 +17,9 @@
 #include "hexapod/workspace.hpp"
 #include "value_class.hpp"
 
+/// progress(done, total), or None.
+HEXAPOD_TYPED_OBJECT(ProgressArgument, "collections.abc.Callable[[int, int], object] | None")
+
 namespace hexapod::bindings {
 
 namespace py = pybind11;
@@ -35,7 +38,7 @@ py::array view(const WorkspaceResult& r, const std::vector<T>& values, py::handl
 }
 
 template <class Hexapod>
-WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options, const py::object& progress) {
+WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options, const ProgressArgument& progress) {
   validate(options);  // bad options raise before any thread starts
   ProgressCallback callback;
   if (!progress.is_none()) callback = progress.cast<ProgressCallback>();

@@ -21,18 +21,6 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 /// Accepts every object: the bindings check arrays themselves (as_array) so that errors name the argument.
 inline bool accept_any_object(PyObject*) { return true; }
 
-/// An array argument: any object numpy can turn into an array (list, tuple, ndarray). Behaves as a
-/// py::object; its only job is the type in signatures and stubs: numpy.typing.ArrayLike.
-class ArrayLike : public py::object {
- public:
-  PYBIND11_OBJECT_DEFAULT(ArrayLike, py::object, accept_any_object)
-};
-/// The same, where None means "not given": numpy.typing.ArrayLike | None.
-class OptionalArrayLike : public py::object {
- public:
-  PYBIND11_OBJECT_DEFAULT(OptionalArrayLike, py::object, accept_any_object)
-};
-
 /// Raised for bad arguments in the bindings; becomes hexapod.HexapodError.
 class InvalidArgument : public std::invalid_argument {
  public:
@@ -108,13 +96,24 @@ std::vector<py::ssize_t> batch_shape(const PoseBatch& batch, std::vector<py::ssi
 
 }  // namespace hexapod::bindings
 
-namespace pybind11::detail {
-template <>
-struct handle_type_name<hexapod::bindings::ArrayLike> {
-  static constexpr auto name = const_name("numpy.typing.ArrayLike");
-};
-template <>
-struct handle_type_name<hexapod::bindings::OptionalArrayLike> {
-  static constexpr auto name = const_name("numpy.typing.ArrayLike | None");
-};
-}  // namespace pybind11::detail
+/// HEXAPOD_TYPED_OBJECT(Class, "hint"): a py::object argument or result that the binding checks
+/// itself (any object loads), shown as `hint` in signatures and stubs. Use at global scope.
+#define HEXAPOD_TYPED_OBJECT(Class, hint)                                        \
+  namespace hexapod::bindings {                                                  \
+  class Class : public py::object {                                              \
+   public:                                                                       \
+    PYBIND11_OBJECT_DEFAULT(Class, py::object, accept_any_object)                \
+  };                                                                             \
+  }                                                                              \
+  template <>                                                                    \
+  struct pybind11::detail::handle_type_name<hexapod::bindings::Class> {          \
+    static constexpr auto name = pybind11::detail::const_name(hint);             \
+  };
+
+/// An array argument: anything numpy turns into an array (list, tuple, ndarray), converted by
+/// as_array() and friends so that errors name the argument.
+HEXAPOD_TYPED_OBJECT(ArrayLike, "numpy.typing.ArrayLike")
+/// The same, where None means "not given".
+HEXAPOD_TYPED_OBJECT(OptionalArrayLike, "numpy.typing.ArrayLike | None")
+/// A number or None, checked by the binding (a wrong type raises HexapodError naming the argument).
+HEXAPOD_TYPED_OBJECT(OptionalFloat, "float | None")

@@ -6,6 +6,9 @@
 #include "batch.hpp"
 #include "value_class.hpp"
 
+// metrics, check_constraints and reachable return one value for one pose and arrays for N poses:
+// typed Any in the stubs (a union would force an isinstance() check on every caller).
+
 namespace hexapod::bindings {
 
 template <class Model, class PyClass>
@@ -15,11 +18,14 @@ void add_pose_methods(PyClass& cls, const char* ik_doc) {
       .def("jacobian", [](const Model& m, const ArrayLike& poses) { return batch_jacobian(m, poses); }, py::arg("poses"),
            "Jacobian (6,6) at one pose, (N,6,6) for N poses (NaN where singular). Twist (v, w) in the base frame.")
       .def("metrics",
-           [](const Model& m, const ArrayLike& poses, py::object length) { return batch_metrics(m, poses, length); },
+           [](const Model& m, const ArrayLike& poses, const OptionalFloat& length) {
+             return batch_metrics(m, poses, length);
+           },
            py::arg("poses"), py::arg("characteristic_length") = py::none(),
            "KinematicMetrics of the Jacobian at one pose, or a dict of arrays for N poses. The rotational\n"
            "columns are divided by characteristic_length (default: the platform's characteristic_length).")
-      .def("check_constraints", [](const Model& m, const ArrayLike& poses) { return batch_constraints(m, poses); },
+      .def("check_constraints",
+           [](const Model& m, const ArrayLike& poses) { return batch_constraints(m, poses); },
            py::arg("poses"), "First violated Constraint at one pose, or an int array of Constraint codes for N poses.")
       .def("reachable",
            [](const Model& m, const ArrayLike& poses) -> py::object {

@@ -2,6 +2,7 @@
 hexapod C++ core: kinematics of Stewart-platform manipulators
 """
 from __future__ import annotations
+import collections.abc
 import enum
 import numpy
 import numpy.typing
@@ -157,7 +158,7 @@ class StewartPlatform:
         """
         Jacobian (6,6) at one pose, (N,6,6) for N poses (NaN where singular). Twist (v, w) in the base frame.
         """
-    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: typing.Any = None) -> typing.Any:
+    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> typing.Any:
         """
         KinematicMetrics of the Jacobian at one pose, or a dict of arrays for N poses. The rotational
         columns are divided by characteristic_length (default: the platform's characteristic_length).
@@ -256,7 +257,7 @@ class GuidewayHexapod:
         """
         Jacobian (6,6) at one pose, (N,6,6) for N poses (NaN where singular). Twist (v, w) in the base frame.
         """
-    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: typing.Any = None) -> typing.Any:
+    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> typing.Any:
         """
         KinematicMetrics of the Jacobian at one pose, or a dict of arrays for N poses. The rotational
         columns are divided by characteristic_length (default: the platform's characteristic_length).
@@ -1109,12 +1110,12 @@ def division_point_hexapod() -> StewartPlatform:
     The planar 6-6 of movements A and B (docs/tracking).
     """
 @typing.overload
-def evaluate_workspace(hexapod: StewartPlatform, options: WorkspaceOptions, progress: typing.Any = None) -> WorkspaceResult:
+def evaluate_workspace(hexapod: StewartPlatform, options: WorkspaceOptions, progress: collections.abc.Callable[[int, int], typing.Any] | None = None) -> WorkspaceResult:
     """
     Working area and averaged metrics. progress(done, total) is called about every 50 ms from the calling thread (GIL held); Ctrl-C stops the workers.
     """
 @typing.overload
-def evaluate_workspace(hexapod: GuidewayHexapod, options: WorkspaceOptions, progress: typing.Any = None) -> WorkspaceResult:
+def evaluate_workspace(hexapod: GuidewayHexapod, options: WorkspaceOptions, progress: collections.abc.Callable[[int, int], typing.Any] | None = None) -> WorkspaceResult:
     ...
 def industrial_hexapod() -> StewartPlatform:
     """
