@@ -96,7 +96,8 @@ void bind_all_solutions(py::module_& m) {
       .def("__len__", [](const AllSolutionsResult& r) { return r.solutions.size(); })
       .def(py::pickle(
           [](const AllSolutionsResult& r) {
-            return py::dict(py::arg("status") = r.status, py::arg("solutions") = r.solutions, py::arg("report") = r.report);
+            return py::dict(py::arg("status") = r.status, py::arg("solutions") = r.solutions,
+                            py::arg("report") = r.report);
           },
           [](const py::dict& d) {
             AllSolutionsResult r;

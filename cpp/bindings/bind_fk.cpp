@@ -155,7 +155,8 @@ void bind_fk(py::module_& m) {
       .def("supports", &ForwardKinematics::supports, py::arg("formulation"))
       .def(
           "solve",
-          [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guess, const std::optional<FkOptions>& options) {
+          [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guess,
+             const std::optional<FkOptions>& options) {
             const LegVector q = legs_from_object(lengths, "lengths");
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;
@@ -167,8 +168,8 @@ void bind_fk(py::module_& m) {
           "One solve; non-convergence is result.status, not an exception.")
       .def(
           "solve_batch",
-          [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guesses, const std::optional<FkOptions>& options,
-             bool warm_start) {
+          [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guesses,
+             const std::optional<FkOptions>& options, bool warm_start) {
             const FkOptions o = options ? *options : fk.options();
             return batch("lengths", lengths, guesses, warm_start,
                          [&](const LegVector& q, const Pose& g, FkResult& r) { fk.solve(q, g, o, r); });
@@ -185,7 +186,8 @@ void bind_fk(py::module_& m) {
       .def(py::init<const GuidewayHexapod&, const FkOptions&>(), py::arg("hexapod"), py::arg("options") = FkOptions{})
       .def(
           "solve",
-          [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guess, const std::optional<FkOptions>& options) {
+          [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guess,
+             const std::optional<FkOptions>& options) {
             const LegVector s = legs_from_object(sliders, "sliders");
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;

@@ -84,7 +84,8 @@ template <class T>
 std::vector<T> vector_from_state(const py::handle& object, std::size_t size, const char* name) {
   const auto array = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(object);
   if (!array || array.ndim() != 1 || static_cast<std::size_t>(array.size()) != size)
-    throw InvalidArgument(std::string("WorkspaceResult pickle: ") + name + " must have " + std::to_string(size) + " values");
+    throw InvalidArgument(std::string("WorkspaceResult pickle: ") + name + " must have " + std::to_string(size) +
+                          " values");
   return std::vector<T>(array.data(), array.data() + size);
 }
 
@@ -105,7 +106,8 @@ WorkspaceResult workspace_from_state(const py::dict& d) {
   r.origin = d["origin"].cast<Vector3d>();
   r.step = d["step"].cast<double>();
   r.shape = d["shape"].cast<std::array<int, 3>>();
-  if (r.shape[0] < 0 || r.shape[1] < 0 || r.shape[2] < 0) throw InvalidArgument("WorkspaceResult pickle: negative shape");
+  if (r.shape[0] < 0 || r.shape[1] < 0 || r.shape[2] < 0)
+    throw InvalidArgument("WorkspaceResult pickle: negative shape");
   const std::size_t n = static_cast<std::size_t>(r.shape[0]) * r.shape[1] * r.shape[2];
   r.limit = vector_from_state<std::uint8_t>(d["limit"], n, "limit");
   r.condition_number = vector_from_state<double>(d["condition_number"], n, "condition_number");

@@ -92,7 +92,8 @@ def test_every_class_repr_shows_values(name):
 def test_every_bound_class_has_a_value_repr():
     classes = {name for name, value in vars(_core).items()
                if isinstance(value, type) and not issubclass(value, (enum.Enum, Exception))}
-    assert classes == set(instances()), "add the new class to tests/python/value_instances.py"
+    assert classes == set(instances()), ("a class without an instance in tests/python/value_instances.py "
+                                         "(or an enum bound with py::enum_ instead of py::native_enum)")
 
 
 def test_floats_are_shown_with_repr():
