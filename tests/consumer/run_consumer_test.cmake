@@ -24,7 +24,7 @@ if(NOT pc_files OR NOT version_files OR NOT EXISTS "${WORK_DIR}/prefix/include/h
 endif()
 # The same consumer built with pkg-config only (no CMake package), when pkg-config is there.
 find_program(PKG_CONFIG pkg-config)
-if(PKG_CONFIG)
+if(PKG_CONFIG AND CXX)  # CXX: the compiler of the tree, passed by tests/CMakeLists.txt
   list(GET pc_files 0 pc_file)
   get_filename_component(pc_dir "${pc_file}" DIRECTORY)
   set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
