@@ -18,6 +18,9 @@ namespace hexapod::bindings {
 namespace py = pybind11;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+/// Accepts every object: the bindings check arrays themselves (as_array) so that errors name the argument.
+inline bool accept_any_object(PyObject*) { return true; }
+
 /// Raised for bad arguments in the bindings; becomes hexapod.HexapodError.
 class InvalidArgument : public std::invalid_argument {
  public:
@@ -30,6 +33,9 @@ std::string shape_string(const Array& array);
 
 /// A pose: a 4x4 homogeneous matrix (rigid within 1e-6) or (x, y, z, roll, pitch, yaw).
 Pose pose_from_object(const py::handle& object, const char* name = "pose");
+/// A pose restored from a pickled 4x4 array as it is (no rigidity check: a failed solve's last iterate
+/// comes back bit for bit). Only the shape is checked.
+Pose pose_from_state(const py::handle& object, const char* name);
 /// A pose as a new 4x4 numpy array.
 py::array_t<double> pose_to_array(const Pose& pose);
 
@@ -80,6 +86,7 @@ py::array_t<double> anchors_to_array(const Anchors& anchors);
 py::array_t<double> legs_to_array(const LegVector& legs);
 py::array_t<double> matrix6_to_array(const Matrix6d& matrix);
 Vector3d vector3_from_object(const py::handle& object, const char* name);
+py::array_t<double> vector3_to_array(const Vector3d& vector);
 
 /// Shape of a result: `single` drops the leading N.
 std::vector<py::ssize_t> batch_shape(const PoseBatch& batch, std::vector<py::ssize_t> tail);
@@ -100,3 +107,25 @@ T cast_argument(const py::handle& object, const char* name, const char* expected
 }
 
 }  // namespace hexapod::bindings
+
+/// HEXAPOD_TYPED_OBJECT(Class, "hint"): a py::object argument or result that the binding checks
+/// itself (any object loads), shown as `hint` in signatures and stubs. Use at global scope.
+#define HEXAPOD_TYPED_OBJECT(Class, hint)                                        \
+  namespace hexapod::bindings {                                                  \
+  class Class : public py::object {                                              \
+   public:                                                                       \
+    PYBIND11_OBJECT_DEFAULT(Class, py::object, accept_any_object)                \
+  };                                                                             \
+  }                                                                              \
+  template <>                                                                    \
+  struct pybind11::detail::handle_type_name<hexapod::bindings::Class> {          \
+    static constexpr auto name = pybind11::detail::const_name(hint);             \
+  };
+
+/// An array argument: anything numpy turns into an array (list, tuple, ndarray), converted by
+/// as_array() and friends so that errors name the argument.
+HEXAPOD_TYPED_OBJECT(ArrayLike, "numpy.typing.ArrayLike")
+/// The same, where None means "not given".
+HEXAPOD_TYPED_OBJECT(OptionalArrayLike, "numpy.typing.ArrayLike | None")
+/// A number or None, checked by the binding (a wrong type raises HexapodError naming the argument).
+HEXAPOD_TYPED_OBJECT(OptionalFloat, "float | None")

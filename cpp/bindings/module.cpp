@@ -1,7 +1,10 @@
 // hexapod._core: thin bindings. Types are converted, exceptions mapped, the GIL released in batches.
 #include <pybind11/pybind11.h>
 
+#include <cstdlib>
 #include <stdexcept>
+
+#include "hexapod/version.hpp"
 
 namespace py = pybind11;
 
@@ -20,10 +23,13 @@ void bind_rotation_projection(py::module_& m);  // nearest_rotation, rotation_de
 void bind_calibration(py::module_& m);
 
 void bind_controller(py::module_& m);  // issue 16
+
+void add_text_signatures(py::module_& m);
 }  // namespace hexapod::bindings
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "hexapod C++ core: kinematics of Stewart-platform manipulators";
+  m.attr("__version__") = HEXAPOD_VERSION;  // project(hexapod VERSION ...) in CMakeLists.txt
   // Every std::invalid_argument (InvalidGeometry, bad array shapes, bad options) -> HexapodError.
   static PyObject* hexapod_error = PyErr_NewException("hexapod.HexapodError", PyExc_ValueError, nullptr);
   Py_INCREF(hexapod_error);
@@ -58,4 +64,9 @@ PYBIND11_MODULE(_core, m) {
   bind_calibration(m);  // after bind_stewart / bind_guideway: adds length_offsets to both
 
   bind_controller(m);  // issue 16: frames, validate_move, axis_limits, velocities/statics
+
+  // Keep last: every function bound above gets a __text_signature__ (inspect.signature works).
+  // scripts/stubs.py switches it off: pybind11-stubgen would read the untyped text signatures
+  // instead of pybind11's typed ones.
+  if (std::getenv("HEXAPOD_NO_TEXT_SIGNATURES") == nullptr) add_text_signatures(m);
 }

@@ -267,7 +267,7 @@ def calibrated_geometry(nominal_spec, model, name: str | None = None):
 
     rows = lambda a: [[float(x) for x in row] for row in np.asarray(a)]  # noqa: E731
     tool = np.asarray(model.tool_offset, dtype=float)
-    plate = np.asarray(model.platform_anchors) + tool  # the file holds plate-frame anchors
+    plate = np.asarray(model.platform_anchors)  # plate frame, as the file holds them
     if nominal_spec.type == "stewart":
         values = {"base_anchors": rows(model.base_anchors), "platform_anchors": rows(plate),
                   "min_length": float(model.min_length), "max_length": float(model.max_length),

@@ -21,7 +21,7 @@ from .files import atomic_path
 __all__ = ["EvaluationSettings", "Evaluation", "Section", "evaluate", "cross_section", "parse_map",
            "parse_orientations", "PAPER_TABLE", "LIMIT_NAMES"]
 
-LIMIT_NAMES = {int(v): re.sub(r"(?<!^)(?=[A-Z])", "_", k).lower() for k, v in _core.PointLimit.__members__.items()}
+LIMIT_NAMES = {int(v): k.lower() for k, v in _core.PointLimit.__members__.items()}
 
 # TABLE I (working-area volume) and TABLE II (averages over the working area) of the paper.
 PAPER_TABLE = {
@@ -95,7 +95,7 @@ def _with_strut_diameter(model, diameter: float):
     l = model.joint_limits
     limits = _core.JointLimits(base_half_angle=l.base_half_angle, platform_half_angle=l.platform_half_angle,
                                base_axes=l.base_axes, platform_axes=l.platform_axes, strut_diameter=diameter)
-    plate = np.asarray(model.platform_anchors) + np.asarray(model.tool_offset)
+    plate = np.asarray(model.platform_anchors)
     if isinstance(model, _core.StewartPlatform):
         return _core.StewartPlatform(model.base_anchors, plate, min_length=model.min_length,
                                      max_length=model.max_length, tool_offset=model.tool_offset, joint_limits=limits)

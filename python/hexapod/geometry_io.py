@@ -356,14 +356,14 @@ def spec_from_model(model, name: str = "") -> GeometryFile:
     as ``m`` (angles pass through degrees, so a limit may differ from ``m``'s in the last bit).
 
     The file's ``platform_anchors`` are in the plate frame (the frame the constructor takes, before
-    ``tool_offset`` moves the pose to the tool); the model's ``platform_anchors`` are in the tool frame."""
+    ``tool_offset`` moves the pose to the tool), as the model's ``platform_anchors`` are."""
     import numpy as np
 
     from . import _core
 
     rows = lambda a: [[float(x) for x in row] for row in np.asarray(a)]  # noqa: E731
     offset = np.asarray(model.tool_offset, dtype=float)
-    plate_anchors = rows(np.asarray(model.platform_anchors) + offset)
+    plate_anchors = rows(model.platform_anchors)
     if hasattr(model, "base_anchors"):
         raw: dict[str, Any] = {"type": "stewart", "geometry": {
             "base_anchors": rows(model.base_anchors), "platform_anchors": plate_anchors,

@@ -11,7 +11,7 @@ from hexapod import _core
 def _started(tracker_type, model, poses, measure):
     tracker = tracker_type(model, poses[0])
     for T in poses[1:5]:
-        assert tracker.update(measure(T)).status == _core.TrackStatus.ok
+        assert tracker.update(measure(T)).status == _core.TrackStatus.OK
     return tracker
 
 
@@ -38,7 +38,7 @@ def test_options_property_is_a_copy_so_mutating_it_cannot_hang_update(make):
     tracker.options.max_iterations = -1         # on a temporary: no effect on the tracker
     assert tracker.options.max_iterations == 6 and tracker.options.sigma_iterations == 1
     r = tracker.update(model.inverse_kinematics(poses[5]))
-    assert r.status == _core.TrackStatus.ok and r.iterations <= 4 * 6
+    assert r.status == _core.TrackStatus.OK and r.iterations <= 4 * 6
 
 
 @pytest.mark.parametrize("make", [_stewart, _guideway], ids=["stewart", "guideway"])
@@ -57,7 +57,7 @@ def test_set_options_validates_and_leaves_the_tracker_unchanged_on_error(make, f
     with pytest.raises(hx.HexapodError, match=message):
         tracker.set_options(o)
     assert tracker.options.max_iterations == 6 and tracker.options.sigma_iterations == 1
-    assert tracker.update(model.inverse_kinematics(poses[5])).status == _core.TrackStatus.ok
+    assert tracker.update(model.inverse_kinematics(poses[5])).status == _core.TrackStatus.OK
 
 
 def test_set_options_applies_valid_options_and_keeps_the_state():
@@ -69,11 +69,11 @@ def test_set_options_applies_valid_options_and_keeps_the_state():
     tracker.set_options(o)
     assert tracker.options.max_iterations == 1 and not tracker.options.guard_branch
     assert np.allclose(tracker.pose, poses[4], atol=1e-12)
-    assert tracker.update(s.inverse_kinematics(poses[5])).status == _core.TrackStatus.length_jump
+    assert tracker.update(s.inverse_kinematics(poses[5])).status == _core.TrackStatus.LENGTH_JUMP
     o.max_measurement_step = float("nan")          # back to the default allowance (5 % of the stroke)
     tracker.set_options(o)
     r = tracker.update(s.inverse_kinematics(poses[6]))   # a new measurement (a repeat would be "stalled")
-    assert r.status == _core.TrackStatus.ok and r.iterations == 1
+    assert r.status == _core.TrackStatus.OK and r.iterations == 1
 
 
 def test_options_of_the_wrong_type_are_a_type_error():

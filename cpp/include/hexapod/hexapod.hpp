@@ -30,3 +30,5 @@
 #include "hexapod/move_validation.hpp"
 #include "hexapod/trajectory_validation.hpp"
 #include "hexapod/velocity_statics.hpp"
+
+#include "hexapod/version.hpp"  // generated: HEXAPOD_VERSION, HEXAPOD_VERSION_MAJOR/MINOR/PATCH

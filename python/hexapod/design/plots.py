@@ -100,7 +100,7 @@ def plot_pareto(result, path, x: Optional[str] = None, y: Optional[str] = None, 
 
 def _draw(ax, model, title: str, view: str) -> None:
     T = np.asarray(model.home_pose())
-    plate = np.asarray(model.platform_anchors) @ T[:3, :3].T + T[:3, 3]
+    plate = np.asarray(model.platform_anchors_in_tool_frame) @ T[:3, :3].T + T[:3, 3]
     if hasattr(model, "base_anchors"):
         base = np.asarray(model.base_anchors)
         rails = None
