@@ -154,12 +154,12 @@ void bind_fk(py::module_& m) {
       .def(
           "solve",
           [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guess,
-             const std::optional<FkOptions>& options) {
+             const OptionalFkOptions& options) {
             const LegVector q = legs_from_object(lengths, "lengths");
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;
-            if (options) fk.solve(q, g, *options, r);
-            else fk.solve(q, g, r);
+            if (options.is_none()) fk.solve(q, g, r);
+            else fk.solve(q, g, cast_argument<FkOptions>(options, "options", "FkOptions or None"), r);
             return r;
           },
           py::arg("lengths"), py::arg("initial_guess"), py::arg("options") = py::none(),
@@ -167,8 +167,9 @@ void bind_fk(py::module_& m) {
       .def(
           "solve_batch",
           [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guesses,
-             const std::optional<FkOptions>& options, bool warm_start) {
-            const FkOptions o = options ? *options : fk.options();
+             const OptionalFkOptions& options, bool warm_start) {
+            const FkOptions o =
+                options.is_none() ? fk.options() : cast_argument<FkOptions>(options, "options", "FkOptions or None");
             return batch("lengths", lengths, guesses, warm_start,
                          [&](const LegVector& q, const Pose& g, FkResult& r) { fk.solve(q, g, o, r); });
           },
@@ -185,20 +186,21 @@ void bind_fk(py::module_& m) {
       .def(
           "solve",
           [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guess,
-             const std::optional<FkOptions>& options) {
+             const OptionalFkOptions& options) {
             const LegVector s = legs_from_object(sliders, "sliders");
             const Pose g = pose_from_object(guess, "initial_guess");
             FkResult r;
-            if (options) fk.solve(s, g, *options, r);
-            else fk.solve(s, g, r);
+            if (options.is_none()) fk.solve(s, g, r);
+            else fk.solve(s, g, cast_argument<FkOptions>(options, "options", "FkOptions or None"), r);
             return r;
           },
           py::arg("sliders"), py::arg("initial_guess"), py::arg("options") = py::none())
       .def(
           "solve_batch",
           [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guesses,
-             const std::optional<FkOptions>& options, bool warm_start) {
-            const FkOptions o = options ? *options : fk.options();
+             const OptionalFkOptions& options, bool warm_start) {
+            const FkOptions o =
+                options.is_none() ? fk.options() : cast_argument<FkOptions>(options, "options", "FkOptions or None");
             return batch("sliders", sliders, guesses, warm_start,
                          [&](const LegVector& s, const Pose& g, FkResult& r) { fk.solve(s, g, o, r); });
           },

@@ -129,3 +129,5 @@ HEXAPOD_TYPED_OBJECT(ArrayLike, "numpy.typing.ArrayLike")
 HEXAPOD_TYPED_OBJECT(OptionalArrayLike, "numpy.typing.ArrayLike | None")
 /// A number or None, checked by the binding (a wrong type raises HexapodError naming the argument).
 HEXAPOD_TYPED_OBJECT(OptionalFloat, "float | None")
+/// FkOptions or None, checked by the binding (a wrong type raises TypeError naming the argument).
+HEXAPOD_TYPED_OBJECT(OptionalFkOptions, "hexapod._core.FkOptions | None")
