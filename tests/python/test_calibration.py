@@ -2,6 +2,7 @@
 CSV files, the calibrated TOML, the two CLI commands and the plot. The numerics are tested in C++
 (tests/cpp/test_calibration.cpp); here one synthetic machine checks the plumbing end to end."""
 import numpy as np
+import tomllib
 import pytest
 
 import hexapod as hx
@@ -165,3 +166,23 @@ def test_plot_returns_a_figure(machine):
     nominal, _, poses, lengths = machine
     fig = plot_residuals(hx.calibrate(nominal, poses, lengths, free_parameters=["length_offsets"]))
     assert len(fig.axes) == 2
+
+
+def test_cli_calibration_commands_follow_the_cli_conventions(tmp_path, machine, capsys):
+    """'-' is stdout (the data alone on stdout, the table on stderr); outputs and inputs are checked
+    before any work; --quiet keeps only the results."""
+    _, truth, poses, lengths = machine
+    write_measurements(tmp_path / "m.csv", poses, lengths)
+    assert main(["calibrate", "paper-type1", str(tmp_path / "m.csv"), "--out", "-", "-q"]) == 0
+    captured = capsys.readouterr()
+    model = geometry_io.parse_geometry(tomllib.loads(captured.out)).build()
+    assert np.max(np.abs(model.length_offsets - truth.length_offsets)) < 0.3
+    assert "RMS residual" in captured.err
+    assert main(["calibrate", "paper-type1", str(tmp_path / "missing.csv")]) == 1
+    assert "no such file" in capsys.readouterr().err
+    assert main(["calibrate", "paper-type1", str(tmp_path / "m.csv"), "--out", str(tmp_path / "no" / "x.toml")]) == 1
+    assert "does not exist" in capsys.readouterr().err
+    assert main(["calibration-poses", "paper-type1", "-k", "8", "--candidates", "100", "--out", "-"]) == 0
+    captured = capsys.readouterr()
+    assert captured.out.startswith("# hexapod calibration measurements") and "observability index" in captured.err
+    assert main(["calibration-poses", "paper-type1", "-k", "0"]) == 2

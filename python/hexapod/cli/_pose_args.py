@@ -31,7 +31,10 @@ def pose_from_flag(values, name: str):
 
 
 def add_common(p) -> None:
-    p.add_argument("geometry", help="a preset name (hexapod info lists them) or a geometry TOML file (docs/geometry_files.md)")
+    from . import _common as c
+
+    c.add_geometry_argument(p)
+    c.add_quiet(p)
     p.add_argument("--pivot", nargs=3, type=float, metavar=("PX", "PY", "PZ"),
                    help="centre of rotation in the platform frame (default: its origin, the tool tip)")
     p.add_argument("--min-sigma", type=float, default=0.0,

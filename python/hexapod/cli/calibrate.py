@@ -6,13 +6,15 @@ from __future__ import annotations
 import math
 import sys
 
+from . import _common as c
+
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("calibrate", help="identify joint positions and sensor offsets from measurements")
-    p.add_argument("nominal", help="the nominal geometry: a preset name or a TOML file (docs/geometry_files.md)")
+    c.add_geometry_argument(p, "nominal", help=c.geometry_help("the nominal geometry"))
     p.add_argument("measurements", help="CSV: header x,y,z,roll,pitch,yaw,q1..q6 (radians; roll_deg.. for degrees) "
                    "or t00..t23 (4x4 rows) and q1..q6; one row per measured pose")
-    p.add_argument("--out", metavar="FILE.toml", help="write the calibrated geometry here")
+    c.add_output_argument(p, "--out", metavar="FILE.toml", help="write the calibrated geometry here")
     p.add_argument("--free", nargs="+", metavar="NAME", default=None,
                    help="parameters to identify: names, points (base_anchors[0]), groups (base_anchors, "
                    "platform_anchors, length_offsets, guide_start, guide_end, strut_length) or all; -NAME removes")
@@ -24,16 +26,25 @@ def register(subparsers) -> None:
     p.add_argument("--rotation-noise-deg", type=float, help="pose measurement noise, degrees (--residual poses)")
     p.add_argument("--loss", choices=["linear", "huber", "cauchy"], default="linear", help="robust loss per pose")
     p.add_argument("--loss-scale", type=float, help="robust loss scale in residual units (default: automatic)")
-    p.add_argument("--plot", metavar="FILE.png", help="draw the residuals before and after")
+    c.add_output_argument(p, "--plot", metavar="FILE.png", help="draw the residuals before and after")
     p.add_argument("--parameters", action="store_true", help="print every identified parameter with its std")
+    c.add_quiet(p)
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from ..calibration import calibrate, calibrated_geometry, plot_residuals, read_measurements
-    from ..geometry_io import resolve_geometry, save_geometry
+    from ..geometry_io import to_toml
 
-    spec = resolve_geometry(args.nominal)
+    c.check_input(args.measurements, "MEASUREMENTS")
+    c.check_output(args.out, "--out")
+    c.check_output(args.plot, "--plot")
+    if args.plot is not None:
+        c.require_module("matplotlib", "--plot")
+    if args.out == c.STDOUT and args.plot == c.STDOUT:
+        raise c.UsageError("--out and --plot cannot both be '-' (stdout)")
+    to_stdout = c.uses_stdout(args.out, args.plot)
+    spec = c.load_geometry_arg(args.nominal)
     nominal = spec.build()
     poses, lengths = read_measurements(args.measurements)
     free = (args.free or []) + [f"-{name}" for name in args.fix]
@@ -42,15 +53,15 @@ def run(args) -> int:
                        rotation_noise=None if args.rotation_noise_deg is None else math.radians(args.rotation_noise_deg),
                        loss=args.loss, loss_scale=args.loss_scale)
     unit = "noise units" if args.residual == "poses" else "reading units"
-    print(f"calibration of {args.nominal} from {len(lengths)} poses, {len(result.parameter_names)} free parameters "
-          f"({unit}), status {result.status.name.lower()}")
-    print(result.table())
+    c.result(f"calibration of {args.nominal} from {len(lengths)} poses, {len(result.parameter_names)} free "
+             f"parameters ({unit}), status {result.status.name.lower()}", to_stdout)
+    c.result(result.table(), to_stdout)
     if args.parameters or not result.solved:
-        print()
-        print(result.parameter_table())
+        c.result("\n" + result.parameter_table(), to_stdout)
     if args.plot:
-        plot_residuals(result, args.plot)
-        print(f"residual plot: {args.plot}")
+        with c.output_path(args.plot, ".png") as tmp:
+            plot_residuals(result, tmp)
+        c.message(args, f"residual plot: {args.plot}", to_stdout)
     if not result.solved:
         print(f"\nhexapod calibrate: {result.message}", file=sys.stderr)
         for line in result.unidentifiable[:20]:
@@ -61,6 +72,6 @@ def run(args) -> int:
     if result.message:
         print(f"warning: {result.message}", file=sys.stderr)
     if args.out:
-        save_geometry(calibrated_geometry(spec, result.model), args.out)
-        print(f"calibrated geometry: {args.out}")
+        c.write_output(args.out, to_toml(calibrated_geometry(spec, result.model)))
+        c.message(args, f"calibrated geometry: {args.out}", to_stdout)
     return 0

@@ -24,9 +24,9 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from .. import _core
-    from ..geometry_io import resolve_geometry
+    from ._common import build_model
 
-    model = resolve_geometry(args.geometry).build()
+    model = build_model(args.geometry)
     T_from = pose_from_flag(args.pose_from, "--from")
     T_to = pose_from_flag(args.pose_to, "--to")
     result = _core.validate_move(model, T_from, T_to, args.pivot, min_sigma=args.min_sigma)

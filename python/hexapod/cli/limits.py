@@ -25,9 +25,9 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from .. import _core
-    from ..geometry_io import resolve_geometry
+    from ._common import build_model
 
-    model = resolve_geometry(args.geometry).build()
+    model = build_model(args.geometry)
     T = pose_from_flag(args.pose, "--pose")
     result = _core.axis_limits_result(model, T, args.pivot, min_sigma=args.min_sigma)
     if result.status == _core.Status.UNREACHABLE:
