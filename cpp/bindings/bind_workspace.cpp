@@ -17,7 +17,7 @@
 #include "convert.hpp"
 #include "hexapod/workspace.hpp"
 #include "hexapod/errors.hpp"
-#include "paired_layout.hpp"   // detail::number
+#include "number_text.hpp"
 #include "value_class.hpp"
 
 /// progress(done, total), or None.

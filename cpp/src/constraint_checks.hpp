@@ -20,4 +20,7 @@ double segment_distance(const Vector3d& p0, const Vector3d& p1, const Vector3d& 
 /// by more than two legs. `name` is used in the messages ("base_anchors").
 void validate_anchors(const Anchors& anchors, const char* name);
 
+/// Throws InvalidGeometry("length_offsets[i] ...") unless every offset is finite and <= 1e100 in magnitude.
+void validate_length_offsets(const LegVector& offsets);
+
 }  // namespace hexapod::detail

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "constraint_checks.hpp"
+#include "number_text.hpp"
 #include "hexapod/errors.hpp"
 
 namespace hexapod {
@@ -138,6 +139,13 @@ void validate_anchors(const Anchors& anchors, const char* name) {
   if (!(sv[1] > 1e-9 * sv[0])) {
     throw InvalidGeometry(std::string(name) + ": the anchors are collinear or coincident (they must span a plane)");
   }
+}
+
+void validate_length_offsets(const LegVector& offsets) {
+  for (int i = 0; i < kNumLegs; ++i)
+    if (!std::isfinite(offsets[i]) || std::abs(offsets[i]) > kMaxCoordinate)
+      throw InvalidGeometry("length_offsets[" + std::to_string(i) + "] must be finite and at most 1e100 in magnitude (got " +
+                            number(offsets[i]) + ")");
 }
 
 }  // namespace detail

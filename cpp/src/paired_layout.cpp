@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hexapod/errors.hpp"
+#include "number_text.hpp"
 #include "safe_norm.hpp"
 
 namespace hexapod::detail {
@@ -46,20 +47,6 @@ double mean_radius(const Anchors& anchors) noexcept {
   double sum = 0.0;
   for (int i = 0; i < kNumLegs; ++i) sum += safe_norm(centred.col(i));  // tiny geometries: no underflow
   return sum / kNumLegs;
-}
-
-std::string number(double value) {
-  std::ostringstream s;
-  s.precision(10);
-  s << value;
-  return s.str();
-}
-
-void validate_length_offsets(const LegVector& offsets) {
-  for (int i = 0; i < kNumLegs; ++i)
-    if (!std::isfinite(offsets[i]) || std::abs(offsets[i]) > kMaxCoordinate)
-      throw InvalidGeometry("length_offsets[" + std::to_string(i) + "] must be finite and at most 1e100 in magnitude (got " +
-                            number(offsets[i]) + ")");
 }
 
 }  // namespace hexapod::detail

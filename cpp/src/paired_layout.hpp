@@ -1,5 +1,5 @@
 #pragma once
-// Internal helpers for the paper's paired joint layouts and set-up messages.
+// Internal helpers for the paper's paired joint layouts.
 
 #include <string>
 
@@ -30,11 +30,5 @@ void check_pair_angle(double angle, const char* name);
 
 /// Mean distance of the anchors from their centroid.
 double mean_radius(const Anchors& anchors) noexcept;
-
-/// A number as text for error messages.
-std::string number(double value);
-
-/// Throws InvalidGeometry("length_offsets[i] ...") unless every offset is finite and <= 1e100 in magnitude.
-void validate_length_offsets(const LegVector& offsets);
 
 }  // namespace hexapod::detail

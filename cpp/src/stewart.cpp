@@ -7,6 +7,7 @@
 #include "hexapod/errors.hpp"
 #include "paired_layout.hpp"
 #include "safe_norm.hpp"
+#include "number_text.hpp"
 
 namespace hexapod {
 

@@ -15,7 +15,7 @@
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 #include "hexapod/pose.hpp"
-#include "paired_layout.hpp"  // detail::number
+#include "number_text.hpp"
 #include "thread_pool.hpp"
 
 namespace hexapod {

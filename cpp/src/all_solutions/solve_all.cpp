@@ -15,9 +15,9 @@
 #include "hexapod/fk/model.hpp"
 #include "hexapod/fk/options.hpp"
 #include "hexapod/metrics.hpp"
-#include "paired_layout.hpp"
 #include "pose_distance.hpp"
 #include "thread_pool.hpp"
+#include "number_text.hpp"
 
 namespace hexapod {
 namespace {

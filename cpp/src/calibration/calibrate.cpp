@@ -9,6 +9,7 @@
 
 #include "calibration/problem.hpp"
 #include "calibration/rank.hpp"
+#include "number_text.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
 #include "hexapod/fk/guideway_fk.hpp"
