@@ -8,6 +8,9 @@
 //                                a whole options struct: keyword-only constructor (defaults from T{},
 //                                unknown keyword -> TypeError), read-write fields, __eq__, __repr__,
 //                                copy and pickle (state = a dict of the fields)
+//   def_result(cls, field("name", &T::name, "doc"), ...)
+//                                a result struct of plain fields: read-only fields, copy, repr and
+//                                pickle (state = a dict of the fields)
 // Models and results with converted fields (poses, anchors) write their py::pickle by hand (state =
 // a dict of what the constructor takes, or of the fields) and use def_repr / def_copy.
 #include <pybind11/pybind11.h>
@@ -62,12 +65,64 @@ Field<T, M> field(const char* name, M T::*member, const char* doc = "") {
   return {name, member, doc};
 }
 
+/// True for Eigen dense types (they have .array()).
+template <class M, class = void>
+struct has_array : std::false_type {};
+template <class M>
+struct has_array<M, std::void_t<decltype(std::declval<const M&>().array())>> : std::true_type {};
+
 /// Field equality for __eq__: NaN equals NaN (a NaN option means "off", e.g. max_measurement_step).
 template <class M>
 bool same_field_value(const M& a, const M& b) {
   if constexpr (std::is_floating_point_v<M>) return a == b || (std::isnan(a) && std::isnan(b));
-  else if constexpr (std::is_arithmetic_v<M> || std::is_enum_v<M>) return a == b;
-  else return ((a.array() == b.array()) || (a.array().isNaN() && b.array().isNaN())).all();  // Eigen
+  else if constexpr (has_array<M>::value)
+    return ((a.array() == b.array()) || (a.array().isNaN() && b.array().isNaN())).all();  // Eigen
+  else return a == b;  // numbers, enums, std::vector<std::string>, ...
+}
+
+/// A field's value as a Python object (a py::object field as it is).
+template <class M>
+py::object field_object(const M& value) {
+  if constexpr (std::is_base_of_v<py::handle, M>) return py::reinterpret_borrow<py::object>(value);
+  else return py::cast(value);
+}
+
+/// py::pickle for a struct whose fields are plain values: state = a dict of the fields. Restores
+/// exactly what was pickled; keys missing from an older pickle keep their defaults (T{}), unknown
+/// keys raise ValueError.
+template <class T, class... M>
+auto fields_pickle(Field<T, M>... fields) {
+  return py::pickle(
+      [fields...](const T& value) {
+        py::dict state;
+        ((state[fields.name] = field_object(value.*(fields.member))), ...);
+        return state;
+      },
+      [fields...](const py::dict& state) {
+        T value{};
+        std::size_t known = 0;
+        auto restore = [&](const auto& f) {
+          if (!state.contains(f.name)) return;
+          using Member = std::remove_reference_t<decltype(value.*(f.member))>;
+          value.*(f.member) = state[f.name].template cast<Member>();
+          ++known;
+        };
+        (restore(fields), ...);
+        if (known != state.size())
+          throw py::value_error(std::string(py::str(py::type::handle_of<T>().attr("__name__"))) +
+                                " pickle: unknown field in " + std::string(py::repr(state)));
+        return value;
+      });
+}
+
+/// Binds a result struct T whose fields are all plain values: read-only fields, pickle (state = a
+/// dict of the fields, as fields_pickle), copy and repr.
+template <class T, class... Extra, class... M>
+void def_result(py::class_<T, Extra...>& cls, Field<T, M>... fields) {
+  (cls.def_readonly(fields.name, fields.member, fields.doc), ...);
+  cls.def(fields_pickle(fields...));
+  def_copy(cls);
+  def_repr(cls, {fields.name...});
 }
 
 /// Binds an options struct T whose fields are all plain values (numbers, bools, enums, Eigen
@@ -90,27 +145,7 @@ void def_options(py::class_<T>& cls, Validate validate, Field<T, M>... fields) {
   def_eq(cls, [fields...](const T& a, const T& b) {
     return (same_field_value(a.*(fields.member), b.*(fields.member)) && ...);
   });
-  cls.def(py::pickle(
-      [fields...](const T& options) {
-        py::dict state;
-        ((state[fields.name] = py::cast(options.*(fields.member))), ...);
-        return state;
-      },
-      [fields...](const py::dict& state) {
-        T options{};
-        std::size_t known = 0;
-        auto restore = [&](const auto& f) {
-          if (!state.contains(f.name)) return;
-          using Member = std::remove_reference_t<decltype(options.*(f.member))>;
-          options.*(f.member) = state[f.name].template cast<Member>();
-          ++known;
-        };
-        (restore(fields), ...);
-        if (known != state.size())
-          throw py::value_error(std::string(py::str(py::type::handle_of<T>().attr("__name__"))) +
-                                " pickle: unknown field in " + std::string(py::repr(state)));
-        return options;
-      }));
+  cls.def(fields_pickle(fields...));
   def_copy(cls);
   def_repr(cls, {fields.name...});
 }
