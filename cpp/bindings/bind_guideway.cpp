@@ -73,19 +73,22 @@ void bind_guideway(py::module_& m) {
             return g.equivalent_stewart(legs_from_object(s, "sliders"));
           }, py::arg("sliders"), "The 6-6 Stewart platform with base anchors at the sliders and every strut of length l.")
       .def(py::pickle(
-          [](const GuidewayHexapod& h) {  // state = the constructor's arguments
+          [](const GuidewayHexapod& h) {  // state = the constructor's arguments and the sensor offsets
             const GuidewayGeometry& g = h.geometry();
             return py::dict(py::arg("guide_start") = anchors_to_array(g.guide_start),
                             py::arg("guide_end") = anchors_to_array(g.guide_end),
                             py::arg("platform_anchors") = anchors_to_array(g.platform_anchors),
                             py::arg("strut_length") = g.strut_length,
                             py::arg("tool_offset") = vector3_to_array(g.tool_offset), py::arg("branch") = g.branch,
-                            py::arg("joint_limits") = g.joint_limits);
+                            py::arg("joint_limits") = g.joint_limits,
+                            py::arg("length_offsets") = legs_to_array(h.length_offsets()));
           },
           [](const py::dict& d) {
-            return guideway_from(d["guide_start"], d["guide_end"], d["platform_anchors"],
-                                 d["strut_length"].cast<double>(), d["tool_offset"], d["branch"].cast<SliderBranch>(),
-                                 d["joint_limits"].cast<JointLimits>());
+            const GuidewayHexapod h = guideway_from(d["guide_start"], d["guide_end"], d["platform_anchors"],
+                                                    d["strut_length"].cast<double>(), d["tool_offset"],
+                                                    d["branch"].cast<SliderBranch>(), d["joint_limits"].cast<JointLimits>());
+            // calibrated sensor offsets (absent from pickles made before they existed)
+            return d.contains("length_offsets") ? h.with_length_offsets(legs_from_object(d["length_offsets"], "length_offsets")) : h;
           }));
   def_repr(cls, {"strut_length", "branch", "tool_offset", "characteristic_length"});
   add_pose_methods<GuidewayHexapod>(cls,

@@ -55,17 +55,21 @@ void bind_stewart(py::module_& m) {
       .def_property_readonly("min_length", &StewartPlatform::min_length)
       .def_property_readonly("max_length", &StewartPlatform::max_length)
       .def(py::pickle(
-          [](const StewartPlatform& s) {  // state = the constructor's arguments
+          [](const StewartPlatform& s) {  // state = the constructor's arguments and the sensor offsets
             const StewartGeometry& g = s.geometry();
             return py::dict(py::arg("base_anchors") = anchors_to_array(g.base_anchors),
                             py::arg("platform_anchors") = anchors_to_array(g.platform_anchors),
                             py::arg("min_length") = g.min_length, py::arg("max_length") = g.max_length,
                             py::arg("tool_offset") = vector3_to_array(g.tool_offset),
-                            py::arg("joint_limits") = g.joint_limits);
+                            py::arg("joint_limits") = g.joint_limits,
+                            py::arg("length_offsets") = legs_to_array(s.length_offsets()));
           },
           [](const py::dict& d) {
-            return stewart_from(d["base_anchors"], d["platform_anchors"], d["min_length"].cast<double>(),
-                                d["max_length"].cast<double>(), d["tool_offset"], d["joint_limits"].cast<JointLimits>());
+            const StewartPlatform s = stewart_from(d["base_anchors"], d["platform_anchors"], d["min_length"].cast<double>(),
+                                                   d["max_length"].cast<double>(), d["tool_offset"],
+                                                   d["joint_limits"].cast<JointLimits>());
+            // calibrated sensor offsets (absent from pickles made before they existed)
+            return d.contains("length_offsets") ? s.with_length_offsets(legs_from_object(d["length_offsets"], "length_offsets")) : s;
           }));
   def_repr(cls, {"min_length", "max_length", "tool_offset", "characteristic_length"});
   m.def("industrial_hexapod", &industrial_hexapod, "The semi-regular planar industrial hexapod (home z = 0.5).");
