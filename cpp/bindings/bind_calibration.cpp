@@ -1,10 +1,13 @@
 // Calibration (hexapod/calibration/*.hpp): calibrate, pose selection, and the length_offsets of
 // both hexapod types. Thin: converts, releases the GIL around the solve.
 #include <pybind11/eigen.h>
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "convert.hpp"
+#include "model_argument.hpp"
+#include "value_class.hpp"
 #include "hexapod/calibration/calibrate.hpp"
 #include "hexapod/calibration/pose_selection.hpp"
 
@@ -13,7 +16,7 @@ namespace {
 
 /// The Python-facing result: one class for both hexapod types (the model is a Python object).
 struct PyCalibrationResult {
-  py::object model;
+  ModelArgument model;  // a StewartPlatform or GuidewayHexapod
   CalibrationStatus status = CalibrationStatus::Ok;
   std::string message;
   std::vector<std::string> parameter_names, unidentifiable;
@@ -27,7 +30,7 @@ struct PyCalibrationResult {
 template <class Model>
 PyCalibrationResult to_python(CalibrationResult<Model>&& r) {
   PyCalibrationResult p;
-  p.model = py::cast(r.model);
+  p.model = ModelArgument(py::cast(r.model));
   p.status = r.status;
   p.message = std::move(r.message);
   p.parameter_names = std::move(r.parameter_names);
@@ -76,111 +79,114 @@ py::array_t<double> poses_to_array(const std::vector<Pose>& poses) {
   return out;
 }
 
-template <class Model>
-void bind_model_functions(py::module_& m) {
+}  // namespace
+
+void bind_calibration(py::module_& m) {
+  py::native_enum<CalibrationResidual>(m, "CalibrationResidual", "enum.Enum", "What calibrate() minimises.")
+      .value("LENGTHS", CalibrationResidual::Lengths)
+      .value("POSES", CalibrationResidual::Poses)
+      .finalize();
+  py::native_enum<CalibrationLoss>(m, "CalibrationLoss", "enum.Enum", "Loss on each pose's residual (IRLS).")
+      .value("LINEAR", CalibrationLoss::Linear)
+      .value("HUBER", CalibrationLoss::Huber)
+      .value("CAUCHY", CalibrationLoss::Cauchy)
+      .finalize();
+  // A status code (negative: not solved, as Status): IntEnum, so `int(status) >= 0` works.
+  py::native_enum<CalibrationStatus>(m, "CalibrationStatus", "enum.IntEnum", "Outcome of calibrate(); negative: not solved.")
+      .value("OK", CalibrationStatus::Ok)
+      .value("MAX_ITERATIONS", CalibrationStatus::MaxIterations)
+      .value("RANK_DEFICIENT", CalibrationStatus::RankDeficient)
+      .value("FK_FAILED", CalibrationStatus::FkFailed)
+      .finalize();
+
+  py::class_<CalibrationOptions> options(m, "CalibrationOptions", "Options of calibrate() (see calibrate.hpp).");
+  def_options(options, [](const CalibrationOptions&) {},  // checked by calibrate(), with the measurements
+              field("free_parameters", &CalibrationOptions::free_parameters, "names, points, groups, 'all', '-name'; [] = default set"),
+              field("residual", &CalibrationOptions::residual),
+              field("position_noise", &CalibrationOptions::position_noise, "Poses residual: position noise (length)"),
+              field("rotation_noise", &CalibrationOptions::rotation_noise, "Poses residual: rotation noise (radians)"),
+              field("loss", &CalibrationOptions::loss),
+              field("loss_scale", &CalibrationOptions::loss_scale, "NaN: 2.5 times a robust noise estimate"),
+              field("max_iterations", &CalibrationOptions::max_iterations),
+              field("tolerance", &CalibrationOptions::tolerance),
+              field("rank_tolerance", &CalibrationOptions::rank_tolerance),
+              field("num_worst", &CalibrationOptions::num_worst));
+
+  py::class_<PyCalibrationResult> result(m, "CoreCalibrationResult", "calibrate()'s answer (wrapped by hexapod.CalibrationResult).");
+  def_result(result, field("model", &PyCalibrationResult::model), field("status", &PyCalibrationResult::status),
+             field("message", &PyCalibrationResult::message),
+             field("parameter_names", &PyCalibrationResult::parameter_names),
+             field("nominal_parameters", &PyCalibrationResult::nominal_parameters),
+             field("parameters", &PyCalibrationResult::parameters), field("std", &PyCalibrationResult::std),
+             field("covariance", &PyCalibrationResult::covariance),
+             field("singular_values", &PyCalibrationResult::singular_values),
+             field("unidentifiable", &PyCalibrationResult::unidentifiable),
+             field("null_space", &PyCalibrationResult::null_space),
+             field("rms_before", &PyCalibrationResult::rms_before), field("rms_after", &PyCalibrationResult::rms_after),
+             field("max_before", &PyCalibrationResult::max_before), field("max_after", &PyCalibrationResult::max_after),
+             field("noise_estimate", &PyCalibrationResult::noise_estimate),
+             field("residuals_before", &PyCalibrationResult::residuals_before),
+             field("residuals_after", &PyCalibrationResult::residuals_after),
+             field("weights", &PyCalibrationResult::weights), field("worst_poses", &PyCalibrationResult::worst_poses),
+             field("iterations", &PyCalibrationResult::iterations));
+
+  py::class_<CandidateOptions> candidates(m, "CandidateOptions", "Working-area candidates for pose selection.");
+  def_options(candidates, [](const CandidateOptions&) {},  // checked by calibration_candidates()
+              field("count", &CandidateOptions::count), field("max_angle", &CandidateOptions::max_angle, "radians"),
+              field("radius", &CandidateOptions::radius, "NaN: 0.3 of the stroke / of the mean guideway length"),
+              field("seed", &CandidateOptions::seed));
+  py::class_<CalibrationDesign> design(m, "CalibrationDesign", "How well a set of poses identifies the parameters.");
+  def_result(design, field("indices", &CalibrationDesign::indices),
+             field("singular_values", &CalibrationDesign::singular_values),
+             field("log_det", &CalibrationDesign::log_det),
+             field("observability_index", &CalibrationDesign::observability_index),
+             field("sigma_min", &CalibrationDesign::sigma_min),
+             field("condition_number", &CalibrationDesign::condition_number),
+             field("identifiable", &CalibrationDesign::identifiable));
+
+  // One function per call for both hexapod types (one signature; the C++ overload by the model's type).
   m.def("calibrate",
-        [](const Model& nominal, const py::handle& poses, const py::handle& lengths, const CalibrationOptions& options) {
+        [](const ModelArgument& nominal, const ArrayLike& poses, const ArrayLike& lengths, const CalibrationOptions& options) {
           const std::vector<Pose> T = poses_from_object(poses, "poses");
           const std::vector<LegVector> q = legs_rows(lengths, "lengths");
-          CalibrationResult<Model> r = [&] {
-            py::gil_scoped_release release;
-            return calibrate(nominal, T, q, options);
-          }();
-          return to_python(std::move(r));
+          return with_model(nominal, [&](const auto& model) {
+            auto r = [&] {
+              py::gil_scoped_release release;
+              return calibrate(model, T, q, options);
+            }();
+            return to_python(std::move(r));
+          }, "nominal");
         },
         py::arg("nominal"), py::arg("poses"), py::arg("lengths"), py::arg("options") = CalibrationOptions{},
         "Identifies the model from measured poses ((N,4,4) or (N,6) xyz-rpy) and leg readings (N,6).");
-  m.def("calibration_parameter_names", [](const Model& model) { return calibration_parameter_names(model); },
+  m.def("calibration_parameter_names",
+        [](const ModelArgument& model) {
+          return with_model(model, [](const auto& mdl) { return calibration_parameter_names(mdl); });
+        },
         py::arg("model"), "Every calibration parameter name of this hexapod type (42 or 61).");
   m.def("calibration_candidates",
-        [](const Model& model, const CandidateOptions& options) { return poses_to_array(calibration_candidates(model, options)); },
+        [](const ModelArgument& model, const CandidateOptions& options) {
+          return with_model(model, [&](const auto& mdl) { return poses_to_array(calibration_candidates(mdl, options)); });
+        },
         py::arg("model"), py::arg("options") = CandidateOptions{},
         "Random feasible poses around the home pose (N,4,4): the working-area candidates for pose selection.");
   m.def("calibration_design",
-        [](const Model& model, const py::handle& poses, std::vector<std::string> free, double rank_tolerance) {
-          return calibration_design(model, poses_from_object(poses, "poses"), free, rank_tolerance);
+        [](const ModelArgument& model, const ArrayLike& poses, const std::vector<std::string>& free, double rank_tolerance) {
+          const std::vector<Pose> p = poses_from_object(poses, "poses");
+          return with_model(model, [&](const auto& mdl) { return calibration_design(mdl, p, free, rank_tolerance); });
         },
         py::arg("model"), py::arg("poses"), py::arg("free_parameters") = std::vector<std::string>{},
         py::arg("rank_tolerance") = 1e-6, "Identifiability of the calibration parameters from these poses.");
   m.def("select_calibration_poses",
-        [](const Model& model, const py::handle& candidates, int k, std::vector<std::string> free) {
+        [](const ModelArgument& model, const ArrayLike& candidates, int k, const std::vector<std::string>& free) {
           const std::vector<Pose> c = poses_from_object(candidates, "candidates");
-          py::gil_scoped_release release;
-          return select_calibration_poses(model, c, k, free);
+          return with_model(model, [&](const auto& mdl) {
+            py::gil_scoped_release release;
+            return select_calibration_poses(mdl, c, k, free);
+          });
         },
         py::arg("model"), py::arg("candidates"), py::arg("k"), py::arg("free_parameters") = std::vector<std::string>{},
         "K candidates chosen D-optimally (greedy, then exchanges); indices into candidates.");
-}
-
-}  // namespace
-
-void bind_calibration(py::module_& m) {
-  py::enum_<CalibrationResidual>(m, "CalibrationResidual", "What calibrate() minimises.")
-      .value("LENGTHS", CalibrationResidual::Lengths)
-      .value("POSES", CalibrationResidual::Poses);
-  py::enum_<CalibrationLoss>(m, "CalibrationLoss", "Loss on each pose's residual (IRLS).")
-      .value("LINEAR", CalibrationLoss::Linear)
-      .value("HUBER", CalibrationLoss::Huber)
-      .value("CAUCHY", CalibrationLoss::Cauchy);
-  py::enum_<CalibrationStatus>(m, "CalibrationStatus", "Outcome of calibrate(); negative: not solved.")
-      .value("OK", CalibrationStatus::Ok)
-      .value("MAX_ITERATIONS", CalibrationStatus::MaxIterations)
-      .value("RANK_DEFICIENT", CalibrationStatus::RankDeficient)
-      .value("FK_FAILED", CalibrationStatus::FkFailed);
-
-  py::class_<CalibrationOptions>(m, "CalibrationOptions", "Options of calibrate() (see calibrate.hpp).")
-      .def(py::init<>())
-      .def_readwrite("free_parameters", &CalibrationOptions::free_parameters)
-      .def_readwrite("residual", &CalibrationOptions::residual)
-      .def_readwrite("position_noise", &CalibrationOptions::position_noise)
-      .def_readwrite("rotation_noise", &CalibrationOptions::rotation_noise)
-      .def_readwrite("loss", &CalibrationOptions::loss)
-      .def_readwrite("loss_scale", &CalibrationOptions::loss_scale)
-      .def_readwrite("max_iterations", &CalibrationOptions::max_iterations)
-      .def_readwrite("tolerance", &CalibrationOptions::tolerance)
-      .def_readwrite("rank_tolerance", &CalibrationOptions::rank_tolerance)
-      .def_readwrite("num_worst", &CalibrationOptions::num_worst);
-
-  py::class_<PyCalibrationResult>(m, "CoreCalibrationResult", "calibrate()'s answer (wrapped by hexapod.CalibrationResult).")
-      .def_readonly("model", &PyCalibrationResult::model)
-      .def_readonly("status", &PyCalibrationResult::status)
-      .def_readonly("message", &PyCalibrationResult::message)
-      .def_readonly("parameter_names", &PyCalibrationResult::parameter_names)
-      .def_readonly("nominal_parameters", &PyCalibrationResult::nominal_parameters)
-      .def_readonly("parameters", &PyCalibrationResult::parameters)
-      .def_readonly("std", &PyCalibrationResult::std)
-      .def_readonly("covariance", &PyCalibrationResult::covariance)
-      .def_readonly("singular_values", &PyCalibrationResult::singular_values)
-      .def_readonly("unidentifiable", &PyCalibrationResult::unidentifiable)
-      .def_readonly("null_space", &PyCalibrationResult::null_space)
-      .def_readonly("rms_before", &PyCalibrationResult::rms_before)
-      .def_readonly("rms_after", &PyCalibrationResult::rms_after)
-      .def_readonly("max_before", &PyCalibrationResult::max_before)
-      .def_readonly("max_after", &PyCalibrationResult::max_after)
-      .def_readonly("noise_estimate", &PyCalibrationResult::noise_estimate)
-      .def_readonly("residuals_before", &PyCalibrationResult::residuals_before)
-      .def_readonly("residuals_after", &PyCalibrationResult::residuals_after)
-      .def_readonly("weights", &PyCalibrationResult::weights)
-      .def_readonly("worst_poses", &PyCalibrationResult::worst_poses)
-      .def_readonly("iterations", &PyCalibrationResult::iterations);
-
-  py::class_<CandidateOptions>(m, "CandidateOptions", "Working-area candidates for pose selection.")
-      .def(py::init<>())
-      .def_readwrite("count", &CandidateOptions::count)
-      .def_readwrite("max_angle", &CandidateOptions::max_angle)
-      .def_readwrite("radius", &CandidateOptions::radius)
-      .def_readwrite("seed", &CandidateOptions::seed);
-  py::class_<CalibrationDesign>(m, "CalibrationDesign", "How well a set of poses identifies the parameters.")
-      .def_readonly("indices", &CalibrationDesign::indices)
-      .def_readonly("singular_values", &CalibrationDesign::singular_values)
-      .def_readonly("log_det", &CalibrationDesign::log_det)
-      .def_readonly("observability_index", &CalibrationDesign::observability_index)
-      .def_readonly("sigma_min", &CalibrationDesign::sigma_min)
-      .def_readonly("condition_number", &CalibrationDesign::condition_number)
-      .def_readonly("identifiable", &CalibrationDesign::identifiable);
-
-  bind_model_functions<StewartPlatform>(m);
-  bind_model_functions<GuidewayHexapod>(m);
 
   // length_offsets of both types (sensor zero offsets; docs/calibration.md)
   auto offsets = [](auto& cls) {
@@ -188,7 +194,7 @@ void bind_calibration(py::module_& m) {
     cls.def_property_readonly("length_offsets", [](const Model& model) { return legs_to_array(model.length_offsets()); },
                               "Sensor offsets (6,): reading = geometric length + offset (guideway: travel + offset).")
         .def("with_length_offsets",
-             [](const Model& model, const py::handle& o) { return model.with_length_offsets(legs_from_object(o, "length_offsets")); },
+             [](const Model& model, const ArrayLike& o) { return model.with_length_offsets(legs_from_object(o, "length_offsets")); },
              py::arg("length_offsets"), "The same model with these sensor offsets (6,).");
   };
   py::class_<StewartPlatform> stewart = py::reinterpret_borrow<py::class_<StewartPlatform>>(m.attr("StewartPlatform"));

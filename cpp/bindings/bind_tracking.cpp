@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "convert.hpp"
+#include "model_argument.hpp"
 #include "value_class.hpp"
 #include "hexapod/guideway.hpp"
 #include "hexapod/tracking/presets.hpp"
@@ -216,14 +217,19 @@ void bind_tracking(py::module_& m) {
       },
       py::arg("which"), py::arg("period") = kPaperPeriod, py::arg("duration") = kPaperDuration, "(N, 4, 4) samples.");
   m.def("division_point_hexapod", &division_point_hexapod, "The planar 6-6 of movements A and B (docs/tracking).");
-  m.def("simulate_tracking", &simulate_tracking_dict<StewartPlatform>, py::arg("platform"), py::arg("poses"),
-        py::arg("period") = kPaperPeriod, py::arg("options") = TrackerOptions{},
-        py::arg("wrong_branch_error") = kWrongBranchError,
-        "True poses (N,4,4) -> IK lengths -> tracker; per-cycle arrays (cycles 1..N-1) and counts.");
-  m.def("simulate_tracking", &simulate_tracking_dict<GuidewayHexapod>, py::arg("platform"), py::arg("poses"),
-        py::arg("period") = kPaperPeriod, py::arg("options") = TrackerOptions{},
-        py::arg("wrong_branch_error") = kWrongBranchError,
-        "The same for a GuidewayHexapod: true poses -> slider parameters -> GuidewayTracker.");
+  // One function for both types (one signature): the C++ overload by the platform's type.
+  m.def(
+      "simulate_tracking",
+      [](const ModelArgument& platform, const ArrayLike& poses, double period, const TrackerOptions& options,
+         double wrong_branch_error) {
+        return with_model(platform, [&](const auto& model) {
+          return simulate_tracking_dict(model, poses, period, options, wrong_branch_error);
+        }, "platform");
+      },
+      py::arg("platform"), py::arg("poses"), py::arg("period") = kPaperPeriod, py::arg("options") = TrackerOptions{},
+      py::arg("wrong_branch_error") = kWrongBranchError,
+      "True poses (N,4,4) -> IK lengths (slider parameters for a GuidewayHexapod) -> StewartTracker (GuidewayTracker);\n"
+      "per-cycle arrays (cycles 1..N-1) and counts.");
 }
 
 }  // namespace hexapod::bindings
