@@ -148,6 +148,7 @@ from ._core import (  # noqa: E402,F401
     CalibrationStatus,
     calibration_parameter_names,
 )
+from ._core import CalibrationOptions, CandidateOptions, CoreCalibrationResult  # noqa: E402,F401  (calibrate's C++ face)
 from .calibration import (  # noqa: E402,F401
     CalibrationResult,
     calibrate,
@@ -183,6 +184,18 @@ __all__ = [
     "GuidewayTracker", "PaperTrajectory", "Predictor", "StewartTracker", "TrackerOptions", "TrackResult",
     "TrackStatus", "division_point_hexapod", "paper_trajectory", "paper_trajectory_xyz_rpy_deg",
     "sample_paper_trajectory", "simulate_tracking",
+]
+__all__ += [
+    # controller features (docs/controller.md)
+    "AxisLimits", "ConstraintMargins", "Frame", "Frames", "MoveLimit", "MoveValidation", "TrajectoryPeaks",
+    "axis_limits", "axis_limits_result", "leg_forces_from_wrench", "leg_rates_from_twist", "move_margins",
+    "trajectory_peaks", "twist_from_leg_rates", "validate_move", "validate_trajectory", "wrench_from_leg_forces",
+    # kinematic calibration (docs/calibration.md)
+    "CalibrationDesign", "CalibrationLoss", "CalibrationOptions", "CalibrationResidual", "CalibrationResult",
+    "CalibrationStatus", "CandidateOptions", "CoreCalibrationResult", "calibrate", "calibration_candidates",
+    "calibration_design", "calibration_parameter_names", "select_calibration_poses",
+    # rotation clean-up (hexapod.poses)
+    "nearest_rotation", "orthonormalize_poses", "rotation_defect", "load_poses",
 ]
 if "NloptAlgorithm" in globals():  # built with HEXAPOD_BUILD_NLOPT
     __all__ += ["NloptAlgorithm", "solve_nlopt_batch"]

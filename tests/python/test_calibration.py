@@ -165,3 +165,26 @@ def test_plot_returns_a_figure(machine):
     nominal, _, poses, lengths = machine
     fig = plot_residuals(hx.calibrate(nominal, poses, lengths, free_parameters=["length_offsets"]))
     assert len(fig.axes) == 2
+
+
+def test_calibration_result_pickles_and_copies(machine):
+    """hexapod.CalibrationResult (a frozen dataclass of the model, arrays and the native enum) and
+    its C++ face round-trip through pickle with every field, arrays bit for bit."""
+    import copy
+    import dataclasses
+    import pickle
+
+    nominal, _, poses, lengths = machine
+    r = hx.calibrate(nominal, poses[:20], lengths[:20], free_parameters="length_offsets", loss="cauchy")
+    for clone in (pickle.loads(pickle.dumps(r)), copy.deepcopy(r)):
+        assert type(clone) is hx.CalibrationResult and clone.status is r.status
+        for f in dataclasses.fields(r):
+            a, b = getattr(r, f.name), getattr(clone, f.name)
+            if isinstance(a, np.ndarray):
+                assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes(), f.name
+            elif f.name == "model":
+                assert np.array_equal(a.inverse_kinematics(poses), b.inverse_kinematics(poses))
+                assert np.array_equal(a.length_offsets, b.length_offsets)
+            else:
+                assert a == b, f.name
+        assert repr(clone) == repr(r)

@@ -13,13 +13,14 @@ from value_instances import instances
 
 ENUMS = sorted(name for name, value in vars(_core).items() if isinstance(value, type) and issubclass(value, enum.Enum))
 #: Codes that batch calls also return as int arrays: IntEnum, so `codes == Status.OK` works.
-INT_ENUMS = {"Status", "TrackStatus", "Constraint", "PointLimit"}
+INT_ENUMS = {"Status", "TrackStatus", "Constraint", "PointLimit", "CalibrationStatus", "MoveLimit"}
 OPTIONS = {"FkOptions": hx.FkOptions, "TrackerOptions": hx.TrackerOptions, "WorkspaceOptions": hx.WorkspaceOptions}
 
 
 def test_every_enum_is_found():
     expected = {"Status", "Constraint", "SliderBranch", "Formulation", "Algorithm", "PointLimit", "Predictor",
-                "TrackStatus", "PaperTrajectory"} | ({"NloptAlgorithm"} if hasattr(_core, "NloptAlgorithm") else set())
+                "TrackStatus", "PaperTrajectory", "CalibrationResidual", "CalibrationLoss", "CalibrationStatus",
+                "MoveLimit", "Frame"} | ({"NloptAlgorithm"} if hasattr(_core, "NloptAlgorithm") else set())
     assert set(ENUMS) == expected
 
 

@@ -140,3 +140,12 @@ def test_platform_anchors_frames(model):
         tips = model.platform_anchors_in_tool_frame @ T[:3, :3].T + T[:3, 3]
         np.testing.assert_allclose(np.linalg.norm(tips - model.base_anchors, axis=1), model.inverse_kinematics(T),
                                    rtol=1e-14)
+
+
+@pytest.mark.parametrize("model", [stewart_with_tool(), guideway_with_tool()], ids=["stewart", "guideway"])
+def test_pickle_keeps_the_sensor_offsets(model):
+    """A calibrated model's length_offsets travel with it (they are not constructor arguments)."""
+    calibrated = model.with_length_offsets([0.1, -0.2, 0.3, 0.0, 0.05, -0.15])
+    for clone in (pickle.loads(pickle.dumps(calibrated)), copy.deepcopy(calibrated)):
+        assert np.array_equal(clone.length_offsets, calibrated.length_offsets)
+        assert_same_model(calibrated, clone)

@@ -66,14 +66,63 @@ def instances() -> dict[str, object]:
         "AllSolutionsReport": modes.report,
         "AssemblyMode": modes.solutions[0],
         "NearbyAssemblyMode": nearby[0],
+        **calibration_instances(),
+        **controller_instances(stewart),
     }
+
+
+def calibration_instances() -> dict[str, object]:
+    """The calibration classes: a small offsets-only calibration of the paper's type 1."""
+    from hexapod import _core
+
+    nominal = hx.StewartPlatform.paper_type1()
+    candidate_options = _core.CandidateOptions(count=12, max_angle=0.1, radius=2.5, seed=5)
+    poses = _core.calibration_candidates(nominal, candidate_options)
+    readings = nominal.with_length_offsets([0.1, -0.2, 0.05, 0.0, 0.15, -0.1]).inverse_kinematics(poses)
+    options = _core.CalibrationOptions(free_parameters=["length_offsets"], loss=hx.CalibrationLoss.HUBER,
+                                       loss_scale=0.5, max_iterations=40, num_worst=3)
+    return {
+        "CandidateOptions": candidate_options,
+        "CalibrationOptions": options,
+        "CoreCalibrationResult": _core.calibrate(nominal, poses, readings, options),
+        "CalibrationDesign": hx.calibration_design(nominal, poses, ["length_offsets"]),
+    }
+
+
+def controller_instances(stewart: hx.StewartPlatform) -> dict[str, object]:
+    """The controller classes, each at a non-trivial answer (a violation, a tool frame)."""
+    home = stewart.home_pose()
+    far = hx.retract(home, [0.0, 0.0, 40.0, 0.0, 0.0, 0.0])
+    times = np.array([0.0, 0.5, 1.0])
+    poses = np.array([home, hx.retract(home, [1.0, 0.0, 0.5, 0.0, 0.01, 0.0]), hx.retract(home, [2.0, 0.0, 0.0, 0.0, 0.0, 0.0])])
+    return {
+        "MoveValidation": hx.validate_move(stewart, home, far, min_sigma=0.01),
+        "ConstraintMargins": _constraint_margins(stewart, home),
+        "AxisLimits": hx.axis_limits_result(stewart, home, [0.0, 0.0, 1.0]),
+        "Frames": hx.Frames(T_base_user=hx.pose_from_xyz_rpy([2.0, -1.0, 60.0, 0.0, 0.0, 0.3]),
+                            T_platform_tool=hx.pose_from_xyz_rpy([0.0, 0.0, 5.0, 0.1, 0.0, 0.0]), pivot=[0.5, 0.0, 1.0]),
+        "TrajectoryPeaks": hx.trajectory_peaks(stewart, poses, times, [0.0, 0.0, 10.0, 0.0, 0.0, 0.0]),
+    }
+
+
+def _constraint_margins(stewart, pose):
+    """A ConstraintMargins: the binding's own constructor is the C++ one (no Python constructor), so
+    one comes back from a pickle state."""
+    from hexapod import _core
+
+    margins = _core.ConstraintMargins.__new__(_core.ConstraintMargins)
+    values = hx.move_margins(stewart, pose, pose, [0.0], min_sigma=0.01)
+    margins.__setstate__({k: float(v[0]) for k, v in values.items()})
+    return margins
 
 
 #: Classes that pickle (the solvers and trackers copy, but are not pickled: see docs/python_api.md).
 PICKLED = [
     "StewartPlatform", "GuidewayHexapod", "JointLimits", "KinematicMetrics", "FkOptions", "FkResult",
     "TrackerOptions", "TrackResult", "WorkspaceOptions", "WorkspaceResult", "MetricSummary",
-    "AllSolutionsResult", "AllSolutionsReport", "AssemblyMode", "NearbyAssemblyMode"]
+    "AllSolutionsResult", "AllSolutionsReport", "AssemblyMode", "NearbyAssemblyMode",
+    "CandidateOptions", "CalibrationOptions", "CoreCalibrationResult", "CalibrationDesign",
+    "MoveValidation", "ConstraintMargins", "AxisLimits", "Frames", "TrajectoryPeaks"]
 
 
 def same_state(a, b) -> bool:
