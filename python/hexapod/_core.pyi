@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Algorithm', 'AllSolutionsReport', 'AllSolutionsResult', 'AssemblyMode', 'Constraint', 'FkOptions', 'FkResult', 'Formulation', 'ForwardKinematics', 'GuidewayForwardKinematics', 'GuidewayHexapod', 'GuidewayTracker', 'HexapodError', 'JointLimits', 'KinematicMetrics', 'MetricSummary', 'NearbyAssemblyMode', 'NloptAlgorithm', 'PaperTrajectory', 'PointLimit', 'Predictor', 'SliderBranch', 'Status', 'StewartPlatform', 'StewartTracker', 'TrackResult', 'TrackStatus', 'TrackerOptions', 'WorkspaceOptions', 'WorkspaceResult', 'default_bounds', 'dietmaier_lengths', 'dietmaier_platform', 'division_point_hexapod', 'evaluate_workspace', 'industrial_hexapod', 'kinematic_metrics', 'nearby_assembly_modes', 'orientation_samples', 'paper_trajectory', 'paper_trajectory_xyz_rpy_deg', 'path_tracker_kernels', 'pose_error', 'pose_from_quaternion', 'pose_from_rotation_vector', 'pose_from_rpy', 'pose_from_xyz_rpy', 'quaternion_from_pose', 'quaternion_from_rotation', 'retract', 'rotation_from_quaternion', 'rotation_from_rpy', 'rotation_vector_from_pose', 'rpy_from_pose', 'rpy_from_rotation', 'sample_paper_trajectory', 'simulate_tracking', 'so3_exp', 'so3_log', 'solve_all', 'solve_all_batch', 'solve_nlopt_batch', 'xyz_rpy_from_pose']
+__all__: list[str] = ['Algorithm', 'AllSolutionsReport', 'AllSolutionsResult', 'AssemblyMode', 'AxisLimits', 'CalibrationDesign', 'CalibrationLoss', 'CalibrationOptions', 'CalibrationResidual', 'CalibrationStatus', 'CandidateOptions', 'Constraint', 'ConstraintMargins', 'CoreCalibrationResult', 'FkOptions', 'FkResult', 'Formulation', 'ForwardKinematics', 'Frame', 'Frames', 'GuidewayForwardKinematics', 'GuidewayHexapod', 'GuidewayTracker', 'HexapodError', 'JointLimits', 'KinematicMetrics', 'MetricSummary', 'MoveLimit', 'MoveValidation', 'NearbyAssemblyMode', 'NloptAlgorithm', 'PaperTrajectory', 'PointLimit', 'Predictor', 'SliderBranch', 'Status', 'StewartPlatform', 'StewartTracker', 'TrackResult', 'TrackStatus', 'TrackerOptions', 'TrajectoryPeaks', 'WorkspaceOptions', 'WorkspaceResult', 'axis_limits', 'axis_limits_result', 'calibrate', 'calibration_candidates', 'calibration_design', 'calibration_parameter_names', 'default_bounds', 'dietmaier_lengths', 'dietmaier_platform', 'division_point_hexapod', 'evaluate_workspace', 'industrial_hexapod', 'kinematic_metrics', 'leg_forces_from_wrench', 'leg_rates_from_twist', 'move_margins', 'nearby_assembly_modes', 'nearest_rotation', 'orientation_samples', 'paper_trajectory', 'paper_trajectory_xyz_rpy_deg', 'path_tracker_kernels', 'pose_error', 'pose_from_quaternion', 'pose_from_rotation_vector', 'pose_from_rpy', 'pose_from_xyz_rpy', 'quaternion_from_pose', 'quaternion_from_rotation', 'retract', 'rotation_defect', 'rotation_from_quaternion', 'rotation_from_rpy', 'rotation_vector_from_pose', 'rpy_from_pose', 'rpy_from_rotation', 'sample_paper_trajectory', 'select_calibration_poses', 'simulate_tracking', 'so3_exp', 'so3_log', 'solve_all', 'solve_all_batch', 'solve_nlopt_batch', 'trajectory_peaks', 'twist_from_leg_rates', 'validate_move', 'validate_trajectory', 'wrench_from_leg_forces', 'xyz_rpy_from_pose']
 class HexapodError(ValueError):
     """Bad input to a set-up call (geometry, options, array shapes)."""
 class Status(enum.IntEnum):
@@ -160,12 +160,16 @@ class StewartPlatform:
         """
     def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> typing.Any:
         """
-        KinematicMetrics of the Jacobian at one pose, or a dict of arrays for N poses. The rotational
+        KinematicMetrics of the Jacobian at one pose, or a KinematicMetricsBatch (the same fields as arrays) for N poses. The rotational
         columns are divided by characteristic_length (default: the platform's characteristic_length).
         """
     def reachable(self, poses: numpy.typing.ArrayLike) -> typing.Any:
         """
         True where every constraint holds (stroke or slider range, joint cones, collisions).
+        """
+    def with_length_offsets(self, length_offsets: numpy.typing.ArrayLike) -> StewartPlatform:
+        """
+        The same model with these sensor offsets (6,).
         """
     @property
     def base_anchors(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -176,6 +180,11 @@ class StewartPlatform:
     @property
     def joint_limits(self) -> JointLimits:
         ...
+    @property
+    def length_offsets(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Sensor offsets (6,): reading = geometric length + offset (guideway: travel + offset).
+        """
     @property
     def max_length(self) -> float:
         ...
@@ -259,7 +268,7 @@ class GuidewayHexapod:
         """
     def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> typing.Any:
         """
-        KinematicMetrics of the Jacobian at one pose, or a dict of arrays for N poses. The rotational
+        KinematicMetrics of the Jacobian at one pose, or a KinematicMetricsBatch (the same fields as arrays) for N poses. The rotational
         columns are divided by characteristic_length (default: the platform's characteristic_length).
         """
     def reachable(self, poses: numpy.typing.ArrayLike) -> typing.Any:
@@ -269,6 +278,10 @@ class GuidewayHexapod:
     def slider_points(self, sliders: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Base joint positions (6,3) for slider parameters s.
+        """
+    def with_length_offsets(self, length_offsets: numpy.typing.ArrayLike) -> GuidewayHexapod:
+        """
+        The same model with these sensor offsets (6,).
         """
     @property
     def branch(self) -> SliderBranch:
@@ -288,6 +301,11 @@ class GuidewayHexapod:
     @property
     def joint_limits(self) -> JointLimits:
         ...
+    @property
+    def length_offsets(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Sensor offsets (6,): reading = geometric length + offset (guideway: travel + offset).
+        """
     @property
     def platform_anchors(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -326,7 +344,7 @@ class PointLimit(enum.IntEnum):
         ...
 class WorkspaceOptions:
     """
-    Grid, orientation sampling, spin rule and Jacobian normalisation of the kinematic evaluation (angles in radians). See docs/evaluation/README.md.
+    Grid, orientation sampling, spin rule and Jacobian normalisation of the kinematic evaluation (angles in radians). See docs/results/evaluation/README.md.
     """
     __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
     spin_search: bool
@@ -751,6 +769,11 @@ class AllSolutionsReport:
     def attempts(self) -> int:
         ...
     @property
+    def budget_exhausted(self) -> bool:
+        """
+        max_path_steps stopped the tracking early (status MAX_ITERATIONS; modes may be missing)
+        """
+    @property
     def complete(self) -> bool:
         """
         40 distinct nonsingular finite solutions found
@@ -775,6 +798,16 @@ class AllSolutionsReport:
     @property
     def num_singular(self) -> int:
         ...
+    @property
+    def path_steps(self) -> int:
+        """
+        path-tracker steps taken (the work done)
+        """
+    @property
+    def reason(self) -> str:
+        """
+        why complete is False, in words ('' when complete)
+        """
 class AllSolutionsResult:
     """
     Every real assembly mode of one length set.
@@ -1057,13 +1090,19 @@ class StewartTracker:
         ...
     def reset(self, pose: numpy.typing.ArrayLike) -> None:
         ...
+    def set_options(self, options: TrackerOptions) -> None:
+        """
+        Validates (HexapodError naming the field; the tracker is unchanged then) and replaces the options.
+        """
     def update(self, measurement: numpy.typing.ArrayLike) -> TrackResult:
         """
         One control cycle; returns a TrackResult.
         """
     @property
     def options(self) -> TrackerOptions:
-        ...
+        """
+        A copy of the options; change them with set_options (validated).
+        """
     @property
     def pose(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
@@ -1081,21 +1120,600 @@ class GuidewayTracker:
         ...
     def reset(self, pose: numpy.typing.ArrayLike) -> None:
         ...
+    def set_options(self, options: TrackerOptions) -> None:
+        """
+        Validates (HexapodError naming the field; the tracker is unchanged then) and replaces the options.
+        """
     def update(self, measurement: numpy.typing.ArrayLike) -> TrackResult:
         """
         One control cycle; returns a TrackResult.
         """
     @property
     def options(self) -> TrackerOptions:
-        ...
+        """
+        A copy of the options; change them with set_options (validated).
+        """
     @property
     def pose(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+class CalibrationResidual(enum.Enum):
+    """
+    What calibrate() minimises.
+    """
+    LENGTHS = 0
+    POSES = 1
+    @classmethod
+    def __new__(cls, value):
+        ...
+class CalibrationLoss(enum.Enum):
+    """
+    Loss on each pose's residual (IRLS).
+    """
+    CAUCHY = 2
+    HUBER = 1
+    LINEAR = 0
+    @classmethod
+    def __new__(cls, value):
+        ...
+class CalibrationStatus(enum.IntEnum):
+    """
+    Outcome of calibrate(); negative: not solved.
+    """
+    FK_FAILED = -2
+    MAX_ITERATIONS = 1
+    OK = 0
+    RANK_DEFICIENT = -1
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class CalibrationOptions:
+    """
+    Options of calibrate() (see calibrate.hpp).
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    loss: CalibrationLoss
+    residual: CalibrationResidual
+    def __copy__(self) -> CalibrationOptions:
+        ...
+    def __deepcopy__(self, memo: dict) -> CalibrationOptions:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, free_parameters: collections.abc.Sequence[str] = [], residual: CalibrationResidual = ..., position_noise: typing.SupportsFloat | typing.SupportsIndex = ..., rotation_noise: typing.SupportsFloat | typing.SupportsIndex = ..., loss: CalibrationLoss = ..., loss_scale: typing.SupportsFloat | typing.SupportsIndex = ..., max_iterations: typing.SupportsInt | typing.SupportsIndex = 100, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, rank_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-06, num_worst: typing.SupportsInt | typing.SupportsIndex = 5) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def free_parameters(self) -> list[str]:
+        """
+        names, points, groups, 'all', '-name'; [] = default set
+        """
+    @free_parameters.setter
+    def free_parameters(self, arg0: collections.abc.Sequence[str]) -> None:
+        ...
+    @property
+    def loss_scale(self) -> float:
+        """
+        NaN: 2.5 times a robust noise estimate
+        """
+    @loss_scale.setter
+    def loss_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def num_worst(self) -> int:
+        ...
+    @num_worst.setter
+    def num_worst(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position_noise(self) -> float:
+        """
+        Poses residual: position noise (length)
+        """
+    @position_noise.setter
+    def position_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rank_tolerance(self) -> float:
+        ...
+    @rank_tolerance.setter
+    def rank_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rotation_noise(self) -> float:
+        """
+        Poses residual: rotation noise (radians)
+        """
+    @rotation_noise.setter
+    def rotation_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        ...
+    @tolerance.setter
+    def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CoreCalibrationResult:
+    """
+    calibrate()'s answer (wrapped by hexapod.CalibrationResult).
+    """
+    def __copy__(self) -> CoreCalibrationResult:
+        ...
+    def __deepcopy__(self, memo: dict) -> CoreCalibrationResult:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def max_after(self) -> float:
+        ...
+    @property
+    def max_before(self) -> float:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def model(self) -> StewartPlatform | GuidewayHexapod:
+        ...
+    @property
+    def noise_estimate(self) -> float:
+        ...
+    @property
+    def nominal_parameters(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def null_space(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def parameter_names(self) -> list[str]:
+        ...
+    @property
+    def parameters(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def residuals_after(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def residuals_before(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def rms_after(self) -> float:
+        ...
+    @property
+    def rms_before(self) -> float:
+        ...
+    @property
+    def singular_values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def status(self) -> CalibrationStatus:
+        ...
+    @property
+    def std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def unidentifiable(self) -> list[str]:
+        ...
+    @property
+    def weights(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def worst_poses(self) -> list[int]:
+        ...
+class CandidateOptions:
+    """
+    Working-area candidates for pose selection.
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    def __copy__(self) -> CandidateOptions:
+        ...
+    def __deepcopy__(self, memo: dict) -> CandidateOptions:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, count: typing.SupportsInt | typing.SupportsIndex = 500, max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.2617993877991494, radius: typing.SupportsFloat | typing.SupportsIndex = ..., seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def count(self) -> int:
+        ...
+    @count.setter
+    def count(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_angle(self) -> float:
+        """
+        radians
+        """
+    @max_angle.setter
+    def max_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def radius(self) -> float:
+        """
+        NaN: 0.3 of the stroke / of the mean guideway length
+        """
+    @radius.setter
+    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class CalibrationDesign:
+    """
+    How well a set of poses identifies the parameters.
+    """
+    def __copy__(self) -> CalibrationDesign:
+        ...
+    def __deepcopy__(self, memo: dict) -> CalibrationDesign:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def condition_number(self) -> float:
+        ...
+    @property
+    def identifiable(self) -> bool:
+        ...
+    @property
+    def indices(self) -> list[int]:
+        ...
+    @property
+    def log_det(self) -> float:
+        ...
+    @property
+    def observability_index(self) -> float:
+        ...
+    @property
+    def sigma_min(self) -> float:
+        ...
+    @property
+    def singular_values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class MoveLimit(enum.IntEnum):
+    """
+    Why a move or trajectory is not feasible (see move_validation.hpp).
+    """
+    BASE_JOINT = 6
+    COLLISION = 8
+    INVALID_POSE = 13
+    LEG_ACCELERATION = 12
+    LEG_SPEED = 11
+    MAX_SLIDER = 4
+    MAX_STROKE = 2
+    MIN_SLIDER = 3
+    MIN_STROKE = 1
+    NONE = 0
+    PLATFORM_JOINT = 7
+    SIGMA_MIN = 10
+    SLIDER_BRANCH = 5
+    UNDECIDED = 14
+    WORKSPACE = 9
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+    @property
+    def label(self) -> str:
+        """
+        Short name, e.g. 'max_stroke'.
+        """
+class MoveValidation:
+    """
+    Result of validate_move / validate_trajectory.
+    """
+    def __bool__(self) -> bool:
+        ...
+    def __copy__(self) -> MoveValidation:
+        ...
+    def __deepcopy__(self, memo: dict) -> MoveValidation:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def clean_until(self) -> float:
+        """
+        [0, clean_until] is proved feasible.
+        """
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def feasible(self) -> bool:
+        ...
+    @property
+    def first_violation(self) -> float:
+        """
+        s of the first infeasible pose (a time for trajectories); NaN when feasible.
+        """
+    @property
+    def leg(self) -> int:
+        """
+        Leg of the violation, -1 when none (the axis 0-2 for WORKSPACE).
+        """
+    @property
+    def margin(self) -> float:
+        ...
+    @property
+    def message(self) -> str:
+        """
+        One line for people.
+        """
+    @property
+    def other_leg(self) -> int:
+        """
+        The second strut of a COLLISION, else -1.
+        """
+    @property
+    def reason(self) -> MoveLimit:
+        """
+        A MoveLimit (NONE when feasible).
+        """
+    @property
+    def status(self) -> Status:
+        ...
+class ConstraintMargins:
+    """
+    Smallest margin of each kind at one pose (negative = violated).
+    """
+    def __copy__(self) -> ConstraintMargins:
+        ...
+    def __deepcopy__(self, memo: dict) -> ConstraintMargins:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def collision(self) -> float:
+        ...
+    @property
+    def joint(self) -> float:
+        ...
+    @property
+    def sigma(self) -> float:
+        ...
+    @property
+    def stroke(self) -> float:
+        ...
+    @property
+    def workspace(self) -> float:
+        ...
+class AxisLimits:
+    """
+    Result of axis_limits_result: limits (6, 2) and what stops each end.
+    """
+    def __copy__(self) -> AxisLimits:
+        ...
+    def __deepcopy__(self, memo: dict) -> AxisLimits:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def evaluations(self) -> list:
+        """
+        Poses evaluated by each end's search.
+        """
+    @property
+    def leg(self) -> list:
+        ...
+    @property
+    def limits(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def other_leg(self) -> list:
+        """
+        The second strut of COLLISION ends (else -1).
+        """
+    @property
+    def reason(self) -> list:
+        """
+        Six (min-end, max-end) pairs of MoveLimit.
+        """
+    @property
+    def status(self) -> Status:
+        ...
+class Frame(enum.Enum):
+    """
+    Axes a relative move, twist or wrench is expressed in; str() is the short name.
+    """
+    BASE = 0
+    TOOL = 2
+    USER = 1
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __str__(self) -> str:
+        ...
+class Frames:
+    """
+    Base, user (work) and tool frames and the pivot point (see frames.hpp). Poses are 4x4 arrays;
+    'platform' poses are the model's poses (T_base_platform).
+    """
+    def __copy__(self) -> Frames:
+        ...
+    def __deepcopy__(self, memo: dict) -> Frames:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, T_base_user: numpy.typing.ArrayLike | None = None, T_platform_tool: numpy.typing.ArrayLike | None = None, pivot: numpy.typing.ArrayLike | None = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def base_tool_from_platform(self, T_base_platform: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def displace(self, T_base_platform: numpy.typing.ArrayLike, delta: numpy.typing.ArrayLike, frame: Frame | str = ...) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Applies a relative move (translation of the pivot, rotation about it) given in the axes of frame (a Frame or 'base', 'user', 'tool').
+        """
+    def pivot_in_base(self, T_base_platform: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def pivot_in_platform(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def platform_from_base_tool(self, T_base_tool: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def platform_from_user_tool(self, T_user_tool: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The model pose for a tool pose in the user frame; (4,4) or a batch (N,4,4): feed it to inverse_kinematics,
+        the FK solvers' initial guesses or the trackers, and convert their poses back with user_tool_from_platform.
+        """
+    def platform_twist(self, T_base_platform: numpy.typing.ArrayLike, twist: numpy.typing.ArrayLike, frame: Frame | str = ...) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Twist (v, w) of the pivot in the frame's axes -> the model's twist (base axes, platform origin).
+        """
+    def platform_wrench(self, T_base_platform: numpy.typing.ArrayLike, wrench: numpy.typing.ArrayLike, frame: Frame | str = ...) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Wrench (f, moment about the pivot) in the frame's axes -> the model's wrench (base axes, about the platform origin).
+        """
+    def user_tool_from_platform(self, T_base_platform: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def T_base_user(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @T_base_user.setter
+    def T_base_user(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def T_platform_tool(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @T_platform_tool.setter
+    def T_platform_tool(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def pivot(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Pivot point in the tool frame.
+        """
+    @pivot.setter
+    def pivot(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+class TrajectoryPeaks:
+    """
+    Peak leg speed, acceleration and force along a trajectory, with where.
+    """
+    def __copy__(self) -> TrajectoryPeaks:
+        ...
+    def __deepcopy__(self, memo: dict) -> TrajectoryPeaks:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def acceleration_leg(self) -> int:
+        ...
+    @property
+    def acceleration_time(self) -> float:
+        ...
+    @property
+    def bad_sample(self) -> int:
+        ...
+    @property
+    def force_leg(self) -> int:
+        ...
+    @property
+    def force_time(self) -> float:
+        ...
+    @property
+    def peak_acceleration(self) -> float:
+        ...
+    @property
+    def peak_force(self) -> float:
+        ...
+    @property
+    def peak_speed(self) -> float:
+        ...
+    @property
+    def speed_leg(self) -> int:
+        ...
+    @property
+    def speed_time(self) -> float:
+        ...
+    @property
+    def status(self) -> Status:
+        ...
+def axis_limits(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    (6, 2) array of [min, max] displacement (0 inside) along x, y, z of the base (the pivot translated) and
+    about the base x, y, z axes through the pivot (radians, searched up to +-pi) keeping every constraint,
+    the other five coordinates held. Raises HexapodError when the pose itself is infeasible.
+    """
+def axis_limits_result(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000) -> AxisLimits:
+    """
+    axis_limits with the reasons and legs of each end and the status (UNREACHABLE at an infeasible pose).
+    """
+def calibrate(nominal: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, lengths: numpy.typing.ArrayLike, options: CalibrationOptions = ...) -> CoreCalibrationResult:
+    """
+    Identifies the model from measured poses ((N,4,4) or (N,6) xyz-rpy) and leg readings (N,6).
+    """
+def calibration_candidates(model: StewartPlatform | GuidewayHexapod, options: CandidateOptions = ...) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Random feasible poses around the home pose (N,4,4): the working-area candidates for pose selection.
+    """
+def calibration_design(model: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, free_parameters: collections.abc.Sequence[str] = [], rank_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-06) -> CalibrationDesign:
+    """
+    Identifiability of the calibration parameters from these poses.
+    """
+def calibration_parameter_names(model: StewartPlatform | GuidewayHexapod) -> list[str]:
+    """
+    Every calibration parameter name of this hexapod type (42 or 61).
+    """
 @typing.overload
-def default_bounds(hexapod: StewartPlatform) -> typing.Annotated[list[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]], "FixedSize(2)"]:
-    ...
+def default_bounds(hexapod: StewartPlatform, step: typing.Any = None) -> typing.Annotated[list[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]], "FixedSize(2)"]:
+    """
+    The automatic evaluation box (lower, upper); with step, snapped outwards as auto_bounds does.
+    """
 @typing.overload
-def default_bounds(hexapod: GuidewayHexapod) -> typing.Annotated[list[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]], "FixedSize(2)"]:
+def default_bounds(hexapod: GuidewayHexapod, step: typing.Any = None) -> typing.Annotated[list[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]], "FixedSize(2)"]:
     ...
 def dietmaier_lengths() -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -1123,13 +1741,33 @@ def industrial_hexapod() -> StewartPlatform:
     """
 def kinematic_metrics(jacobian: numpy.typing.ArrayLike, characteristic_length: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> typing.Any:
     """
-    Metrics of a (6,6) Jacobian, or a dict of arrays for (N,6,6). The rotational columns are divided by
+    Metrics of a (6,6) Jacobian, or a KinematicMetricsBatch (the same fields as arrays) for (N,6,6). The rotational columns are divided by
     characteristic_length first (1.0 = raw Jacobian); non-finite rows of a batch give NaN.
+    """
+def leg_forces_from_wrench(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, wrench: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    f with J^T f = w: the leg forces that exert the wrench w on the platform (f > 0 pushes it from the base).
+    """
+def leg_rates_from_twist(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, twist: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    J x: strut length rates (slider travel rates) for a twist (v, w).
+    """
+def move_margins(model: StewartPlatform | GuidewayHexapod, T_from: numpy.typing.ArrayLike, T_to: numpy.typing.ArrayLike, s: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None) -> dict:
+    """
+    Smallest margin of each kind along the move at the parameters s (N,): a dict of (N,) arrays 'stroke'
+    (length; slider travel for the guideway), 'joint' (strut . axis - cos(cone) |strut|, length), 'collision'
+    (distance - diameter), 'sigma' (sigma_min - min_sigma), 'workspace'. +inf where a check is off.
     """
 def nearby_assembly_modes(platform: StewartPlatform, lengths: numpy.typing.ArrayLike, current: numpy.typing.ArrayLike, max_distance: typing.SupportsFloat | typing.SupportsIndex = ...) -> list[NearbyAssemblyMode]:
     """
     The assembly modes for lengths sorted by distance from the current pose (the first is normally
     the current branch): for a tracker that flags an ambiguous branch.
+    """
+def nearest_rotation(matrix: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The rotation nearest to a 3x3 matrix (Frobenius norm; SVD projection onto SO(3)), or to each of
+    an (N,3,3) batch. For rotations read from files with few decimals; check rotation_defect first
+    when the input may be far from a rotation.
     """
 def orientation_samples(arg0: WorkspaceOptions) -> list[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]]:
     """
@@ -1179,6 +1817,11 @@ def retract(pose: numpy.typing.ArrayLike, twist: numpy.typing.ArrayLike) -> nump
     """
     Applies a base-frame twist (v, w): (t + v, exp(w) R).
     """
+def rotation_defect(matrix: typing.Any) -> typing.Any:
+    """
+    max |R^T R - I| + |det R - 1| of a 3x3 matrix (a float), or of each of an (N,3,3) batch (an array).
+    Pose arguments must have a defect of at most 1e-6.
+    """
 def rotation_from_quaternion(quaternion: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
     ...
 def rotation_from_rpy(rpy: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
@@ -1197,28 +1840,60 @@ def sample_paper_trajectory(which: PaperTrajectory | str, period: typing.Support
     """
     (N, 4, 4) samples.
     """
-def simulate_tracking(platform: StewartPlatform, poses: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex = 0.001, options: TrackerOptions = ..., wrong_branch_error: typing.SupportsFloat | typing.SupportsIndex = 1e-06) -> dict:
+def select_calibration_poses(model: StewartPlatform | GuidewayHexapod, candidates: numpy.typing.ArrayLike, k: typing.SupportsInt | typing.SupportsIndex, free_parameters: collections.abc.Sequence[str] = []) -> CalibrationDesign:
     """
-    True poses (N,4,4) -> IK lengths -> tracker; per-cycle arrays (cycles 1..N-1) and counts.
+    K candidates chosen D-optimally (greedy, then exchanges); indices into candidates.
+    """
+def simulate_tracking(platform: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, period: typing.SupportsFloat | typing.SupportsIndex = 0.001, options: TrackerOptions = ..., wrong_branch_error: typing.SupportsFloat | typing.SupportsIndex = 1e-06) -> dict:
+    """
+    True poses (N,4,4) -> IK lengths (slider parameters for a GuidewayHexapod) -> StewartTracker (GuidewayTracker);
+    per-cycle arrays (cycles 1..N-1) and counts.
     """
 def so3_exp(rotation_vector: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
     ...
 def so3_log(rotation: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
     ...
-def solve_all(platform: StewartPlatform, lengths: numpy.typing.ArrayLike, max_attempts: typing.SupportsInt | typing.SupportsIndex = 3, num_threads: typing.SupportsInt | typing.SupportsIndex = 1) -> AllSolutionsResult:
+def solve_all(platform: StewartPlatform, lengths: numpy.typing.ArrayLike, max_attempts: typing.SupportsInt | typing.SupportsIndex = 3, num_threads: typing.SupportsInt | typing.SupportsIndex = 1, max_path_steps: typing.SupportsInt | typing.SupportsIndex = 80000) -> AllSolutionsResult:
     """
     Every real forward-kinematics solution (assembly mode) for strut lengths (6,), with a
     completeness report. Parameter homotopy in Study parameters from a stored generic start system.
     Lengths with no real solution give an empty list; NaN/Inf/non-positive lengths give
-    status INVALID_INPUT. num_threads threads share the 40 paths (same result).
+    status INVALID_INPUT. num_threads threads share the 40 paths (same result). max_path_steps bounds
+    the work (path-tracker steps); when it runs out, status is MAX_ITERATIONS and
+    report.budget_exhausted is set. report.reason says why an answer is not complete.
     """
-def solve_all_batch(platform: StewartPlatform, lengths: numpy.typing.ArrayLike, num_threads: typing.SupportsInt | typing.SupportsIndex = 0, max_attempts: typing.SupportsInt | typing.SupportsIndex = 3) -> list[AllSolutionsResult]:
+def solve_all_batch(platform: StewartPlatform, lengths: numpy.typing.ArrayLike, num_threads: typing.SupportsInt | typing.SupportsIndex = 0, max_attempts: typing.SupportsInt | typing.SupportsIndex = 3, max_path_steps: typing.SupportsInt | typing.SupportsIndex = 80000) -> list[AllSolutionsResult]:
     """
-    solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores).
+    solve_all for each row of lengths (N, 6), spread over num_threads threads (0 = all cores, at
+    most 64). Ctrl-C stops it within about one solve per thread (KeyboardInterrupt).
     """
 def solve_nlopt_batch(fk: ForwardKinematics, lengths: numpy.typing.ArrayLike, initial_guesses: numpy.typing.ArrayLike, algorithm: NloptAlgorithm, options: FkOptions = ..., seed: typing.SupportsInt | typing.SupportsIndex = 20260101) -> dict:
     """
     NLopt comparators (NOT real-time) on the same formulations; same result arrays as solve_batch.
+    """
+def trajectory_peaks(model: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, times: numpy.typing.ArrayLike, wrench: numpy.typing.ArrayLike | None = None) -> TrajectoryPeaks:
+    """
+    Peaks along poses (N,4,4) at times (N,): speeds from divided differences, forces J^-T w for the constant wrench.
+    """
+def twist_from_leg_rates(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, leg_rates: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    J^-1 qdot; raises at a singular pose.
+    """
+def validate_move(model: StewartPlatform | GuidewayHexapod, T_from: numpy.typing.ArrayLike, T_to: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000) -> MoveValidation:
+    """
+    Certified check of the straight move T_from -> T_to (translation of the pivot linear in s, rotation on the
+    geodesic about the pivot; pivot in the platform frame, default its origin). Every constraint of the model
+    (stroke or slider range, joint cones, strut collisions) plus optional min_sigma and a workspace box on the
+    pivot's base-frame position. No violation between samples is missed (docs/controller.md).
+    """
+def validate_trajectory(model: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, times: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000, max_leg_speed: typing.SupportsFloat | typing.SupportsIndex = ..., max_leg_acceleration: typing.SupportsFloat | typing.SupportsIndex = ...) -> MoveValidation:
+    """
+    Validates poses (N,4,4) at increasing times (N,): each segment a certified straight move, plus leg speed and
+    acceleration limits on divided differences. first_violation is a time.
+    """
+def wrench_from_leg_forces(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, leg_forces: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    J^T f.
     """
 def xyz_rpy_from_pose(pose: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
     ...
