@@ -14,7 +14,8 @@ from value_instances import instances
 ENUMS = sorted(name for name, value in vars(_core).items() if isinstance(value, type) and issubclass(value, enum.Enum))
 #: Codes that batch calls also return as int arrays: IntEnum, so `codes == Status.OK` works.
 INT_ENUMS = {"Status", "TrackStatus", "Constraint", "PointLimit", "CalibrationStatus", "MoveLimit"}
-OPTIONS = {"FkOptions": hx.FkOptions, "TrackerOptions": hx.TrackerOptions, "WorkspaceOptions": hx.WorkspaceOptions}
+OPTIONS = {"FkOptions": hx.FkOptions, "TrackerOptions": hx.TrackerOptions, "WorkspaceOptions": hx.WorkspaceOptions,
+           "CalibrationOptions": hx.CalibrationOptions, "CandidateOptions": hx.CandidateOptions}
 
 
 def test_every_enum_is_found():
@@ -48,6 +49,14 @@ def test_enum_values_cross_into_cpp_and_back():
         hx.FkOptions(formulation=0)  # a plain int is not a Formulation
     g = hx.GuidewayHexapod.paper_type2()
     assert g.branch is hx.SliderBranch.NEAR_START
+    assert hx.MoveLimit.MAX_STROKE.label == "max_stroke" and hx.MoveLimit.NONE == 0 and str(hx.Frame.TOOL) == "tool"
+    frames = hx.Frames(T_platform_tool=hx.pose_from_xyz_rpy([0.0, 0.0, 5.0, 0.2, 0.0, 0.0]))
+    delta = hx.pose_from_xyz_rpy([1.0, 0.0, 0.0, 0.0, 0.1, 0.0])
+    home = hx.StewartPlatform.paper_type1().home_pose()
+    assert np.array_equal(frames.displace(home, delta, hx.Frame.TOOL), frames.displace(home, delta, "tool"))
+    assert not np.array_equal(frames.displace(home, delta, hx.Frame.TOOL), frames.displace(home, delta))
+    with pytest.raises(TypeError, match="nominal"):
+        hx.calibrate(hx.FkOptions(), np.zeros((1, 6)), np.zeros((1, 6)))
 
 
 @pytest.mark.parametrize("name", OPTIONS)
