@@ -38,3 +38,26 @@ def test_reproduce_quick_report_matches_the_api(tmp_path):
 def test_reproduce_is_a_cli_command(capsys):
     assert main(["reproduce", "--help"]) == 0  # main returns the exit code of --help, it does not raise
     assert "--quick" in capsys.readouterr().out
+
+
+def test_the_report_re_evaluates_the_committed_design_result(tmp_path):
+    """Section 5 evaluates the design study's best design (docs/design) again: at the study's grid
+    step it gives the study's numbers, and the paper design is the paper preset's."""
+    import json
+
+    from hexapod.studies.report import Report
+    from hexapod.studies.reproduce import DESIGN_RESULTS, stage_design
+
+    summary = json.loads((DESIGN_RESULTS / "type1_summary.json").read_text())
+    plan = Plan.make(quick=True, quiet=True)
+    assert plan.evaluation_step == summary["step"]  # the study's step: its numbers must come back exactly
+    report = Report(tmp_path, "design")
+    found = stage_design(report, plan)
+    assert found["best_volume"] == summary["best"]["step 4"]["volume"]
+    # κ to rounding: the study ran before the singular values moved from JacobiSVD to one-sided Jacobi
+    assert np.isclose(found["best_kappa"], summary["best"]["step 4"]["kappa"], rtol=1e-12, atol=0)
+    assert found["paper_volume"] == summary["paper"]["step 4"]["volume"]
+    assert found["best_volume"] > 2 * found["paper_volume"] and found["best_kappa"] <= found["paper_kappa"]
+    md, _ = report.write()
+    assert "5. Design optimisation" in md.read_text() and (tmp_path / "design_pareto_volume_kappa.png").exists()
+    assert stage_design(Report(tmp_path / "elsewhere", "design"), plan, tmp_path / "missing") == {}

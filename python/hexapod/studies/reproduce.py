@@ -217,7 +217,44 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
             "division_modes": len(modes), "division_time": float(naive["time"][k])}
 
 
-STAGES: List[Callable] = [stage_evaluation, stage_forward_kinematics, stage_tracking, stage_all_solutions]
+DESIGN_RESULTS = Path(__file__).resolve().parents[3] / "docs" / "design"  # in a source checkout
+
+
+def stage_design(report: Report, plan: Plan, results_dir: Path = DESIGN_RESULTS) -> Dict:
+    """The design optimisation's result (docs/design, hexapod.studies.design_study), re-evaluated here."""
+    report.heading("5. Design optimisation (beyond the paper)")
+    best_toml = results_dir / "type1_best.toml"
+    if not best_toml.exists():
+        report.paragraph("The design study's result is not next to this package (it is committed in the "
+                         "repository's docs/design/); `python -m hexapod.studies.design_study OUT` recomputes it.")
+        return {}
+    settings = EvaluationSettings(step=plan.evaluation_step)
+    rows, found = [], {}
+    for label, geometry in (("paper type 1 (TABLE I)", "paper-type1"), ("best design found", str(best_toml))):
+        with plan.bar(1, f"evaluate {label}") as bar:
+            summary = evaluate(resolve_geometry(geometry).build(), settings, bar.callback()).summary()
+        found[geometry] = summary
+        rows.append([label, summary["volume"], summary["kappa"]["mean"]])
+    report.table(["design", "working-area volume", "mean κ"], rows,
+                 f"Paper type 1 with its base radius and stroke ratio fixed: the design with the largest working "
+                 f"area whose mean κ is no worse than the paper design's (DIRECT-L over platform radius, α, β and "
+                 f"l_min; docs/design/README.md), both evaluated here at grid step {plan.evaluation_step:g}.",
+                 source="hexapod.design.optimize, hexapod.studies.design_study")
+    pareto = results_dir / "pareto_volume_kappa.png"
+    if pareto.exists():
+        import shutil
+
+        path = report.figure_path("design_pareto_volume_kappa.png")
+        shutil.copyfile(pareto, path)
+        report.figure(path, "The trade-off between working-area volume and mean κ over the same design family "
+                            "(NSGA-II front, grid step 4), with the paper design and the best design marked.",
+                      source="hexapod.studies.design_study")
+    paper, best = found["paper-type1"], found[str(best_toml)]
+    return {"paper_volume": paper["volume"], "best_volume": best["volume"],
+            "paper_kappa": paper["kappa"]["mean"], "best_kappa": best["kappa"]["mean"]}
+
+
+STAGES: List[Callable] = [stage_evaluation, stage_forward_kinematics, stage_tracking, stage_all_solutions, stage_design]
 
 
 def reproduce(out_dir: Path, quick: bool = False, quiet: bool = False) -> Dict:
@@ -232,8 +269,9 @@ def reproduce(out_dir: Path, quick: bool = False, quiet: bool = False) -> Dict:
     results["forward_kinematics"] = stage_forward_kinematics(report, plan)
     results["tracking"] = stage_tracking(report, plan)
     results["all_solutions"] = stage_all_solutions(report, plan, results["tracking"])
+    results["design"] = stage_design(report, plan)
     results["seconds"] = time.perf_counter() - start
-    report.heading("5. Measured speeds")
+    report.heading("6. Measured speeds")
     nr = next(r for r in results["forward_kinematics"]["ranking"]
               if r["formulation"] == "length_so3" and r["algorithm"] == "newton_raphson")
     ev = results["evaluation"]["seconds"]
