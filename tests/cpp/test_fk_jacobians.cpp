@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "fk/build_model.hpp"
 #include "fk/canonical.hpp"
 #include "fk/formulations.hpp"
 #include "fk_test_util.hpp"

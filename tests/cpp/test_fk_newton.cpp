@@ -3,6 +3,7 @@
 // r and J at the answer, and normalising the rotation columns changes the step by rounding only.
 #include <doctest/doctest.h>
 
+#include "fk/build_model.hpp"
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
 #include "hexapod/hexapod.hpp"

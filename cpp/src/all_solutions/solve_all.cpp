@@ -1,6 +1,7 @@
 // solve_all: parameter homotopy from the stored start system, real extraction, Newton polish,
 // merging of duplicates, completeness report (see all_solutions/solve_all.hpp).
 
+#include "fk/build_model.hpp"
 #include "hexapod/all_solutions/solve_all.hpp"
 
 #include <algorithm>

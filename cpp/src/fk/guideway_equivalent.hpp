@@ -2,6 +2,7 @@
 // The equivalent 6-6 of a guideway hexapod at given slider positions, defined once for the
 // guideway FK and the guideway tracker (private header; defined in fk/guideway_fk.cpp).
 
+#include "fk/build_model.hpp"
 #include "hexapod/fk/model.hpp"
 #include "hexapod/guideway.hpp"
 

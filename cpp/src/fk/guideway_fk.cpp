@@ -1,3 +1,4 @@
+#include "fk/build_model.hpp"
 #include "hexapod/fk/guideway_fk.hpp"
 
 #include <cmath>

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hexapod/fk/model.hpp"
+#include "fk/build_model.hpp"
 
 namespace hexapod::detail {
 namespace {

@@ -1,3 +1,4 @@
+#include "fk/build_model.hpp"
 #include "hexapod/tracking/tracker.hpp"
 
 #include <Eigen/LU>

@@ -35,10 +35,4 @@ struct FkModel {
   CanonicalModel canonical{};
 };
 
-/// Fills `model` from anchors (base frame / tool frame). Computes the canonical data only when
-/// `with_canonical`. Returns Ok or InvalidInput (non-finite anchors).
-/// Real-time safe: no allocation, no exceptions.
-Status build_fk_model(const Anchors& base, const Anchors& platform, double min_length, double max_length,
-                      double characteristic_length, bool with_canonical, FkModel& model) noexcept;
-
 }  // namespace hexapod::detail

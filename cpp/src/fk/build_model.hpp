@@ -1,0 +1,14 @@
+#pragma once
+// Private: how the solvers' precomputed model (hexapod/fk/model.hpp) is built from a geometry.
+
+#include "hexapod/fk/model.hpp"
+
+namespace hexapod::detail {
+
+/// Fills `model` from anchors (base frame / tool frame). Computes the canonical data only when
+/// `with_canonical`. Returns Ok or InvalidInput (non-finite anchors).
+/// Real-time safe: no allocation, no exceptions.
+Status build_fk_model(const Anchors& base, const Anchors& platform, double min_length, double max_length,
+                      double characteristic_length, bool with_canonical, FkModel& model) noexcept;
+
+}  // namespace hexapod::detail
