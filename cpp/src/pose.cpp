@@ -38,7 +38,10 @@ Pose pose_from_matrix(const Eigen::Matrix4d& matrix) noexcept {
 
 double rotation_defect(const Matrix3d& rotation) noexcept {
   const double orthogonality = (rotation.transpose() * rotation - Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  return orthogonality + std::abs(rotation.determinant() - 1.0);
+  const double defect = orthogonality + std::abs(rotation.determinant() - 1.0);
+  // Finite entries near 1e300 overflow to inf - inf in the determinant: NaN would pass every
+  // "defect > tolerance" check (found by fuzz_move_validation), so NaN reads as infinitely far.
+  return std::isnan(defect) ? std::numeric_limits<double>::infinity() : defect;
 }
 
 bool is_rigid_matrix(const Eigen::Matrix4d& matrix, double tolerance) noexcept {

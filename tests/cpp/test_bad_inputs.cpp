@@ -405,3 +405,27 @@ TEST_CASE("catalogue: FkOptions out of range: one rule set, one message for both
   o.algorithm = static_cast<Algorithm>(kNumAlgorithms);
   CHECK(message(o) == "FkOptions out of range (algorithm 6: is not an Algorithm)");
 }
+TEST_CASE("regression (fuzz): a finite matrix whose products overflow is not a rotation") {
+  // Entries near 1e300 overflow the determinant to inf - inf: rotation_defect was NaN, which
+  // passed every "defect > 1e-6" check (found by fuzz_move_validation).
+  Matrix3d huge;
+  huge << 1e300, -1e300, 1e300, 1e300, 1e300, -1e300, -1e300, 1e300, 1e300;
+  CHECK(std::isinf(rotation_defect(huge)));
+  Matrix3d nan_matrix = Matrix3d::Identity();
+  nan_matrix(0, 1) = kNaN;
+  CHECK(std::isinf(rotation_defect(nan_matrix)));
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  const GuidewayHexapod g = GuidewayHexapod::paper_type2();
+  Pose bad = s.home_pose();
+  bad.rotation = huge;
+  const MoveValidation ms = validate_move(s, s.home_pose(), bad);
+  CHECK(ms.status == Status::InvalidInput);
+  CHECK(ms.reason == MoveLimit::InvalidPose);
+  Pose bad_g = g.home_pose();
+  bad_g.rotation = huge;
+  CHECK(validate_move(g, g.home_pose(), bad_g).status == Status::InvalidInput);
+  CHECK(axis_limits(s, bad).status == Status::InvalidInput);
+  LegVector q;
+  s.inverse_kinematics(s.home_pose(), q);
+  CHECK_THROWS_AS(calibrate(s, {bad}, {q}), InvalidGeometry);
+}

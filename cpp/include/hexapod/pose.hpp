@@ -38,7 +38,8 @@ Pose pose_from_matrix(const Eigen::Matrix4d& matrix) noexcept;
 /// True when the matrix is finite, its last row is (0,0,0,1) and its rotation block is
 /// orthonormal with determinant +1, all within `tolerance`. Real-time safe: no allocation, no exceptions.
 bool is_rigid_matrix(const Eigen::Matrix4d& matrix, double tolerance = 1e-6) noexcept;
-/// Largest entry of |R^T R - I| plus |det R - 1|: how far a matrix is from a rotation.
+/// Largest entry of |R^T R - I| plus |det R - 1|: how far a matrix is from a rotation (+inf, never
+/// NaN, for a non-finite matrix or one whose products overflow).
 /// Real-time safe: no allocation, no exceptions.
 double rotation_defect(const Matrix3d& rotation) noexcept;
 /// The nearest rotation (SVD projection) of a nearly orthonormal matrix. Real-time safe: no allocation, no exceptions.
