@@ -188,7 +188,7 @@ void check_frames(FuzzInput& in, double scale, const Pose& T) {
   if (!sane) return;
   const double size = 1.0 + T.translation.norm() + f.T_base_user.translation.norm() +
                       f.T_platform_tool.translation.norm() + f.p_tool_pivot.norm() + delta.translation.norm();
-  if (!std::isfinite(size) || size > 1e12) return;
+  if (!std::isfinite(size) || size > 1e12 || !(x.norm() < 1e100) || !(y.norm() < 1e100)) return;  // no overflow
   const double tol = 1e-9 * size;
   HEXAPOD_FUZZ_CHECK((back.translation - T.translation).norm() <= tol && (back.rotation - T.rotation).norm() <= 1e-9);
   HEXAPOD_FUZZ_CHECK((back2.translation - T.translation).norm() <= tol && (back2.rotation - T.rotation).norm() <= 1e-9);
