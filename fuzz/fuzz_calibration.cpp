@@ -5,7 +5,8 @@
 // noise, iterations <= 12, tolerances, also out of range); then calibration_candidates() (count
 // <= 12), select_calibration_poses() and calibration_design() on them.
 // Contract: the set-up path throws only InvalidGeometry / InvalidOptions (std::invalid_argument);
-// bad measurements (sizes differ, empty, non-finite, non-rigid) always throw; a result's vectors
+// bad measurements (sizes differ, empty, non-finite, non-rigid, readings whose residuals overflow)
+// always throw; a result's vectors
 // have the sizes of its parameter_names and its residual matrices N x 6; fewer residuals than free
 // parameters (6 N < n) is RankDeficient, never solved; RankDeficient and FkFailed leave the
 // nominal parameters; a solved result (Ok, MaxIterations) has finite parameters, a finite model,

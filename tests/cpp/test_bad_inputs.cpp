@@ -429,3 +429,24 @@ TEST_CASE("regression (fuzz): a finite matrix whose products overflow is not a r
   s.inverse_kinematics(s.home_pose(), q);
   CHECK_THROWS_AS(calibrate(s, {bad}, {q}), InvalidGeometry);
 }
+
+TEST_CASE("regression (fuzz): calibrate refuses readings whose residuals overflow") {
+  // A reading of -8.8e300 made every residual infinite: calibrate() answered Ok with rms inf
+  // (found by fuzz_calibration). Now the set-up path names the pose.
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  std::vector<Pose> poses;
+  std::vector<LegVector> readings;
+  for (int k = 0; k < 8; ++k) {
+    Pose T = s.home_pose();
+    T.translation += 0.01 * Vector3d(k % 2, (k / 2) % 2, (k / 4) % 2);
+    LegVector q;
+    s.inverse_kinematics(T, q);
+    poses.push_back(T);
+    readings.push_back(q);
+  }
+  readings[3][2] = -8.75631e300;
+  CHECK_THROWS_WITH_AS(calibrate(s, poses, readings), doctest::Contains("measured_lengths[3] is out of range"),
+                       InvalidGeometry);
+  readings[3][2] = readings[2][2];
+  CHECK_NOTHROW(calibrate(s, poses, readings));
+}

@@ -163,6 +163,15 @@ CalibrationResult<Model> calibrate_impl(const Model& nominal, const std::vector<
     result.message = "at the nominal model: " + failure;
     return result;
   }
+  // Readings so far off that the residuals overflow (e.g. 1e300) would give an "Ok" with an
+  // infinite RMS (found by fuzz_calibration): refuse them here, naming the first such pose.
+  if (!std::isfinite(r.squaredNorm())) {
+    for (int k = 0; k < static_cast<int>(poses.size()); ++k)
+      if (!std::isfinite(r.segment<6>(6 * k).squaredNorm()))
+        throw InvalidGeometry("measured_lengths[" + std::to_string(k) + "] is out of range for this model (its "
+                              "residual overflows; largest |reading| " + number(readings[k].cwiseAbs().maxCoeff()) + ")");
+    throw InvalidGeometry("measured_lengths: the residuals overflow (readings out of range for this model)");
+  }
   result.residuals_before = as_rows(r);
   result.rms_before = std::sqrt(r.squaredNorm() / m);
   result.max_before = r.cwiseAbs().maxCoeff();
