@@ -4,7 +4,8 @@
 // max_evaluations, also out of range). Evaluation caps are small (<= 300 per search) so an input is
 // cheap.
 // Contract: set-up throws only InvalidGeometry (InvalidOptions from validate_trajectory);
-// validate_move: InvalidInput <=> bad options or a non-finite/non-rigid pose, then reason
+// validate_move: InvalidInput <=> bad options or a non-finite/non-rigid pose (or one beyond 1e12
+// sizes, whose travel may overflow), then reason
 // InvalidPose and no work; feasible <=> reason None <=> (status Ok and clean_until == 1 and
 // first_violation NaN); MaxIterations <=> Undecided; a violation has first_violation in [0, 1],
 // clean_until <= first_violation, a margin that is not >= 0, leg and other_leg in [-1, 5] (an axis
@@ -251,8 +252,11 @@ void fuzz_one(FuzzInput& in, const Hexapod& hexa, double scale, const Pose& home
   const MoveOptions o = make_move_options(in, scale, home);
   const Pose from = make_pose(in, scale, home);
   const Pose to = in.byte() % 8 == 0 ? from : make_pose(in, scale, home);
-  const bool valid = options_valid(o) && pose_valid(from) && pose_valid(to);
+  bool valid = options_valid(o) && pose_valid(from) && pose_valid(to);
   const MoveValidation r = validate_move(hexa, from, to, o);
+  // A pose beyond 1e12 sizes (e.g. DBL_MAX) may be refused: the move's travel overflows.
+  const bool huge = hexapod::fuzz::is_huge(from, scale) || hexapod::fuzz::is_huge(to, scale);
+  if (huge && r.status == Status::InvalidInput) valid = false;
   check_move(o, valid, r);
   if (valid) {
     const bool here = feasible_here(constraint_margins(hexa, from, o));
