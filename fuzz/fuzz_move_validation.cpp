@@ -277,7 +277,10 @@ void fuzz_one(FuzzInput& in, const Hexapod& hexa, double scale, const Pose& home
     const std::vector<double> times{0.0, in.number(0.0, 1.0), in.number(0.5, 2.0)};
     try {
       const MoveValidation t = validate_trajectory(hexa, poses, times, limits);
-      const bool all_valid = options_valid(o) && pose_valid(poses[0]) && pose_valid(poses[1]) && pose_valid(poses[2]);
+      bool all_valid = options_valid(o) && pose_valid(poses[0]) && pose_valid(poses[1]) && pose_valid(poses[2]);
+      bool any_huge = false;
+      for (const Pose& T : poses) any_huge |= hexapod::fuzz::is_huge(T, scale);
+      if (any_huge && t.status == Status::InvalidInput) all_valid = false;  // travel overflow, as above
       check_move(o, all_valid, t, true);
       if (t.status == Status::Ok && !t.feasible)
         HEXAPOD_FUZZ_CHECK(t.first_violation >= times.front() && t.first_violation <= times.back());
