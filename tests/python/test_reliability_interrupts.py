@@ -34,9 +34,16 @@ except KeyboardInterrupt:
 """
 
 
+def _default_sigint() -> None:
+    """In the child: Ctrl-C as a user's shell delivers it. A background job of a non-interactive
+    shell (scripts/sanitize.sh starts the sanitized pytest with `&`) inherits SIGINT ignored, and a
+    Python started with SIGINT ignored never raises KeyboardInterrupt."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _interrupt(code: str, timeout: float = 120.0):
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                             text=True, env=ENV)
+                             text=True, env=ENV, preexec_fn=_default_sigint)
     try:
         assert child.stdout.readline().strip() == "started"
         time.sleep(0.2)  # inside the long call by now
@@ -68,7 +75,7 @@ def test_cli_exits_130_without_a_traceback():
     code = ("import sys\nfrom hexapod.cli import main\n"
             "sys.exit(main(['evaluate', 'paper-type1', '--step', '0.5', '--threads', '1']))")
     child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                             text=True, env=ENV)
+                             text=True, env=ENV, preexec_fn=_default_sigint)
     try:
         assert "working area" in child.stderr.readline()  # the progress bar's first line: it runs
         child.send_signal(signal.SIGINT)
