@@ -56,8 +56,9 @@ cmake --build "$ASAN_BUILD" -j "$JOBS"
 # The sanitized pytest (one process) runs next to ctest: its output waits in a log, shown after.
 if [ "${HEXAPOD_SANITIZE_PYTHON:-1}" != 0 ]; then
   mkdir -p "$STAGE/hexapod"
-  # Refresh the pure-Python files next to the staged _core (never the dev .so).
-  (cd "$ROOT/python/hexapod" && find . -name '*.py' -print0 | xargs -0 cp --parents -t "$STAGE/hexapod")
+  # Refresh the pure-Python files and the stubs next to the staged _core (never the dev .so).
+  (cd "$ROOT/python/hexapod" && find . \( -name '*.py' -o -name '*.pyi' -o -name py.typed \) -print0 |
+     xargs -0 cp --parents -t "$STAGE/hexapod")
   # The interpreter is not instrumented: preload the runtimes; CPython's own allocations look like
   # leaks to LeakSanitizer, so leak checking is off here (the C++ tests above keep it on).
   # HEXAPOD_SANITIZED=1: the few heaviest tests use smaller batches (tests/python/conftest.py).

@@ -46,13 +46,16 @@ def test_the_report_re_evaluates_the_committed_design_result(tmp_path):
     import json
 
     from hexapod.studies.report import Report
-    from hexapod.studies.reproduce import DESIGN_RESULTS, stage_design
+    from pathlib import Path
 
-    summary = json.loads((DESIGN_RESULTS / "type1_summary.json").read_text())
+    from hexapod.studies.reproduce import stage_design
+
+    results_dir = Path(__file__).resolve().parents[2] / "docs" / "design"  # the sanitizer run stages the package
+    summary = json.loads((results_dir / "type1_summary.json").read_text())
     plan = Plan.make(quick=True, quiet=True)
     assert plan.evaluation_step == summary["step"]  # the study's step: its numbers must come back exactly
     report = Report(tmp_path, "design")
-    found = stage_design(report, plan)
+    found = stage_design(report, plan, results_dir)
     assert found["best_volume"] == summary["best"]["step 4"]["volume"]
     # κ to rounding: the study ran before the singular values moved from JacobiSVD to one-sided Jacobi
     assert np.isclose(found["best_kappa"], summary["best"]["step 4"]["kappa"], rtol=1e-12, atol=0)
