@@ -2,6 +2,7 @@
 inspect.signature works, and one version number everywhere."""
 import glob
 import inspect
+import os
 import re
 import subprocess
 import sys
@@ -55,6 +56,8 @@ def test_package_is_typed_and_exports_its_api():
     assert public <= set(hx.__all__), sorted(public - set(hx.__all__))
 
 
+@pytest.mark.skipif(os.environ.get("HEXAPOD_SANITIZED") == "1",
+                    reason="a static check: the dev run covers it (the sanitizer run stages another package tree)")
 def test_mypy_passes_on_the_examples(tmp_path):
     examples = sorted(glob.glob(str(ROOT / "examples" / "*.py")))
     assert examples
