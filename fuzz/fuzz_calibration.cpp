@@ -209,15 +209,6 @@ void fuzz_one(FuzzInput& in, const Model& hexa, double scale) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FuzzInput in(data, size);
-  double scale = 1.0;
-  if (in.byte() & 1) {
-    const std::optional<StewartPlatform> hexa = hexapod::fuzz::make_platform(in, scale);
-    if (!hexa) return 0;
-    fuzz_one(in, *hexa, scale);
-  } else {
-    const std::optional<GuidewayHexapod> hexa = hexapod::fuzz::make_guideway(in, scale);
-    if (!hexa) return 0;
-    fuzz_one(in, *hexa, scale);
-  }
+  hexapod::fuzz::with_fuzzed_hexapod(in, [&](const auto& hexa, double scale) { fuzz_one(in, hexa, scale); });
   return 0;
 }

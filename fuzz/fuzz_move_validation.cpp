@@ -293,18 +293,6 @@ void fuzz_one(FuzzInput& in, const Hexapod& hexa, double scale, const Pose& home
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FuzzInput in(data, size);
-  double scale = 1.0;
-  if (in.byte() & 1) {
-    const std::optional<StewartPlatform> hexa = hexapod::fuzz::make_platform(in, scale);
-    if (!hexa) return 0;
-    fuzz_one(in, *hexa, scale, hexa->home_pose());
-  } else {
-    const std::optional<GuidewayHexapod> hexa = hexapod::fuzz::make_guideway(in, scale);
-    if (!hexa) return 0;
-    Pose home;  // near the middle of the guideways (home_pose() scans 4000 heights)
-    const Anchors mid = 0.5 * (hexa->geometry().guide_start + hexa->geometry().guide_end);
-    home.translation = mid.rowwise().mean() + Vector3d(0.0, 0.0, 0.7 * hexa->strut_length());
-    fuzz_one(in, *hexa, scale, home);
-  }
+  hexapod::fuzz::with_fuzzed_hexapod(in, [&](const auto& hexa, double scale) { fuzz_one(in, hexa, scale, hexapod::fuzz::start_pose(hexa)); });
   return 0;
 }

@@ -90,4 +90,26 @@ inline std::optional<GuidewayHexapod> make_guideway(FuzzInput& in, double& scale
   }
 }
 
+/// The pose a target starts from: the platform's home pose; for a guideway hexapod one near the
+/// middle of the guideways (its home_pose() scans 4000 heights: too slow per input).
+inline Pose start_pose(const StewartPlatform& hexa) { return hexa.home_pose(); }
+inline Pose start_pose(const GuidewayHexapod& hexa) {
+  Pose home;
+  const Anchors mid = 0.5 * (hexa.geometry().guide_start + hexa.geometry().guide_end);
+  home.translation = mid.rowwise().mean() + Vector3d(0.0, 0.0, 0.7 * hexa.strut_length());
+  return home;
+}
+
+/// One input byte picks the type; run(hexapod, scale) with the geometry the input builds, nothing
+/// when it builds none.
+template <class Run>
+void with_fuzzed_hexapod(FuzzInput& in, Run&& run) {
+  double scale = 1.0;
+  if (in.byte() & 1) {
+    if (const std::optional<StewartPlatform> hexa = make_platform(in, scale)) run(*hexa, scale);
+  } else if (const std::optional<GuidewayHexapod> hexa = make_guideway(in, scale)) {
+    run(*hexa, scale);
+  }
+}
+
 }  // namespace hexapod::fuzz
