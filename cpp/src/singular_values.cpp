@@ -18,6 +18,9 @@ constexpr double kLastSweepSine = 1e-7;
 constexpr int kMaxSweeps = 40;
 /// Above this estimate of the condition number, sigma_min is refined (see singular_values()).
 constexpr double kRefineAbove = 1e3;
+/// Squared column norms below this (the matrix scaled to a largest entry in [0.5, 1)) are not
+/// reduced by Householder: see pivoted_qr().
+constexpr double kNegligibleSquaredNorm = 1e-280;
 
 /// Parallel (round-robin) ordering: the three pairs of a round touch disjoint columns, so their
 /// rotations are independent and the CPU overlaps their square roots and divisions.
@@ -42,13 +45,16 @@ void pivoted_qr(Matrix6d& a, Matrix6d& reflectors, Vector6d& beta) noexcept {
       if (n > best) best = n, pivot = j;
     }
     if (pivot != k) a.col(k).swap(a.col(pivot));
-    if (!(best > 0.0)) break;  // the remaining columns are zero
+    // The rest is left as it is (still an orthogonal transform of A) when its largest column is
+    // below 1e-140 of sigma_max: a reflector of such a column would be built from squares in the
+    // subnormal range, and |v|^2 could round to 0 (a NaN reflector).
+    if (!(best > kNegligibleSquaredNorm)) break;
     const double head = a(k, k), norm = std::sqrt(best);
     const double alpha = head > 0.0 ? -norm : norm;
     auto v = reflectors.col(k);
     v.tail(6 - k) = a.col(k).tail(6 - k);
     v[k] -= alpha;
-    beta[k] = 2.0 / (best - 2.0 * alpha * head + alpha * alpha);  // 2 / |v|^2
+    beta[k] = 1.0 / (best + std::abs(head) * norm);  // 2 / |v|^2, |v|^2 = 2 (|x|^2 + |x_k| |x|)
     for (int j = k + 1; j < 6; ++j) a.col(j) -= (beta[k] * v.dot(a.col(j))) * v;
     a.col(k).tail(5 - k).setZero();  // rows above k hold R's entries of column k
     a(k, k) = alpha;

@@ -140,3 +140,19 @@ TEST_CASE("singular_values: edge cases") {
   bad(3, 4) = std::numeric_limits<double>::infinity();
   CHECK(detail::singular_values(bad).array().isNaN().all());
 }
+
+TEST_CASE("singular_values: columns of widely different scales (found by fuzz_metrics)") {
+  // Entries of order 1 next to columns of order 1e-149 and 1e-300: a Householder reflector of
+  // the tiny columns would be built from subnormal squares (|v|^2 rounding to 0 gave NaN).
+  Matrix6d A = Matrix6d::Zero();
+  A.row(2) << 0, -0.99, 0, 1e-294, 1e-294, 0;
+  A.row(1) << 0, 1e-300, 1e-300, 0, 0, -3.7e-149;
+  A.row(4) << 1e-300, 0, -1, -1e6, -1e6, -1e6;
+  A.row(5) << -1, -1, -1, -1e6, -1e6, -1e6;
+  const Vector6d s = detail::singular_values(A);
+  REQUIRE(s.allFinite());
+  const Vector6l expected = reference(A);
+  for (int i = 0; i < 3; ++i) CHECK(std::abs(s[i] - static_cast<double>(expected[i])) <= 1e-14 * s[0]);
+  for (int i = 3; i < 6; ++i) CHECK(std::abs(s[i]) <= 1e-14 * s[0]);  // below the absolute accuracy
+  for (int i = 0; i + 1 < 6; ++i) CHECK(s[i] >= s[i + 1]);
+}
