@@ -1,11 +1,11 @@
 #include "hexapod/constraints.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <sstream>
 
 #include "constraint_checks.hpp"
 #include "number_text.hpp"
+#include "singular_values.hpp"
 #include "hexapod/errors.hpp"
 
 namespace hexapod {
@@ -134,8 +134,11 @@ void validate_anchors(const Anchors& anchors, const char* name) {
       throw InvalidGeometry(msg.str());
     }
   }
-  const Eigen::Matrix<double, 3, kNumLegs> centred = anchors.colwise() - anchors.rowwise().mean();
-  const Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix<double, 3, kNumLegs>>(centred).singularValues();
+  // The spread's singular values: those of the 6x3 relative^T, padded with zero columns to the 6x6
+  // the project's SVD takes (an Eigen JacobiSVD of a fixed 3x6 took g++ minutes to compile).
+  Matrix6d padded = Matrix6d::Zero();
+  padded.leftCols<3>() = relative.transpose();
+  const Vector6d sv = detail::singular_values(padded);
   if (!(sv[1] > 1e-9 * sv[0])) {
     throw InvalidGeometry(std::string(name) + ": the anchors are collinear or coincident (they must span a plane)");
   }

@@ -1,7 +1,6 @@
 #include "hexapod/calibration/calibrate.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

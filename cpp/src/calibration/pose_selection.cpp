@@ -1,11 +1,11 @@
 #include "hexapod/calibration/pose_selection.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/SVD>
 #include <cmath>
 #include <random>
 
 #include "calibration/parametrisation.hpp"
+#include "calibration/rank.hpp"
 #include "hexapod/errors.hpp"
 
 namespace hexapod {
@@ -72,7 +72,7 @@ CalibrationDesign design_of(const std::vector<MatrixXd>& blocks, const std::vect
   for (std::size_t k = 0; k < indices.size(); ++k) J.middleRows<6>(6 * static_cast<int>(k)) = blocks[indices[k]];
   CalibrationDesign d;
   d.indices = indices;
-  d.singular_values = Eigen::BDCSVD<MatrixXd>(J).singularValues();
+  d.singular_values = detail::singular_values_of(J);
   const double largest = d.singular_values[0];
   d.sigma_min = d.singular_values.size() == n ? d.singular_values[n - 1] : 0.0;
   d.identifiable = d.sigma_min > tolerance * largest;

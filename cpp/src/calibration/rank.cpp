@@ -56,9 +56,11 @@ std::string combination_text(const Eigen::VectorXd& v, const std::vector<std::st
   return text;
 }
 
+Eigen::VectorXd singular_values_of(const Eigen::MatrixXd& J) { return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues(); }
+
 RankReport rank_report(const Eigen::MatrixXd& J, double tolerance, const std::vector<std::string>& names) {
   RankReport report;
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
   report.singular_values = svd.singularValues();
   report.V = svd.matrixV();
   const int n = static_cast<int>(J.cols());

@@ -16,6 +16,11 @@ struct RankReport {
   int rank = 0;
 };
 
+/// The singular values of J, descending. The calibration code's one SVD class, JacobiSVD (accurate;
+/// J is tall and thin, so its QR preconditioner does most of the work): Eigen's BDCSVD took g++ and
+/// clang about a minute per translation unit to compile, in each of the three CI builds.
+Eigen::VectorXd singular_values_of(const Eigen::MatrixXd& J);
+
 /// Singular values below tolerance * the largest (or a zero Jacobian) count as rank defects.
 RankReport rank_report(const Eigen::MatrixXd& J, double tolerance, const std::vector<std::string>& names);
 
