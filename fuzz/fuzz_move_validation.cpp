@@ -41,7 +41,7 @@ bool is_defined(MoveLimit r) { return static_cast<int>(r) >= 0 && static_cast<in
 
 // The documented rules for MoveOptions (move_validation.hpp), written independently of the code.
 bool options_valid(const MoveOptions& o) {
-  return o.pivot.allFinite() && std::isfinite(o.min_sigma) && o.min_sigma >= 0.0 && std::isfinite(o.tolerance) &&
+  return o.pivot.allFinite() && o.pivot.cwiseAbs().maxCoeff() <= kMaxCoordinate && std::isfinite(o.min_sigma) && o.min_sigma >= 0.0 && std::isfinite(o.tolerance) &&
          o.tolerance > 0.0 && o.max_evaluations >= 2 && !std::isnan(o.characteristic_length) &&
          !o.workspace_min.array().isNaN().any() && !o.workspace_max.array().isNaN().any() &&
          (o.workspace_min.array() <= o.workspace_max.array()).all();

@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # Short seeded fuzz runs (the second half of scripts/sanitize.sh; also runnable on its own):
-# builds the libFuzzer targets (clang + ASan + UBSan, build/fuzz), then runs every target for
-# HEXAPOD_FUZZ_SECONDS (default 5) with -seed=1 from its committed corpus, and the atheris target
-# for the geometry-file loader against the dev module. See docs/reliability.md.
-# libFuzzer's budget is wall time, so each target needs a whole core: HEXAPOD_JOBS targets at a time
-# (default: the core count), and none while the file HEXAPOD_FUZZ_AFTER exists (sanitize.sh keeps
-# it while its sanitizer build and tests run: the fuzz build goes next to them, the runs after).
+# builds the libFuzzer targets (clang + ASan + UBSan, build/fuzz), then runs every target with
+# -seed=1 over its committed corpus plus a fixed number of new inputs (fuzz/budget, times
+# HEXAPOD_FUZZ_SCALE, default 1; 0 skips), and the atheris target for the geometry-file loader
+# against the dev module. See docs/reliability.md. HEXAPOD_JOBS targets at a time (default: the
+# core count), and none while the file HEXAPOD_FUZZ_AFTER exists (sanitize.sh keeps it while its
+# sanitizer build and tests run: the fuzz build goes next to them, the runs after).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
 ensure_venv
 FUZZ_BUILD="${HEXAPOD_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}"
-FUZZ_SECONDS="${HEXAPOD_FUZZ_SECONDS:-5}"
+FUZZ_SCALE="${HEXAPOD_FUZZ_SCALE:-1}"
+# A safety cap only (a run that reaches it is no longer deterministic, and says so): the budgets
+# take about 5 s each.
+FUZZ_CAP_SECONDS=120
 JOBS="${HEXAPOD_JOBS:-$(nproc)}"
 export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
@@ -34,14 +37,23 @@ fuzz_one() {
   shift
   local work="$FUZZ_BUILD/corpus/$name" log="$FUZZ_BUILD/$name.log"
   mkdir -p "$work"
-  if ! (cd "$ROOT" && "$@" -seed=1 -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
+  local mutations seeds runs
+  mutations="$(awk -v t="$name" '$1 == t { print $2 }' "$ROOT/fuzz/budget")"
+  mutations="$(awk -v m="${mutations:-1000}" -v f="$FUZZ_SCALE" 'BEGIN { printf "%d", m * f }')"
+  seeds="$(find "$work" "$ROOT/fuzz/corpus/$name" -type f 2>/dev/null | wc -l)"
+  runs=$((seeds + mutations))
+  if ! (cd "$ROOT" && "$@" -seed=1 -runs="$runs" -max_total_time="$FUZZ_CAP_SECONDS" -timeout=10 -rss_limit_mb=2048 \
           -print_final_stats=1 -artifact_prefix="$FUZZ_BUILD/crash-$name-" "$work" "$ROOT/fuzz/corpus/$name") \
        >"$log" 2>&1; then
     tail -40 "$log"
     echo "fuzz target $name FAILED (log: $log; reproduce: $* $FUZZ_BUILD/crash-$name-*)"
     return 1
   fi
-  echo "fuzz_$name: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*') inputs, no failure"
+  local executed
+  executed="$(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*')"
+  echo "fuzz_$name: $executed inputs ($seeds seeds + $mutations new), no failure"
+  # libFuzzer counts the seed replay; fewer than asked means the wall-time cap stopped it.
+  [ "${executed:-0}" -ge "$runs" ] || echo "  note: stopped by the ${FUZZ_CAP_SECONDS} s cap before $runs inputs (this run is not deterministic)"
 }
 
 declare -A running=()  # pid -> target name
@@ -65,7 +77,7 @@ if [ -n "${HEXAPOD_FUZZ_AFTER:-}" ]; then
   echo "== fuzz build done; the runs wait for the sanitized tests"
   while [ -e "$HEXAPOD_FUZZ_AFTER" ]; do sleep 1; done
 fi
-echo "== short fuzz runs (${FUZZ_SECONDS}s per target, seed 1, up to $JOBS at a time)"
+echo "== short fuzz runs (seed 1, the seeds + fuzz/budget x $FUZZ_SCALE new inputs per target, up to $JOBS at a time)"
 for target in "$FUZZ_BUILD"/fuzz/fuzz_*; do
   name="$(basename "$target")"
   launch "${name#fuzz_}" "$target"

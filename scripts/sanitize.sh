@@ -4,20 +4,20 @@
 #     AddressSanitizer + UndefinedBehaviorSanitizer (g++, build/asan), any report aborts;
 #  2. scripts/fuzz.sh in the background: a short seeded run of every libFuzzer target (clang,
 #     build/fuzz) from its committed corpus, and the atheris target.
-# Knobs: HEXAPOD_FUZZ_SECONDS (per target, default 5; 0 skips fuzzing), HEXAPOD_SANITIZE_PYTHON=0
+# Knobs: HEXAPOD_FUZZ_SCALE (multiplies the fuzz budgets of fuzz/budget, default 1; 0 skips fuzzing), HEXAPOD_SANITIZE_PYTHON=0
 # skips the Python part, HEXAPOD_JOBS sets the build (and fuzz) parallelism. See docs/reliability.md.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
 ensure_venv
 ASAN_BUILD="${HEXAPOD_ASAN_BUILD_DIR:-$ROOT/build/asan}"
 FUZZ_BUILD="${HEXAPOD_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}"
-FUZZ_SECONDS="${HEXAPOD_FUZZ_SECONDS:-5}"
+FUZZ_SCALE="${HEXAPOD_FUZZ_SCALE:-1}"
 JOBS="${HEXAPOD_JOBS:-$(nproc)}"
 export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 start=$(date +%s)
 
-if [ "$FUZZ_SECONDS" != 0 ]; then
+if [ "$FUZZ_SCALE" != 0 ]; then
   # The fuzz build does not need the sanitizer build: it runs next to it (and to the dev tests and
   # the sanitized tests), so that no core idles while single-process steps run. The fuzz runs wait
   # until the sanitized tests are done: libFuzzer's budget is wall time, a target needs a whole core
@@ -78,7 +78,7 @@ if [ -n "${pytest_pid:-}" ]; then
   await_step pytest_pid "$pytest_log" "sanitized pytest"
 fi
 
-if [ "$FUZZ_SECONDS" != 0 ]; then
+if [ "$FUZZ_SCALE" != 0 ]; then
   rm -f "$share"  # the fuzz runs may start
   echo "== waiting for the fuzz step"
   await_step fuzz_pid "$fuzz_log" "fuzz step"

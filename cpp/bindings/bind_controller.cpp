@@ -56,6 +56,8 @@ MoveOptions move_options(const OptionalArrayLike& pivot, double min_sigma, const
                          int max_evaluations) {
   MoveOptions o;
   if (!pivot.is_none()) o.pivot = finite_vector3(pivot, "pivot");
+  if (!(o.pivot.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+    throw InvalidArgument("pivot coordinates must be at most 1e100 in magnitude");
   if (!(min_sigma >= 0.0) || !std::isfinite(min_sigma))
     throw InvalidArgument("min_sigma must be finite and >= 0 (got " + std::to_string(min_sigma) + ")");
   o.min_sigma = min_sigma;

@@ -64,7 +64,8 @@ using detail::Slot;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool options_valid(const MoveOptions& o) noexcept {
-  return o.pivot.allFinite() && std::isfinite(o.min_sigma) && o.min_sigma >= 0.0 && std::isfinite(o.tolerance) &&
+  // The pivot within the accepted coordinate range (1e100): beyond it, the pivot's path overflows.
+  return o.pivot.allFinite() && o.pivot.cwiseAbs().maxCoeff() <= kMaxCoordinate && std::isfinite(o.min_sigma) && o.min_sigma >= 0.0 && std::isfinite(o.tolerance) &&
          o.tolerance > 0.0 && o.max_evaluations >= 2 && !std::isnan(o.characteristic_length) &&
          !(o.workspace_min.array().isNaN().any()) && !(o.workspace_max.array().isNaN().any()) &&
          (o.workspace_min.array() <= o.workspace_max.array()).all();

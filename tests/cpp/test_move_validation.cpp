@@ -8,6 +8,7 @@
 #include <random>
 
 #include "controller_test_util.hpp"
+#include "hexapod/axis_limits.hpp"
 #include "hexapod/frames.hpp"
 #include "hexapod/metrics.hpp"
 #include "constraint_checks.hpp"
@@ -341,6 +342,12 @@ TEST_CASE("bad inputs and the evaluation cap") {
   options.workspace_min.x() = 1.0;
   options.workspace_max.x() = 0.0;
   CHECK(validate_move(model, home, home, options).status == Status::InvalidInput);
+  // A pivot beyond the coordinate range (its path would overflow): invalid, also for axis_limits
+  // (found by fuzz_move_validation).
+  options = MoveOptions{};
+  options.pivot.y() = 8.5e297;
+  CHECK(validate_move(model, home, home, options).status == Status::InvalidInput);
+  CHECK(axis_limits(model, home, options).status == Status::InvalidInput);
   // The start infeasible: violation at s = 0.
   Pose low = home;
   low.translation.z() = 1.0;

@@ -56,6 +56,7 @@ def test_validate_move_pivot_and_options(stewart):
 @pytest.mark.parametrize("kwargs, message", [
     ({"pivot": [0, 0]}, "pivot"),
     ({"pivot": [0, 0, np.nan]}, "pivot"),
+    ({"pivot": [0, 8.5e297, 0]}, "pivot"),
     ({"min_sigma": -1.0}, "min_sigma"),
     ({"tolerance": 0.0}, "tolerance"),
     ({"max_evaluations": 1}, "max_evaluations"),

@@ -50,6 +50,7 @@ const char* to_string(MoveLimit limit) noexcept;
 
 struct MoveOptions {
   /// Centre of rotation in the platform (pose) frame; Frames::pivot_in_platform() converts from the tool frame.
+  /// Finite, each coordinate at most kMaxCoordinate (1e100) in magnitude, else InvalidInput.
   Vector3d pivot = Vector3d::Zero();
   /// Least admissible sigma_min of the Jacobian (rotational columns divided by characteristic_length,
   /// as kinematic_metrics()); 0 switches the check off.
