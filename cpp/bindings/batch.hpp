@@ -5,6 +5,7 @@
 
 #include "convert.hpp"
 #include "interrupt.hpp"
+#include "metrics_result.hpp"
 #include "hexapod/constraints.hpp"
 #include "hexapod/metrics.hpp"
 
@@ -80,9 +81,9 @@ py::array_t<double> batch_inverse_kinematics(const Model& model, const py::handl
       false, "inverse_kinematics");
 }
 
-/// Metrics at poses: KinematicMetrics for one pose, a KinematicMetricsBatch (same fields, arrays) for a batch.
+/// Metrics at poses: a KinematicMetrics of floats for one pose, of arrays with N rows for a batch.
 template <class Model>
-py::object batch_metrics(const Model& model, const py::handle& poses, py::object characteristic_length) {
+MetricsResult batch_metrics(const Model& model, const py::handle& poses, py::object characteristic_length) {
   double length = model.characteristic_length();
   if (!characteristic_length.is_none()) {
     try {
@@ -111,7 +112,7 @@ py::object batch_metrics(const Model& model, const py::handle& poses, py::object
     const double* v = values.data();
     m.singular_values = Eigen::Map<const Vector6d>(v);
     m.condition_number = v[6], m.sigma_min = v[7], m.sigma_max = v[8], m.manipulability = v[9];
-    return py::cast(m);
+    return metrics_result(m);
   }
   const auto all = values.unchecked<2>();
   const py::ssize_t n = shape_probe.count;
@@ -121,8 +122,7 @@ py::object batch_metrics(const Model& model, const py::handle& poses, py::object
     kappa.mutable_at(k) = all(k, 6), smin.mutable_at(k) = all(k, 7), smax.mutable_at(k) = all(k, 8),
     manip.mutable_at(k) = all(k, 9);
   }
-  // One result with KinematicMetrics' attribute names (arrays) for a batch: hexapod.metrics_batch.
-  return py::module_::import("hexapod.metrics_batch").attr("KinematicMetricsBatch")(sv, kappa, smin, smax, manip);
+  return metrics_result(sv, kappa, smin, smax, manip);
 }
 
 /// check_constraints at poses: a Constraint for one pose, an int array of Constraint codes for a batch.

@@ -123,7 +123,7 @@ void bind_fk(py::module_& m) {
 
   py::class_<FkResult> result(m, "FkResult", "Answer of a forward-kinematics solve; check status before using pose.");
   result.def_property_readonly("pose", [](const FkResult& r) { return pose_to_array(r.T_base_platform); })
-      .def_readonly("status", &FkResult::status)
+      .def_property_readonly("status", [](const FkResult& r) { return StatusMember(enum_member(r.status)); })
       .def_readonly("iterations", &FkResult::iterations)
       .def_readonly("evaluations", &FkResult::evaluations)
       .def_readonly("residual_norm", &FkResult::residual_norm)

@@ -4,6 +4,7 @@
 #include "convert.hpp"
 #include "hexapod/constraints.hpp"
 #include "hexapod/metrics.hpp"
+#include "metrics_result.hpp"
 #include "value_class.hpp"
 
 namespace hexapod::bindings {
@@ -27,31 +28,9 @@ JointLimits joint_limits_from(double base_half_angle, double platform_half_angle
 }  // namespace
 
 void bind_metrics(py::module_& m) {
-  py::class_<KinematicMetrics> metrics(m, "KinematicMetrics", "Singular-value measures of a Jacobian (paper eqs. 9-11).");
-  metrics.def_property_readonly("singular_values", [](const KinematicMetrics& k) { return legs_to_array(k.singular_values); })
-      .def_readonly("condition_number", &KinematicMetrics::condition_number)
-      .def_readonly("sigma_min", &KinematicMetrics::sigma_min)
-      .def_readonly("sigma_max", &KinematicMetrics::sigma_max)
-      .def_readonly("manipulability", &KinematicMetrics::manipulability)
-      .def(py::pickle(
-          [](const KinematicMetrics& k) {
-            return py::dict(py::arg("singular_values") = legs_to_array(k.singular_values),
-                            py::arg("condition_number") = k.condition_number, py::arg("sigma_min") = k.sigma_min,
-                            py::arg("sigma_max") = k.sigma_max, py::arg("manipulability") = k.manipulability);
-          },
-          [](const py::dict& d) {
-            KinematicMetrics k;
-            k.singular_values = legs_from_object(d["singular_values"], "singular_values");
-            k.condition_number = d["condition_number"].cast<double>();
-            k.sigma_min = d["sigma_min"].cast<double>();
-            k.sigma_max = d["sigma_max"].cast<double>();
-            k.manipulability = d["manipulability"].cast<double>();
-            return k;
-          }));
-  def_copy(metrics);
-  def_repr(metrics, {"condition_number", "sigma_min", "sigma_max", "manipulability", "singular_values"});
+  bind_metrics_result(m);  // KinematicMetrics: one pose or N poses (metrics_result.hpp)
 
-  m.def("kinematic_metrics", [](const ArrayLike& J, double characteristic_length) -> py::object {
+  m.def("kinematic_metrics", [](const ArrayLike& J, double characteristic_length) {
         if (!(characteristic_length > 0.0) || !std::isfinite(characteristic_length))
           throw InvalidArgument("characteristic_length must be finite and > 0 (got " + std::to_string(characteristic_length) + ")");
         const Array a = as_array(J, "jacobian");
@@ -61,7 +40,7 @@ void bind_metrics(py::module_& m) {
         if (single) {
           const Matrix6d M = matrix6_from_array(a.data());
           if (!M.allFinite()) throw InvalidArgument("jacobian: must be finite");
-          return py::cast(kinematic_metrics(M, characteristic_length));
+          return metrics_result(kinematic_metrics(M, characteristic_length));
         }
         const py::ssize_t n = a.shape(0);
         py::array_t<double> sv({n, py::ssize_t(6)}), kappa(n), smin(n), smax(n), manip(n);
@@ -74,10 +53,9 @@ void bind_metrics(py::module_& m) {
             smax.mutable_data()[k] = r.sigma_max, manip.mutable_data()[k] = r.manipulability;
           }
         }
-        // One result with KinematicMetrics' attribute names (arrays) for a batch: hexapod.metrics_batch.
-        return py::module_::import("hexapod.metrics_batch").attr("KinematicMetricsBatch")(sv, kappa, smin, smax, manip);
+        return metrics_result(sv, kappa, smin, smax, manip);
       }, py::arg("jacobian"), py::arg("characteristic_length") = 1.0,
-      "Metrics of a (6,6) Jacobian, or a KinematicMetricsBatch (the same fields as arrays) for (N,6,6). The rotational columns are divided by\n"
+      "KinematicMetrics of a (6,6) Jacobian (fields: floats), or of (N,6,6) Jacobians (fields: arrays with N rows). The rotational columns are divided by\n"
       "characteristic_length first (1.0 = raw Jacobian); non-finite rows of a batch give NaN.");
 
   py::class_<JointLimits> limits(m, "JointLimits", "Joint cones (half-angles in radians, axes (6,3)) and strut diameter.");

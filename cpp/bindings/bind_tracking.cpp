@@ -165,7 +165,7 @@ void bind_tracking(py::module_& m) {
   result.def_property_readonly("T_base_platform", [](const TrackResult& r) { return pose_to_array(r.T_base_platform); })
       .def_property_readonly("pose", [](const TrackResult& r) { return pose_to_array(r.T_base_platform); })
       .def_property_readonly("prediction", [](const TrackResult& r) { return pose_to_array(r.prediction); })
-      .def_readonly("status", &TrackResult::status)
+      .def_property_readonly("status", [](const TrackResult& r) { return TrackStatusMember(enum_member(r.status)); })
       .def_readonly("iterations", &TrackResult::iterations)
       .def_readonly("solves", &TrackResult::solves)
       .def_readonly("candidates", &TrackResult::candidates)

@@ -8,6 +8,12 @@ namespace hexapod::bindings {
 
 Array as_array(const py::handle& object, const char* name) {
   if (object.is_none()) throw InvalidArgument(std::string(name) + ": expected an array of numbers, got None");
+  // An aligned, C-contiguous float64 array is used as it is (PyArray_FromAny costs ~0.2 us a call
+  // even when it has nothing to convert: the per-call overhead of fk.solve and tracker.update).
+  // Exactly ndarray: a subclass is converted to a base-class array as before.
+  if (Py_TYPE(object.ptr()) == py::detail::npy_api::get().PyArray_Type_ && Array::check_(object) &&
+      py::detail::check_flags(object.ptr(), py::detail::npy_api::NPY_ARRAY_ALIGNED_))
+    return py::reinterpret_borrow<Array>(object);
   // Complex input would be cast to its real part (numpy only warns): refuse it instead.
   if (py::isinstance<py::array>(object) && py::reinterpret_borrow<py::array>(object).dtype().kind() == 'c')
     throw InvalidArgument(std::string(name) + ": expected real numbers, got a complex array");

@@ -106,6 +106,21 @@ T cast_argument(const py::handle& object, const char* name, const char* expected
   }
 }
 
+/// The Python member of a native enum's `value`, looked up in the class's _value2member_map_
+/// (fetched once per enum type): ~30 ns, where py::cast calls the Enum class (~400 ns, a visible
+/// share of reading result.status after a 1 us solve). Falls back to py::cast.
+template <class E>
+py::object enum_member(E value) {
+  PYBIND11_CONSTINIT static py::gil_safe_call_once_and_store<py::object> storage;
+  const py::object& members =
+      storage.call_once_and_store_result([value] { return py::type::handle_of(py::cast(value)).attr("_value2member_map_"); })
+          .get_stored();
+  const py::int_ key(static_cast<long>(value));
+  if (PyObject* member = PyDict_GetItemWithError(members.ptr(), key.ptr())) return py::reinterpret_borrow<py::object>(member);
+  PyErr_Clear();
+  return py::cast(value);
+}
+
 }  // namespace hexapod::bindings
 
 /// HEXAPOD_TYPED_OBJECT(Class, "hint"): a py::object argument or result that the binding checks
@@ -131,3 +146,6 @@ HEXAPOD_TYPED_OBJECT(OptionalArrayLike, "numpy.typing.ArrayLike | None")
 HEXAPOD_TYPED_OBJECT(OptionalFloat, "float | None")
 /// FkOptions or None, checked by the binding (a wrong type raises TypeError naming the argument).
 HEXAPOD_TYPED_OBJECT(OptionalFkOptions, "hexapod._core.FkOptions | None")
+/// Members of the result enums as enum_member() returns them, typed for the signatures and stubs.
+HEXAPOD_TYPED_OBJECT(StatusMember, "hexapod._core.Status")
+HEXAPOD_TYPED_OBJECT(TrackStatusMember, "hexapod._core.TrackStatus")

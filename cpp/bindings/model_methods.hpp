@@ -22,7 +22,7 @@ void add_pose_methods(PyClass& cls, const char* ik_doc) {
              return batch_metrics(m, poses, length);
            },
            py::arg("poses"), py::arg("characteristic_length") = py::none(),
-           "KinematicMetrics of the Jacobian at one pose, or a KinematicMetricsBatch (the same fields as arrays) for N poses. The rotational\n"
+           "KinematicMetrics of the Jacobian at one pose (fields: floats), or at N poses (fields: arrays with N rows). The rotational\n"
            "columns are divided by characteristic_length (default: the platform's characteristic_length).")
       .def("check_constraints",
            [](const Model& m, const ArrayLike& poses) { return batch_constraints(m, poses); },

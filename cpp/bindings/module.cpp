@@ -24,6 +24,8 @@ void bind_calibration(py::module_& m);
 
 void bind_controller(py::module_& m);  // issue 16
 
+void bind_timing(py::module_& m);  // issue 15: the C++ side of bench/bench_python_calls.py
+
 void add_text_signatures(py::module_& m);
 }  // namespace hexapod::bindings
 
@@ -64,6 +66,8 @@ PYBIND11_MODULE(_core, m) {
   bind_calibration(m);  // after bind_stewart / bind_guideway: adds length_offsets to both
 
   bind_controller(m);  // issue 16: frames, validate_move, axis_limits, velocities/statics
+
+  bind_timing(m);  // issue 15: _time_fk_solves, _time_tracker_updates (benchmark helpers)
 
   // Keep last: every function bound above gets a __text_signature__ (inspect.signature works).
   // scripts/stubs.py switches it off: pybind11-stubgen would read the untyped text signatures

@@ -5,6 +5,7 @@ ergonomics: pose helpers (4x4 numpy matrices, scipy rotations), presets, file I/
 experiment runners. Poses are 4x4 homogeneous matrices T_base_tool; angles are radians.
 """
 
+import threading
 import weakref
 
 # poses and rotations (pose.hpp)
@@ -94,7 +95,7 @@ from .poses import (  # noqa: F401
     rpy_from_pose,
     scipy_rotation,
 )
-from .metrics_batch import KinematicMetricsBatch  # noqa: F401  (metrics of N poses)
+from .metrics_batch import KinematicMetricsBatch  # noqa: F401  (deprecated alias of KinematicMetrics)
 
 from ._core import (  # noqa: F401  (controller features, docs/controller.md)
     AxisLimits,
@@ -118,26 +119,41 @@ from ._core import (  # noqa: F401  (controller features, docs/controller.md)
 from .presets import PRESETS, preset  # noqa: F401
 
 
-# model -> its FK solver: building one costs ~100 us, a solve a few us. Models are immutable and the
-# solver keeps no reference to its model, so an entry lives exactly as long as its model.
+# model -> its FK solver: building one costs ~100 us, a solve a few us. Models are immutable (no
+# setter; __init__ / __setstate__ on a built model do not change it) and the solver keeps no reference
+# to its model, so an entry is valid exactly as long as its model lives, and dies with it. Lookups are
+# one dict read under the GIL; the lock makes a miss build and store one solver per model even when
+# threads race (and keeps the dict consistent without a GIL).
 _fk_solvers = weakref.WeakKeyDictionary()
+_fk_solvers_lock = threading.RLock()  # re-entrant: a finalizer run by the GC during a build may call in
 
 
-def forward_kinematics(model, lengths, initial_guess, options=None):
-    """Forward kinematics of one length set. The solver of each model is built on the first call and
-    kept while the model lives, so a repeated call costs about one ForwardKinematics.solve."""
+def _fk_solver(model):
     try:
         solver = _fk_solvers.get(model)
     except TypeError:  # not weak-referenceable or not hashable: no cache
+        return GuidewayForwardKinematics(model) if isinstance(model, GuidewayHexapod) else ForwardKinematics(model)
+    if solver is None:
+        with _fk_solvers_lock:
+            solver = _fk_solvers.get(model)
+            if solver is None:
+                solver = (GuidewayForwardKinematics(model) if isinstance(model, GuidewayHexapod)
+                          else ForwardKinematics(model))
+                _fk_solvers[model] = solver
+    return solver
+
+
+def forward_kinematics(model, lengths, initial_guess, options=None):
+    """Forward kinematics of one length set (slider parameters for a GuidewayHexapod). The solver of
+    each model is built on the first call and kept while the model lives (thread-safe), so a repeated
+    call costs about one ForwardKinematics.solve."""
+    try:
+        solver = _fk_solvers.get(model)
+    except TypeError:  # not weak-referenceable or not hashable: _fk_solver builds one, uncached
         solver = None
     if solver is None:
-        solver = GuidewayForwardKinematics(model) if isinstance(model, GuidewayHexapod) else ForwardKinematics(model)
-        try:
-            _fk_solvers[model] = solver
-        except TypeError:
-            pass
+        solver = _fk_solver(model)
     return solver.solve(lengths, initial_guess, options)
-
 
 
 # kinematic calibration (docs/calibration.md)

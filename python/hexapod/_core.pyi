@@ -50,33 +50,66 @@ class Constraint(enum.IntEnum):
         ...
 class KinematicMetrics:
     """
-    Singular-value measures of a Jacobian (paper eqs. 9-11).
+    Singular-value measures of a Jacobian (paper eqs. 9-11), of one pose or of N poses: for one pose the
+    fields are floats and singular_values (6,); for N poses each field has N rows ((N,), (N, 6)). shape is
+    () or (N,); a batch indexes like an array (m[k]: pose k, m[mask] / m[a:b]: a batch) and len() counts its
+    poses; m["sigma_min"] reads a field, iteration and keys() give the field names (dict(m) works).
+    NaN where a pose has no answer.
     """
     def __copy__(self) -> KinematicMetrics:
         ...
     def __deepcopy__(self, memo: dict) -> KinematicMetrics:
         ...
+    def __getitem__(self, key: str | int | slice | numpy.typing.ArrayLike) -> typing.Any:
+        """
+        m["sigma_min"]: a field; m[k], m[mask], m[a:b]: pose k's metrics or a batch
+        """
     def __getstate__(self) -> dict:
+        ...
+    def __init__(self, singular_values: numpy.typing.ArrayLike, condition_number: numpy.typing.ArrayLike, sigma_min: numpy.typing.ArrayLike, sigma_max: numpy.typing.ArrayLike, manipulability: numpy.typing.ArrayLike) -> None:
+        """
+        The fields of one pose (numbers, singular_values (6,)) or of N poses (arrays (N,), (N, 6)).
+        """
+    def __iter__(self) -> collections.abc.Iterator[str]:
+        """
+        The field names, as the former dict result (pandas-like: len() counts poses, m[k] is pose k)
+        """
+    def __len__(self) -> int:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def keys(self) -> list[str]:
+        """
+        The field names (dict(m) and **m work, as for the former dict result)
+        """
     @property
-    def condition_number(self) -> float:
+    def condition_number(self) -> typing.Any:
+        """
+        sigma_max / sigma_min
+        """
+    @property
+    def manipulability(self) -> typing.Any:
+        """
+        |det J|
+        """
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """
+        () for one pose, (N,) for N poses
+        """
+    @property
+    def sigma_max(self) -> typing.Any:
         ...
     @property
-    def manipulability(self) -> float:
-        ...
-    @property
-    def sigma_max(self) -> float:
-        ...
-    @property
-    def sigma_min(self) -> float:
+    def sigma_min(self) -> typing.Any:
         ...
     @property
     def singular_values(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        descending: (6,) for one pose, (N, 6) for N
+        """
 class JointLimits:
     """
     Joint cones (half-angles in radians, axes (6,3)) and strut diameter.
@@ -158,9 +191,9 @@ class StewartPlatform:
         """
         Jacobian (6,6) at one pose, (N,6,6) for N poses (NaN where singular). Twist (v, w) in the base frame.
         """
-    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> typing.Any:
+    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> KinematicMetrics:
         """
-        KinematicMetrics of the Jacobian at one pose, or a KinematicMetricsBatch (the same fields as arrays) for N poses. The rotational
+        KinematicMetrics of the Jacobian at one pose (fields: floats), or at N poses (fields: arrays with N rows). The rotational
         columns are divided by characteristic_length (default: the platform's characteristic_length).
         """
     def reachable(self, poses: numpy.typing.ArrayLike) -> typing.Any:
@@ -266,9 +299,9 @@ class GuidewayHexapod:
         """
         Jacobian (6,6) at one pose, (N,6,6) for N poses (NaN where singular). Twist (v, w) in the base frame.
         """
-    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> typing.Any:
+    def metrics(self, poses: numpy.typing.ArrayLike, characteristic_length: float | None = None) -> KinematicMetrics:
         """
-        KinematicMetrics of the Jacobian at one pose, or a KinematicMetricsBatch (the same fields as arrays) for N poses. The rotational
+        KinematicMetrics of the Jacobian at one pose (fields: floats), or at N poses (fields: arrays with N rows). The rotational
         columns are divided by characteristic_length (default: the platform's characteristic_length).
         """
     def reachable(self, poses: numpy.typing.ArrayLike) -> typing.Any:
@@ -1681,6 +1714,14 @@ class TrajectoryPeaks:
     @property
     def status(self) -> Status:
         ...
+def _time_fk_solves(fk: ForwardKinematics, lengths: numpy.typing.ArrayLike, initial_guess: numpy.typing.ArrayLike) -> float:
+    """
+    Benchmark helper: ns per ForwardKinematics::solve over the rows of lengths (N, 6), in C++.
+    """
+def _time_tracker_updates(tracker: StewartTracker, lengths: numpy.typing.ArrayLike) -> float:
+    """
+    Benchmark helper: ns per StewartTracker::update over the rows of lengths (N, 6), on a copy of tracker.
+    """
 def axis_limits(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000) -> numpy.typing.NDArray[numpy.float64]:
     """
     (6, 2) array of [min, max] displacement (0 inside) along x, y, z of the base (the pivot translated) and
@@ -1739,9 +1780,9 @@ def industrial_hexapod() -> StewartPlatform:
     """
     The semi-regular planar industrial hexapod (home z = 0.5).
     """
-def kinematic_metrics(jacobian: numpy.typing.ArrayLike, characteristic_length: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> typing.Any:
+def kinematic_metrics(jacobian: numpy.typing.ArrayLike, characteristic_length: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> KinematicMetrics:
     """
-    Metrics of a (6,6) Jacobian, or a KinematicMetricsBatch (the same fields as arrays) for (N,6,6). The rotational columns are divided by
+    KinematicMetrics of a (6,6) Jacobian (fields: floats), or of (N,6,6) Jacobians (fields: arrays with N rows). The rotational columns are divided by
     characteristic_length first (1.0 = raw Jacobian); non-finite rows of a batch give NaN.
     """
 def leg_forces_from_wrench(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, wrench: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:

@@ -116,7 +116,7 @@ def test_metrics_of_n_poses_have_the_single_pose_attributes():
     assert set(dict(batch)) == {"singular_values", "condition_number", "sigma_min", "sigma_max", "manipulability"}
     J = platform.jacobian(poses)
     assert isinstance(hx.kinematic_metrics(J), hx.KinematicMetricsBatch)
-    assert "KinematicMetricsBatch(n=5" in repr(batch)
+    assert repr(batch).startswith("KinematicMetrics(shape=(5,), ")
 
 
 @pytest.mark.parametrize("bad", ["abc", None, [[1, 2], [3]]])
