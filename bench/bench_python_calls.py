@@ -4,9 +4,11 @@ Usage: python bench/bench_python_calls.py [ROUNDS=7] [N=1000]
 
 Industrial hexapod, N seeded poses (|x|, |y| <= 0.1, |z - 0.5| <= 0.1, each angle +-15 deg), FK cold
 from home. Each row alternates a Python loop over the N inputs with the C++ loop over the same inputs
-and objects (hexapod._core._time_fk_solves / _time_tracker_updates: a steady-clock loop in the
-extension, no Python in it), ROUNDS times; per-call figures are loop time / N, compared by their
-minima (the figure other load on a shared machine disturbs least), medians printed too.
+and objects (hexapod._core._time_fk_solves / _time_tracker_updates: a loop in the extension, no
+Python in it), ROUNDS times. Both sides read the thread CPU clock (time.thread_time_ns,
+CLOCK_THREAD_CPUTIME_ID): on a shared machine wall time counts the preemptions (2-4x here under
+load), CPU time what a call costs. Per-call figures are loop time / N, compared by their minima,
+medians printed too.
 """
 
 import copy
@@ -20,10 +22,10 @@ from hexapod import _core
 
 
 def python_ns_per_call(call, rows) -> float:
-    start = time.perf_counter_ns()
+    start = time.thread_time_ns()
     for row in rows:
         call(row)
-    return (time.perf_counter_ns() - start) / len(rows)
+    return (time.thread_time_ns() - start) / len(rows)
 
 
 def measure(rounds, python_side, cpp_side):
@@ -84,9 +86,9 @@ def main(rounds: int = 7, n: int = 1000) -> None:
     builds = []
     for _ in range(rounds):
         fresh = hx.preset("industrial")
-        start = time.perf_counter_ns()
+        start = time.thread_time_ns()
         hx.forward_kinematics(fresh, rows[0], initial_guess=home)
-        builds.append(time.perf_counter_ns() - start)
+        builds.append(time.thread_time_ns() - start)
 
     print(f"N = {n}, {rounds} alternating rounds; per call, ns (ratio and difference of the minima)")
     for label, py, cpp in table:

@@ -1,9 +1,10 @@
 // The C++ side of the Python-call benchmarks (bench/bench_python_calls.py): the same calls as the
-// Python loop, on the same inputs and objects, timed in C++ in the same process. Not API (the names
+// Python loop, on the same inputs and objects, timed in C++ in the same process (thread CPU time, as
+// the Python side). Not API (the names
 // start with an underscore and are not in hexapod.__all__); no algorithm: a steady-clock loop.
 #include <pybind11/pybind11.h>
 
-#include <chrono>
+#include <time.h>
 
 #include "convert.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
@@ -19,13 +20,20 @@ Array timing_lengths_rows(const ArrayLike& object) {
   return a;
 }
 
-/// Nanoseconds per call of `call(k)` for k = 0..n-1 (the whole loop timed, divided by n).
+double thread_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+}
+
+/// Thread CPU nanoseconds per call of `call(k)` for k = 0..n-1 (the whole loop timed, divided by n):
+/// the CPU time a call costs, whatever else the shared machine runs (wall time counts preemption).
 template <class Call>
 double timing_ns_per_call(py::ssize_t n, Call call) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = thread_cpu_ns();
   for (py::ssize_t k = 0; k < n; ++k) call(k);
-  const auto t1 = std::chrono::steady_clock::now();
-  return n > 0 ? std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(n) : 0.0;
+  const double t1 = thread_cpu_ns();
+  return n > 0 ? (t1 - t0) / static_cast<double>(n) : 0.0;
 }
 
 /// Keeps the compiler from dropping a result it sees unused.
@@ -49,7 +57,7 @@ void bind_timing(py::module_& m) {
         });
       },
       py::arg("fk"), py::arg("lengths"), py::arg("initial_guess"),
-      "Benchmark helper: ns per ForwardKinematics::solve over the rows of lengths (N, 6), in C++.");
+      "Benchmark helper: thread CPU ns per ForwardKinematics::solve over the rows of lengths (N, 6), in C++.");
   m.def(
       "_time_tracker_updates",
       [](StewartTracker tracker, const ArrayLike& lengths) {  // a copy: the caller's tracker is not moved on
@@ -61,7 +69,7 @@ void bind_timing(py::module_& m) {
         });
       },
       py::arg("tracker"), py::arg("lengths"),
-      "Benchmark helper: ns per StewartTracker::update over the rows of lengths (N, 6), on a copy of tracker.");
+      "Benchmark helper: thread CPU ns per StewartTracker::update over the rows of lengths (N, 6), on a copy of tracker.");
 }
 
 }  // namespace hexapod::bindings
