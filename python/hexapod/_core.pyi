@@ -1716,11 +1716,11 @@ class TrajectoryPeaks:
         ...
 def _time_fk_solves(fk: ForwardKinematics, lengths: numpy.typing.ArrayLike, initial_guess: numpy.typing.ArrayLike) -> float:
     """
-    Benchmark helper: ns per ForwardKinematics::solve over the rows of lengths (N, 6), in C++.
+    Benchmark helper: thread CPU ns per ForwardKinematics::solve over the rows of lengths (N, 6), in C++.
     """
 def _time_tracker_updates(tracker: StewartTracker, lengths: numpy.typing.ArrayLike) -> float:
     """
-    Benchmark helper: ns per StewartTracker::update over the rows of lengths (N, 6), on a copy of tracker.
+    Benchmark helper: thread CPU ns per StewartTracker::update over the rows of lengths (N, 6), on a copy of tracker.
     """
 def axis_limits(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000) -> numpy.typing.NDArray[numpy.float64]:
     """
