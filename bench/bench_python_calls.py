@@ -37,7 +37,9 @@ def measure(rounds, python_side, cpp_side):
     return np.array(py), np.array(cpp)
 
 
-def main(rounds: int = 7, n: int = 1000) -> None:
+def measure_table(rounds: int = 7, n: int = 1000):
+    """[(label, python ns per call of each round, C++ ns per call of each round)], and the thread
+    CPU ns of each first forward_kinematics call of a new model."""
     model = hx.preset("industrial")
     rng = np.random.default_rng(2026)
     X = np.column_stack([rng.uniform(-0.1, 0.1, (n, 2)), 0.5 + rng.uniform(-0.1, 0.1, n),
@@ -89,7 +91,11 @@ def main(rounds: int = 7, n: int = 1000) -> None:
         start = time.thread_time_ns()
         hx.forward_kinematics(fresh, rows[0], initial_guess=home)
         builds.append(time.thread_time_ns() - start)
+    return table, np.array(builds)
 
+
+def main(rounds: int = 7, n: int = 1000) -> None:
+    table, builds = measure_table(rounds, n)
     print(f"N = {n}, {rounds} alternating rounds; per call, ns (ratio and difference of the minima)")
     for label, py, cpp in table:
         print(f"{label:52s} python min {py.min():8.1f} median {np.median(py):8.1f}   "
