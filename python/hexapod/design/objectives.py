@@ -36,8 +36,11 @@ from typing import Optional, Sequence, Tuple, Union
 import numpy as np
 
 from .._core import HexapodError
+from .checks import real
 
 __all__ = ["MEASURES", "Objective", "Constraint", "TaskSpace", "parse_constraint", "parse_task_space"]
+
+_MAX_COORDINATE = 1e100  # kMaxCoordinate of the C++ set-up checks
 
 #: Built-in measures and the sense that is better.
 MEASURES = {"volume": "max", "kappa": "min", "gci": "max", "sigma_min_worst": "max", "task_coverage": "max"}
@@ -82,8 +85,11 @@ class Constraint:
             if self.limit != "start":
                 raise HexapodError(f"constraint on {self.measure!r}: limit must be a number or 'start' "
                                    f"(got {self.limit!r})")
-        elif not math.isfinite(float(self.limit)):
-            raise HexapodError(f"constraint on {self.measure!r}: limit must be finite (got {self.limit!r})")
+        else:
+            limit = real(self.limit, f"constraint on {self.measure!r}: limit")
+            if not math.isfinite(limit):
+                raise HexapodError(f"constraint on {self.measure!r}: limit must be finite (got {limit!r})")
+            object.__setattr__(self, "limit", limit)
 
     def resolved(self, start_values: dict) -> "Constraint":
         if self.limit != "start":
@@ -117,6 +123,8 @@ class Constraint:
 
 def parse_constraint(text: str) -> Constraint:
     """``"kappa<=start"``, ``"volume>=12000"``, ``"task_coverage>=1"``."""
+    if not isinstance(text, str):
+        raise TypeError(f"a constraint must be a Constraint or text like 'kappa<=start' (got {type(text).__name__})")
     match = re.fullmatch(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*(<=|>=)\s*(\S+)\s*", text or "")
     if not match:
         raise HexapodError(f"--constraint must look like MEASURE<=VALUE or MEASURE>=VALUE, VALUE a number "
@@ -146,11 +154,22 @@ class TaskSpace:
     radius: float = 0.0
 
     def __post_init__(self):
-        values = [*self.lower, *self.upper, self.cone_deg, self.radius]
         if self.shape not in ("box", "cylinder"):
             raise HexapodError(f"task space shape must be 'box' or 'cylinder' (got {self.shape!r})")
-        if len(self.lower) != 3 or len(self.upper) != 3 or not all(math.isfinite(v) for v in values):
+        corners = []
+        for what in ("lower", "upper"):
+            corner = getattr(self, what)
+            if isinstance(corner, (str, bytes, dict)) or not hasattr(corner, "__len__") or len(corner) != 3:
+                raise HexapodError(f"task space: {what} must be 3 finite numbers (got {corner!r})")
+            corners.append(tuple(real(v, f"task space: {what}[{i}]") for i, v in enumerate(corner)))
+        cone, radius = real(self.cone_deg, "task space: cone_deg"), real(self.radius, "task space: radius")
+        if not all(math.isfinite(v) for v in (*corners[0], *corners[1], cone, radius)):
             raise HexapodError(f"task space: corners must be 3 finite numbers each (got {self.lower!r}, {self.upper!r})")
+        if not all(abs(v) <= _MAX_COORDINATE for v in (*corners[0], *corners[1], radius)):
+            raise HexapodError(f"task space: coordinates and radius must lie within +-1e100 (the largest accepted "
+                               f"coordinate; got {self.lower!r}, {self.upper!r}, radius {radius!r})")
+        for name, value in zip(("lower", "upper", "cone_deg", "radius"), (*corners, cone, radius)):
+            object.__setattr__(self, name, value)
         if any(u < lo for lo, u in zip(self.lower, self.upper)):
             raise HexapodError(f"task space: upper {self.upper!r} must not be below lower {self.lower!r}")
         if not 0 <= self.cone_deg < 90:
