@@ -9,8 +9,10 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <system_error>
 #include <thread>
 
@@ -53,7 +55,9 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
   WorkspaceProgress state;
   WorkspaceResult result;
   std::exception_ptr failure;
-  std::atomic<bool> finished{false};
+  std::mutex mutex;
+  std::condition_variable done;
+  bool finished = false;
   {
     py::gil_scoped_release release;
     auto run = [&] {
@@ -62,7 +66,9 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
       } catch (...) {
         failure = std::current_exception();
       }
+      const std::lock_guard<std::mutex> lock(mutex);
       finished = true;
+      done.notify_one();
     };
     std::thread runner;
     try {
@@ -71,11 +77,18 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
       run();
     }
     try {
-      while (!finished.load()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        py::gil_scoped_acquire acquire;
-        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-        if (callback) callback(state.done.load(), state.total.load());
+      // A short evaluation returns as soon as it is done (it slept 50 ms first: every call took at
+      // least 50 ms, found by fuzz_design_family); a long one reports progress and looks for Ctrl-C
+      // every 50 ms.
+      std::unique_lock<std::mutex> lock(mutex);
+      while (!done.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) {
+        lock.unlock();
+        {
+          py::gil_scoped_acquire acquire;
+          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+          if (callback) callback(state.done.load(), state.total.load());
+        }
+        lock.lock();
       }
     } catch (...) {
       state.cancel = true;  // Ctrl-C or an exception in the callback: stop the workers first
