@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Short seeded fuzz runs (the second half of scripts/sanitize.sh; also runnable on its own):
 # builds the libFuzzer targets (clang + ASan + UBSan, build/fuzz), then runs every target for
-# HEXAPOD_FUZZ_SECONDS (default 5) with -seed=1 from its committed corpus, and the atheris target
-# for the geometry-file loader against the dev module. See docs/reliability.md.
+# HEXAPOD_FUZZ_SECONDS (default 5) with -seed=1 from its committed corpus, and the atheris targets
+# (a fixed number of inputs each) against the sanitizer-built module if staged, else the dev module.
+# See docs/reliability.md.
 # libFuzzer's budget is wall time, so each target needs a whole core: HEXAPOD_JOBS targets at a time
 # (default: the core count), and none while the file HEXAPOD_FUZZ_AFTER exists (sanitize.sh keeps
 # it while its sanitizer build and tests run: the fuzz build goes next to them, the runs after).
@@ -70,15 +71,43 @@ for target in "$FUZZ_BUILD"/fuzz/fuzz_*; do
   name="$(basename "$target")"
   launch "${name#fuzz_}" "$target"
 done
-# Python fuzz target (atheris) for the geometry-file loader (docs/reliability.md): runs against the
-# dev module in python/hexapod (scripts/test.sh builds it first); skipped with a message when
-# atheris (requirements-dev.txt, Linux x86_64 wheels) or the module is missing.
+# Python fuzz targets (atheris, fuzz/python/; docs/reliability.md): the geometry-file loader and the
+# design families, a fixed number of inputs each (-runs: deterministic, not wall time). Against the
+# sanitizer-built module when sanitize.sh staged one (HEXAPOD_ATHERIS_STAGE, build/asan/python: it
+# exists once the sanitizer build is done, before the runs may start), with g++'s libasan/libubsan
+# preloaded as for the sanitized pytest and atheris' own libFuzzer preloaded before them: the
+# runtimes define the coverage callbacks as empty weak functions, and a preloaded library that comes
+# first wins, so that atheris' Python coverage reaches libFuzzer (the targets take atheris' built-in
+# libFuzzer explicitly, the one preloaded); else (fuzz.sh on its own) against the dev module in
+# python/hexapod. Skipped with a message when atheris (requirements-dev.txt) or the module is missing.
+ATHERIS_RUNS_GEOMETRY_FILE="${HEXAPOD_ATHERIS_RUNS_GEOMETRY_FILE:-3000}"
+ATHERIS_RUNS_DESIGN_FAMILY="${HEXAPOD_ATHERIS_RUNS_DESIGN_FAMILY:-1500}"
+atheris_env=(env PYTHONPATH="$ROOT/python")
+atheris_module="the dev module"
+stage="${HEXAPOD_ATHERIS_STAGE:-}"
 if ! python -c "import atheris" >/dev/null 2>&1; then
-  echo "fuzz_geometry_file skipped: atheris is not importable (pip install atheris)"
+  atheris_env=()
+  echo "atheris targets skipped: atheris is not importable (pip install atheris)"
+elif [ -n "$stage" ] && ls "$stage"/hexapod/_core*.so >/dev/null 2>&1 &&
+     atheris_core="$(python -c "import importlib.util as u; print(u.find_spec('atheris.core_with_libfuzzer').origin)")" &&
+     [ -f "$atheris_core" ]; then
+  atheris_env=(env PYTHONPATH="$stage" HEXAPOD_SANITIZED=1
+               LD_PRELOAD="$atheris_core:$(g++ -print-file-name=libasan.so):$(g++ -print-file-name=libubsan.so)"
+               ASAN_OPTIONS="abort_on_error=1:detect_leaks=0:verify_asan_link_order=0")
+  atheris_module="the sanitizer-built module in $stage"
 elif ! ls "$ROOT"/python/hexapod/_core*.so >/dev/null 2>&1; then
-  echo "fuzz_geometry_file skipped: no dev module in python/hexapod (run scripts/test.sh or the dev build first)"
-else
-  launch geometry_file env PYTHONPATH="$ROOT/python" python fuzz/python/fuzz_geometry_file.py
+  [ -z "$stage" ] || echo "no sanitizer-built module in $stage"
+  atheris_env=()
+  echo "atheris targets skipped: no dev module in python/hexapod (run scripts/test.sh or the dev build first)"
+fi
+if [ "${#atheris_env[@]}" -gt 0 ]; then
+  [ -z "$stage" ] || [ "$atheris_module" != "the dev module" ] ||
+    echo "no sanitizer-built module in $stage (or no atheris.core_with_libfuzzer to preload)"
+  echo "atheris targets against $atheris_module"
+  launch geometry_file "${atheris_env[@]}" python fuzz/python/fuzz_geometry_file.py \
+    -runs="$ATHERIS_RUNS_GEOMETRY_FILE" -detect_leaks=0
+  launch design_family "${atheris_env[@]}" python fuzz/python/fuzz_design_family.py \
+    -runs="$ATHERIS_RUNS_DESIGN_FAMILY" -detect_leaks=0
 fi
 while [ "${#running[@]}" -gt 0 ]; do reap; done
 [ "$failed" = 0 ]

@@ -27,6 +27,8 @@ if [ "$FUZZ_SECONDS" != 0 ]; then
   touch "$share"
   fuzz_log="$ASAN_BUILD/fuzz-step.log"
   echo "== fuzz step in the background (scripts/fuzz.sh, log $fuzz_log)"
+  # Its atheris targets use the sanitizer-built module staged below (ready before the runs start).
+  [ "${HEXAPOD_SANITIZE_PYTHON:-1}" = 0 ] || export HEXAPOD_ATHERIS_STAGE="$ASAN_BUILD/python"
   HEXAPOD_FUZZ_AFTER="$share" HEXAPOD_FUZZ_BUILD_DIR="$FUZZ_BUILD" HEXAPOD_JOBS="$JOBS" \
     setsid bash "$ROOT/scripts/fuzz.sh" >"$fuzz_log" 2>&1 &
   fuzz_pid=$!

@@ -47,7 +47,9 @@ def test_one_input(data: bytes) -> None:
 
 
 def main() -> None:
-    atheris.Setup(sys.argv, test_one_input)
+    # atheris' own libFuzzer even when scripts/fuzz.sh preloads it before the sanitizer runtimes
+    # (auto-detection would then pick the copy without libFuzzer and split atheris' state in two).
+    atheris.Setup(sys.argv, test_one_input, internal_libfuzzer=True)
     atheris.Fuzz()
 
 
