@@ -27,6 +27,7 @@ Run (docs/reliability.md): PYTHONPATH=python python fuzz/python/fuzz_design_fami
     -atheris_runs=2000 -seed=1 /tmp/corpus fuzz/corpus/design_family
 """
 import dataclasses
+import json
 import math
 import numbers
 import sys
@@ -39,6 +40,7 @@ with atheris.instrument_imports(include=["hexapod"]):
     import hexapod
     from hexapod.design import FunctionFamily, Parameter, ParameterFamily, Problem, family_from_geometry
     from hexapod.design.objectives import MEASURES, Constraint, TaskSpace
+    from hexapod.design.records import _normal
     from hexapod.design.task import DesignJob, run_job
     from hexapod.evaluation import EvaluationSettings
     from hexapod.geometry_io import GeometryFile, preset
@@ -115,6 +117,7 @@ def parameter_family(fdp):
     for name, value in (fixed or {}).items():
         assert is_real(value) and family.start_geometry.values[name] == float(value), (name, value)
     assert family.stroke_ratio is None or (is_real(stroke) and family.stroke_ratio == float(stroke))
+    json.dumps(family.describe(), allow_nan=False)  # stored with a run: plain, finite JSON
     return family, fixed or {}
 
 
@@ -152,6 +155,7 @@ def function_family(fdp):
     assert all(isinstance(name, str) and name for name in names) and len(set(names)) == len(names), names
     assert len(family.start) == len(names) and np.all(family.lower <= family.start), family
     assert np.all(family.start <= family.upper), family
+    json.dumps(family.describe(), allow_nan=False)
     return family, {}
 
 
@@ -290,7 +294,8 @@ def check_evaluation(fdp, family, x, model):
     constraints = []
     for _ in range(fdp.ConsumeIntInRange(0, 2)):
         name = measures[fdp.ConsumeIntInRange(0, len(measures) - 2)]
-        constraints.append((name, "<=" if fdp.ConsumeBool() else ">=", number(fdp, 10.0), fdp.ConsumeBool()))
+        limit = "start" if fdp.ConsumeIntInRange(0, 3) == 0 else number(fdp, 10.0)
+        constraints.append((name, "<=" if fdp.ConsumeBool() else ">=", limit, fdp.ConsumeBool()))
     step = model_scale(model) * fdp.ConsumeIntInRange(25, 100) / 100.0
     settings = EvaluationSettings(step=step, tilt_levels=0, spin_search=False, threads=1)
     try:
@@ -310,9 +315,18 @@ def check_evaluation(fdp, family, x, model):
             assert value is None or (isinstance(value, float) and math.isfinite(value)), (m, value)
         if "volume" in record["values"]:
             assert record["values"]["volume"] >= 0, record["values"]
+    json.dumps(_normal(problem.header()), allow_nan=False)  # a run's header is plain JSON
+    if problem.needs_start:  # the start design's values replace the "start" limits
+        try:
+            problem = problem.resolved(record["values"])
+        except Exception as error:  # noqa: BLE001  (an undefined start value)
+            expect_error(error)
+            return
+        assert not problem.needs_start and all(math.isfinite(c.limit) for c in problem.constraints), problem
     assessment = problem.assess(record)
     assert math.isfinite(assessment.violation) and assessment.violation >= 0, assessment
     assert len(assessment.scores) == len(problem.objectives)
+    assert not assessment.feasible or record["status"] == "ok", (assessment, record)
 
 
 def check_task_space(fdp):
@@ -337,7 +351,8 @@ def test_one_input(data: bytes) -> None:
     if made is None:
         return
     family, fixed = made
-    x = design_vector(fdp, family)
+    with np.errstate(all="ignore"):  # bounds near the float range overflow here: refused below
+        x = design_vector(fdp, family)
     values = check_values(family, x)
     if values is None:
         return
