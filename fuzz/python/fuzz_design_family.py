@@ -2,8 +2,9 @@
 """Coverage-guided fuzz target (atheris) for the design families, hexapod.design (issue #18).
 
 The bytes choose a family and its inputs, most of them near the paper's values so that the real
-branches are explored, one in eight hostile (NaN, +-inf, 0, negative, 1e300, 1e-320, an integer
-beyond the float range, a bool, a string, None, a list, a complex number):
+branches are explored, one in eight where a geometry degenerates (paired anchors that merge, sizes
+near the set-up limits 1e-180 and 1e100), one in eight hostile (NaN, +-inf, 0, negative, 1e300,
+1e-320, an integer beyond the float range, a bool, a string, None, a list, a complex number):
 
 - ``family_from_geometry`` on paper-type1 / paper-type2 with fuzzed ``vary`` bounds (also unknown
   names, wrong shapes), ``fixed`` values, ``stroke_ratio`` and ``max_base_radius``; or a
@@ -50,6 +51,10 @@ MAX_MESSAGE = 1000  # an error message is a line or two, however big the input
 STARTS = {"stewart": preset("paper-type1"), "guideway": preset("paper-type2")}
 HOSTILE = [math.nan, math.inf, -math.inf, 0.0, -1.0, 1e300, -1e300, 1e-320, 10 ** 400, True, "12", None,
            [1.0], 1 + 1j, np.float64(math.nan), 2 ** 70]
+# Values where a geometry degenerates or reaches a set-up limit: paired anchors that merge (60 or
+# 120 degrees apart), the angle range's ends, sizes near 1e-180 / 1e100 (kMinGeometrySize,
+# kMaxCoordinate), a tiny length.
+DEGENERATE = [60.0, 120.0, 180.0, 90.0, 59.999999, 1e-9, 1e-181, 1e-179, 1e100, 2e100]
 
 
 def is_real(v) -> bool:
@@ -60,8 +65,10 @@ def is_real(v) -> bool:
 def number(fdp, ref: float):
     """Mostly a number near ref (x 0 .. 2, sign kept), one time in eight a hostile value."""
     kind = fdp.ConsumeIntInRange(0, 15)
+    if kind < 12:
+        return ref * fdp.ConsumeIntInRange(0, 2000) / 1000.0 if ref else fdp.ConsumeIntInRange(-2000, 2000) / 10.0
     if kind < 14:
-        return ref * fdp.ConsumeIntInRange(0, 2000) / 1000.0 if ref else fdp.ConsumeIntInRange(-100, 100) / 10.0
+        return DEGENERATE[fdp.ConsumeIntInRange(0, len(DEGENERATE) - 1)]
     if kind == 14:
         return HOSTILE[fdp.ConsumeIntInRange(0, len(HOSTILE) - 1)]
     return fdp.ConsumeRegularFloat() if fdp.ConsumeBool() else fdp.ConsumeFloat()
