@@ -104,6 +104,7 @@ if [ "${#atheris_env[@]}" -gt 0 ]; then
   [ -z "$stage" ] || [ "$atheris_module" != "the dev module" ] ||
     echo "no sanitizer-built module in $stage (or no atheris.core_with_libfuzzer to preload)"
   echo "atheris targets against $atheris_module"
+  FUZZ_SECONDS=0  # for fuzz_one: -max_total_time=0, no wall-time cap; -runs bounds these runs
   launch geometry_file "${atheris_env[@]}" python fuzz/python/fuzz_geometry_file.py \
     -runs="$ATHERIS_RUNS_GEOMETRY_FILE" -detect_leaks=0
   launch design_family "${atheris_env[@]}" python fuzz/python/fuzz_design_family.py \
