@@ -81,10 +81,11 @@ MetricsResult metrics_item(const MetricsResult& r, const py::object& key) {
   if (!py::isinstance<py::array>(kappa)) {  // one pose: numpy gave a scalar
     MetricsResult one;
     one.singular_values = legs_to_array(legs_from_object(r.singular_values[key], "singular_values"));
-    one.condition_number = py::float_(kappa);
-    one.sigma_min = py::float_(r.sigma_min[key]);
-    one.sigma_max = py::float_(r.sigma_max[key]);
-    one.manipulability = py::float_(r.manipulability[key]);
+    // Python floats, as for one pose (py::float_ of a numpy.float64, a float subclass, would keep it).
+    one.condition_number = py::float_(kappa.cast<double>());
+    one.sigma_min = py::float_(py::object(r.sigma_min[key]).cast<double>());
+    one.sigma_max = py::float_(py::object(r.sigma_max[key]).cast<double>());
+    one.manipulability = py::float_(py::object(r.manipulability[key]).cast<double>());
     return one;
   }
   if (py::reinterpret_borrow<py::array>(kappa).ndim() != 1)

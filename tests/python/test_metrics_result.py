@@ -48,6 +48,7 @@ def test_indexing_a_batch_gives_the_single_pose_results(platform, poses):
     batch = platform.metrics(poses)
     for k in range(N):
         assert_same_metrics(batch[k], platform.metrics(poses[k]))
+        assert type(batch[k].sigma_min) is float and repr(batch[k]) == repr(platform.metrics(poses[k]))
     assert_same_metrics(batch[-1], batch[N - 1])
     assert_same_metrics(batch[1:4], platform.metrics(poses[1:4]))
     mask = np.array([True, False, True, False, True])
