@@ -47,6 +47,23 @@ if(HEXAPOD_BUILD_FUZZ)
   file(GLOB HEXAPOD_LANE_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/lanes_*.cpp")
   set_property(SOURCE ${HEXAPOD_LANE_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
 endif()
+# The eight-lane Newton kernels of the forward kinematics (fk/newton_lanes_*.cpp): the same
+# instruction-set flags and fuzz-build exemption as the path tracker's kernels above, and no
+# floating-point contraction, so that every lane rounds as the scalar solve does (solve_batch
+# reproduces solve bit for bit). The lanes are used only where the scalar path is compiled without
+# contraction as well: x86-64 without HEXAPOD_NATIVE (HEXAPOD_FK_LANES); elsewhere the scalar loop.
+file(GLOB HEXAPOD_FK_LANE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/newton_lanes_*.cpp")
+set_property(SOURCE ${HEXAPOD_FK_LANE_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT HEXAPOD_NATIVE)
+  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/newton_lanes_avx2.cpp" APPEND PROPERTY
+               COMPILE_OPTIONS -mavx2 -mfma)
+  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/newton_lanes_avx512.cpp" APPEND PROPERTY
+               COMPILE_OPTIONS -mavx512f -mavx512dq -mavx2 -mfma)
+  target_compile_definitions(hexapod PRIVATE HEXAPOD_FK_LANES=1)
+endif()
+if(HEXAPOD_BUILD_FUZZ)
+  set_property(SOURCE ${HEXAPOD_FK_LANE_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+endif()
 add_library(hexapod::hexapod ALIAS hexapod)
 target_include_directories(hexapod PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

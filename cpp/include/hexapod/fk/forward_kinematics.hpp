@@ -9,11 +9,22 @@
 //
 // The answer is the assembly mode Newton reaches from the initial guess: the 6-6 has up to 40.
 
+#include <cstddef>
+
 #include "hexapod/fk/model.hpp"
 #include "hexapod/fk/options.hpp"
 #include "hexapod/stewart.hpp"
 
 namespace hexapod {
+
+/// Where solve_batch takes row k's initial guess from.
+enum class BatchGuesses : int {
+  One = 0,        ///< initial_guesses[0] for every row
+  PerRow = 1,     ///< initial_guesses[k]
+  /// A trajectory: row 0 from initial_guesses[0], row k from row k-1's answer when it has one
+  /// (has_answer), else from row k-1's guess. Sequential by nature: always the scalar loop.
+  WarmStart = 2,
+};
 
 class ForwardKinematics {
  public:
@@ -36,6 +47,19 @@ class ForwardKinematics {
   /// Same, with per-call options. Real-time safe: no allocation, no exceptions.
   Status solve(const LegVector& lengths, const Pose& initial_guess, const FkOptions& options,
                FkResult& out) const noexcept;
+
+  /// Solves `count` length sets: results[k] is what solve(lengths[k], guess of row k, results[k])
+  /// writes, bit for bit (pose, status, iterations, evaluations, residual_norm, sigma_min). With the
+  /// default formulation and algorithm (LengthSO3 + NewtonRaphson) independent rows (BatchGuesses
+  /// One / PerRow) run eight at a time as SIMD lanes, with the widest kernels the CPU runs (AVX-512,
+  /// AVX2, SSE2; HEXAPOD_LANE_KERNELS=avx2 forces one); every other case is the scalar loop.
+  /// `initial_guesses` holds one pose (One, WarmStart) or `count` poses (PerRow).
+  /// Real-time safe: no allocation, no exceptions.
+  void solve_batch(const LegVector* lengths, std::size_t count, const Pose* initial_guesses, BatchGuesses guesses,
+                   FkResult* results) const noexcept;
+  /// Same, with per-call options. Real-time safe: no allocation, no exceptions.
+  void solve_batch(const LegVector* lengths, std::size_t count, const Pose* initial_guesses, BatchGuesses guesses,
+                   const FkOptions& options, FkResult* results) const noexcept;
 
   const detail::FkModel& model() const noexcept { return model_; }
 
