@@ -28,7 +28,7 @@ def main(repeats: int = 5) -> None:
                 fk.solve(q[k], home)
                 python_calls.append(time.perf_counter_ns() - t0)
             t0 = time.perf_counter_ns()
-            out = fk.solve_batch(q, home)
+            out = fk.solve_batch(q, home, lanes=False)  # per-solve C++ times (the lanes share them)
             batch_total.append((time.perf_counter_ns() - t0) / n)
             inside.extend(out["time_ns"])
         py_med, cpp_med = np.median(python_calls) / 1e3, np.median(inside) / 1e3

@@ -4,7 +4,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <optional>
+#include <vector>
 
 #include <chrono>
 
@@ -81,6 +83,73 @@ py::dict batch(const char* name, const ArrayLike& lengths_object, const ArrayLik
   out["time_ns"] = time_ns;
   return out;
 }
+
+/// ForwardKinematics::solve_batch (rows in SIMD lanes where the options allow, fk/solve_batch.cpp),
+/// in chunks of kLaneChunk rows with Ctrl-C polled between them; the same arrays as batch(), with
+/// time_ns each chunk's time shared evenly by its rows (a lane solves eight rows at once).
+constexpr py::ssize_t kLaneChunk = 256;
+
+py::dict lane_batch(const ForwardKinematics& fk, const ArrayLike& lengths_object, const ArrayLike& guesses,
+                    const FkOptions& o) {
+  const Array lengths = lengths_batch(lengths_object, "lengths");
+  const py::ssize_t n = lengths.shape(0);
+  const PoseBatch g = pose_batch(guesses, "initial_guesses");
+  if (!g.single && g.count != n)
+    throw InvalidArgument("initial_guesses: expected one pose or " + std::to_string(n) + " poses; got " +
+                          std::to_string(g.count));
+  py::array_t<double> poses({n, py::ssize_t{4}, py::ssize_t{4}}), residual(n), sigma(n), time_ns(n);
+  py::array_t<int> status(n), iterations(n), evaluations(n);
+  py::ssize_t bad_guess = -1;
+  {
+    py::gil_scoped_release release;
+    InterruptPoll interrupt(1);
+    std::vector<LegVector> q(static_cast<std::size_t>(std::min(n, kLaneChunk)));
+    std::vector<Pose> guess(g.single ? 1 : q.size());
+    std::vector<FkResult> results(q.size());
+    for (py::ssize_t start = 0; start < n && bad_guess < 0; start += kLaneChunk) {
+      interrupt.poll();
+      const py::ssize_t count = std::min(kLaneChunk, n - start);
+      for (py::ssize_t k = 0; k < count; ++k) q[k] = row_of(lengths, start + k);
+      for (py::ssize_t k = 0; k < (g.single ? 1 : count) && bad_guess < 0; ++k)
+        if (!g.read(g.single ? 0 : start + k, guess[k])) bad_guess = g.single ? 0 : start + k;
+      if (bad_guess >= 0) break;
+      const auto t0 = std::chrono::steady_clock::now();
+      fk.solve_batch(q.data(), static_cast<std::size_t>(count), guess.data(),
+                     g.single ? BatchGuesses::One : BatchGuesses::PerRow, o, results.data());
+      const auto t1 = std::chrono::steady_clock::now();
+      const double shared = std::chrono::duration<double, std::nano>(t1 - t0).count() / double(count);
+      for (py::ssize_t k = 0; k < count; ++k) {
+        const FkResult& r = results[k];
+        const py::ssize_t row = start + k;
+        time_ns.mutable_at(row) = shared;
+        Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(poses.mutable_data(row, 0, 0)) = r.T_base_platform.matrix();
+        status.mutable_at(row) = static_cast<int>(r.status);
+        iterations.mutable_at(row) = r.iterations;
+        evaluations.mutable_at(row) = r.evaluations;
+        residual.mutable_at(row) = r.residual_norm;
+        sigma.mutable_at(row) = r.sigma_min;
+      }
+    }
+  }
+  if (bad_guess >= 0) throw_bad_pose("initial_guesses", bad_guess, g.single);
+  py::dict out;
+  out["poses"] = poses;
+  out["status"] = status;
+  out["iterations"] = iterations;
+  out["evaluations"] = evaluations;
+  out["residual_norm"] = residual;
+  out["sigma_min"] = sigma;
+  out["time_ns"] = time_ns;
+  return out;
+}
+
+const char* kLaneBatchDoc =
+    "Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the\n"
+    "previous answer. Returns a dict of arrays: poses (N,4,4), status (int, see Status), iterations,\n"
+    "evaluations, residual_norm, sigma_min, time_ns. lanes=True (default): rows without warm_start run as\n"
+    "ForwardKinematics::solve_batch, eight at a time in SIMD lanes for length_so3 + newton_raphson (the same\n"
+    "results, bit for bit), time_ns the batch's time shared evenly; lanes=False, or warm_start: one solve\n"
+    "after another, each timed in C++.";
 
 const char* kBatchDoc =
     "Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the\n"
@@ -167,14 +236,15 @@ void bind_fk(py::module_& m) {
       .def(
           "solve_batch",
           [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guesses,
-             const OptionalFkOptions& options, bool warm_start) {
+             const OptionalFkOptions& options, bool warm_start, bool lanes) {
             const FkOptions o =
                 options.is_none() ? fk.options() : cast_argument<FkOptions>(options, "options", "FkOptions or None");
+            if (lanes && !warm_start) return lane_batch(fk, lengths, guesses, o);
             return batch("lengths", lengths, guesses, warm_start,
                          [&](const LegVector& q, const Pose& g, FkResult& r) { fk.solve(q, g, o, r); });
           },
           py::arg("lengths"), py::arg("initial_guesses"), py::arg("options") = py::none(), py::arg("warm_start") = false,
-          kBatchDoc);
+          py::arg("lanes") = true, kLaneBatchDoc);
   def_copy(fk);
   def_repr(fk, {"options"});
 

@@ -670,11 +670,14 @@ class ForwardKinematics:
         """
         One solve; non-convergence is result.status, not an exception.
         """
-    def solve_batch(self, lengths: numpy.typing.ArrayLike, initial_guesses: numpy.typing.ArrayLike, options: FkOptions | None = None, warm_start: bool = False) -> dict:
+    def solve_batch(self, lengths: numpy.typing.ArrayLike, initial_guesses: numpy.typing.ArrayLike, options: FkOptions | None = None, warm_start: bool = False, lanes: bool = True) -> dict:
         """
         Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the
         previous answer. Returns a dict of arrays: poses (N,4,4), status (int, see Status), iterations,
-        evaluations, residual_norm, sigma_min, time_ns (each solve timed in C++).
+        evaluations, residual_norm, sigma_min, time_ns. lanes=True (default): rows without warm_start run as
+        ForwardKinematics::solve_batch, eight at a time in SIMD lanes for length_so3 + newton_raphson (the same
+        results, bit for bit), time_ns the batch's time shared evenly; lanes=False, or warm_start: one solve
+        after another, each timed in C++.
         """
     def supports(self, formulation: Formulation) -> bool:
         ...

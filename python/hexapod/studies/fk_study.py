@@ -134,7 +134,7 @@ def run_study(
         if solver.nlopt:
             return _core.solve_nlopt_batch(fk, lengths, guesses[distance], solver.algorithm, options, seed)
         options.algorithm = solver.algorithm
-        return fk.solve_batch(lengths, guesses[distance], options)
+        return fk.solve_batch(lengths, guesses[distance], options, lanes=False)  # per-solve times
 
     results = []
     for solver, distance in grid:
