@@ -67,6 +67,13 @@ static_assert(noexcept(cref<ForwardKinematics>().solve(cref<LegVector>(), cref<P
 static_assert(noexcept(cref<GuidewayForwardKinematics>().solve(cref<LegVector>(), cref<Pose>(), ref<FkResult>())));
 static_assert(noexcept(
     cref<GuidewayForwardKinematics>().solve(cref<LegVector>(), cref<Pose>(), cref<FkOptions>(), ref<FkResult>())));
+// ForwardKinematics::solve_batch (fk/solve_batch.cpp)
+static_assert(noexcept(cref<ForwardKinematics>().solve_batch(static_cast<const LegVector*>(nullptr), 0,
+                                                              static_cast<const Pose*>(nullptr), BatchGuesses::One,
+                                                              static_cast<FkResult*>(nullptr))));
+static_assert(noexcept(cref<ForwardKinematics>().solve_batch(static_cast<const LegVector*>(nullptr), 0,
+                                                              static_cast<const Pose*>(nullptr), BatchGuesses::One,
+                                                              cref<FkOptions>(), static_cast<FkResult*>(nullptr))));
 
 // tracking/tracker.hpp
 static_assert(noexcept(to_string(TrackStatus::Ok)));
