@@ -121,7 +121,8 @@ std::vector<const detail::fk_lanes::LaneKernels*> kernels_here() {
 }  // namespace
 
 TEST_CASE("solve_batch on lanes: every row bit for bit the scalar solve, every kernel, random geometries") {
-  REQUIRE(detail::lanes_support(FkOptions{}));  // x86-64 without HEXAPOD_NATIVE: the lanes are built in
+  // x86-64 without HEXAPOD_NATIVE: the lanes are built in; elsewhere solve_batch is the scalar loop.
+  if (!detail::lanes_support(FkOptions{})) MESSAGE("this build has no FK lanes: the scalar loop is compared with itself");
   const auto kernels = kernels_here();
   MESSAGE("kernels on this CPU: " << kernels.size() << ", chosen: " << std::string(detail::fk_lanes::fk_lane_kernels().name));
   std::mt19937_64 rng(15);
