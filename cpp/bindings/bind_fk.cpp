@@ -13,6 +13,7 @@
 #include "convert.hpp"
 #include "interrupt.hpp"
 #include "value_class.hpp"
+#include "fk/solve_batch.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
 #include "hexapod/fk/guideway_fk.hpp"
 #ifdef HEXAPOD_WITH_NLOPT
@@ -146,10 +147,10 @@ py::dict lane_batch(const ForwardKinematics& fk, const ArrayLike& lengths_object
 const char* kLaneBatchDoc =
     "Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the\n"
     "previous answer. Returns a dict of arrays: poses (N,4,4), status (int, see Status), iterations,\n"
-    "evaluations, residual_norm, sigma_min, time_ns. lanes=True (default): rows without warm_start run as\n"
-    "ForwardKinematics::solve_batch, eight at a time in SIMD lanes for length_so3 + newton_raphson (the same\n"
-    "results, bit for bit), time_ns the batch's time shared evenly; lanes=False, or warm_start: one solve\n"
-    "after another, each timed in C++.";
+    "evaluations, residual_norm, sigma_min, time_ns. lanes=True (default): with length_so3 + newton_raphson\n"
+    "and no warm_start, ForwardKinematics::solve_batch solves eight rows at a time in SIMD lanes (the same\n"
+    "results, bit for bit) and time_ns is the batch's time shared evenly; otherwise (or lanes=False) one\n"
+    "solve after another, each timed in C++.";
 
 const char* kBatchDoc =
     "Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the\n"
@@ -239,7 +240,8 @@ void bind_fk(py::module_& m) {
              const OptionalFkOptions& options, bool warm_start, bool lanes) {
             const FkOptions o =
                 options.is_none() ? fk.options() : cast_argument<FkOptions>(options, "options", "FkOptions or None");
-            if (lanes && !warm_start) return lane_batch(fk, lengths, guesses, o);
+            // Only what runs in lanes takes the chunks: a slow scalar solve keeps its per-row Ctrl-C poll.
+            if (lanes && !warm_start && detail::lanes_support(o)) return lane_batch(fk, lengths, guesses, o);
             return batch("lengths", lengths, guesses, warm_start,
                          [&](const LegVector& q, const Pose& g, FkResult& r) { fk.solve(q, g, o, r); });
           },

@@ -674,10 +674,10 @@ class ForwardKinematics:
         """
         Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the
         previous answer. Returns a dict of arrays: poses (N,4,4), status (int, see Status), iterations,
-        evaluations, residual_norm, sigma_min, time_ns. lanes=True (default): rows without warm_start run as
-        ForwardKinematics::solve_batch, eight at a time in SIMD lanes for length_so3 + newton_raphson (the same
-        results, bit for bit), time_ns the batch's time shared evenly; lanes=False, or warm_start: one solve
-        after another, each timed in C++.
+        evaluations, residual_norm, sigma_min, time_ns. lanes=True (default): with length_so3 + newton_raphson
+        and no warm_start, ForwardKinematics::solve_batch solves eight rows at a time in SIMD lanes (the same
+        results, bit for bit) and time_ns is the batch's time shared evenly; otherwise (or lanes=False) one
+        solve after another, each timed in C++.
         """
     def supports(self, formulation: Formulation) -> bool:
         ...
