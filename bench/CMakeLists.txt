@@ -17,3 +17,7 @@ add_test(NAME perf_singular_values
          COMMAND bench_singular_values 500 30 --json "${CMAKE_BINARY_DIR}/perf/bench_singular_values.json"
                  "${PROJECT_SOURCE_DIR}")
 set_tests_properties(perf_singular_values PROPERTIES LABELS perf RUN_SERIAL TRUE)
+# FK in lanes (bench_fk_lanes): lanes vs the scalar loop, every kernel, at a short size.
+add_test(NAME perf_fk_lanes
+         COMMAND bench_fk_lanes 5 --json "${CMAKE_BINARY_DIR}/perf/bench_fk_lanes.json" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(perf_fk_lanes PROPERTIES LABELS perf RUN_SERIAL TRUE)

@@ -1,5 +1,5 @@
 """FK solve_batch from Python: rows in SIMD lanes (lanes=True, the default) against the scalar loop
-(lanes=False) in the same run, per length set. Industrial hexapod, 1000 seeded poses (as bench_fk.py),
+(lanes=False) in the same run, per length set, in thread CPU time (the machine is shared). Industrial hexapod, 1000 seeded poses (as bench_fk.py),
 cold from home, with and without sigma_min. Usage: python bench/bench_fk_lanes.py [repeats]"""
 
 import sys
@@ -23,9 +23,9 @@ def main(repeats=30):
         times = {True: [], False: []}
         for _ in range(repeats):
             for lanes in (False, True):
-                t0 = time.perf_counter_ns()
+                t0 = time.thread_time_ns()
                 fk.solve_batch(q, home, lanes=lanes)
-                times[lanes].append((time.perf_counter_ns() - t0) / n)
+                times[lanes].append((time.thread_time_ns() - t0) / n)
         scalar, lanes = np.median(times[False]), np.median(times[True])
         print(f"compute_sigma_min={sigma}: solve_batch per set: scalar loop {scalar:.0f} ns, lanes {lanes:.0f} ns "
               f"({lanes / scalar:.2f}x)")
