@@ -2,8 +2,10 @@
 // guesses and options. Contract: set-up throws only InvalidGeometry; solve() returns a defined
 // status equal to out.status; iterations stay within max_iterations; an answer (Ok/NearSingular)
 // is a finite rigid pose whose strut lengths reproduce the input to the accept tolerance, with a
-// finite residual; non-finite lengths or guesses give InvalidInput.
+// finite residual; non-finite lengths or guesses give InvalidInput. solve_batch (SIMD lanes for
+// length_so3 + NR, docs/fk_lanes.md) gives every row what solve() gives, bit for bit.
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include "contracts.hpp"
@@ -14,6 +16,21 @@
 
 using namespace hexapod;
 using hexapod::fuzz::FuzzInput;
+
+namespace {
+
+bool same_bits(const FkResult& a, const FkResult& b) {
+  const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  bool out = a.status == b.status && a.iterations == b.iterations && a.evaluations == b.evaluations &&
+             same(a.residual_norm, b.residual_norm) && same(a.sigma_min, b.sigma_min);
+  for (int i = 0; i < 3; ++i) {
+    out = out && same(a.T_base_platform.translation[i], b.T_base_platform.translation[i]);
+    for (int j = 0; j < 3; ++j) out = out && same(a.T_base_platform.rotation(i, j), b.T_base_platform.rotation(i, j));
+  }
+  return out;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FuzzInput in(data, size);
@@ -56,6 +73,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const double size = std::max({unit, out.T_base_platform.translation.cwiseAbs().maxCoeff(),
                                   hexa->base_anchors().cwiseAbs().maxCoeff()});
     HEXAPOD_FUZZ_CHECK((back - q).cwiseAbs().maxCoeff() <= out.residual_norm + 1e-12 * size);
+  }
+  // solve_batch: with the fuzzed options and with the pair the lanes run.
+  FkOptions lane_options = options;
+  lane_options.formulation = Formulation::LengthSO3;
+  lane_options.algorithm = Algorithm::NewtonRaphson;
+  const LegVector rows[3] = {q, LegVector(q * 1.01), LegVector(q.reverse())};
+  const Pose guesses[3] = {guess, home, guess};
+  for (const FkOptions& o : {options, lane_options}) {
+    FkResult batch[3];
+    fk->solve_batch(rows, 3, guesses, BatchGuesses::PerRow, o, batch);
+    for (int k = 0; k < 3; ++k) {
+      FkResult single;
+      fk->solve(rows[k], guesses[k], o, single);
+      HEXAPOD_FUZZ_CHECK(same_bits(batch[k], single));
+    }
   }
   return 0;
 }
