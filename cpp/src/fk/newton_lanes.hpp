@@ -39,10 +39,10 @@ struct Iterate {
 
 /// What a lane's step reports (bits of LaneStep::flags).
 enum : long long {
-  kNotFinite = 1,    ///< r or J not finite at x (the scalar solve's SolverExit::NonFinite)
-  kSingular = 2,     ///< the LU has a pivot below kSingularPivotRatio of the largest (SolverExit::Singular)
-  kStepNotFinite = 4,///< dx not finite (SolverExit::Singular)
-  kUnusual = 8,      ///< a non-finite LU diagonal: the lane is solved again by the scalar path
+  kNotFinite = 1,      ///< r or J not finite at x (the scalar solve's SolverExit::NonFinite)
+  kSingular = 2,       ///< the LU has a pivot below kPivotRatio of the largest (SolverExit::Singular)
+  kStepNotFinite = 4,  ///< dx not finite (SolverExit::Singular)
+  kUnusual = 8,        ///< a non-finite LU diagonal: the lane is solved again by the scalar path
 };
 
 /// step(): r, J and the Newton step at x on every lane.
