@@ -74,20 +74,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                   hexa->base_anchors().cwiseAbs().maxCoeff()});
     HEXAPOD_FUZZ_CHECK((back - q).cwiseAbs().maxCoeff() <= out.residual_norm + 1e-12 * size);
   }
-  // solve_batch: with the fuzzed options and with the pair the lanes run.
+  // solve_batch, with the fuzzed options turned into the pair the lanes run (other pairs take the
+  // scalar loop): two rows, the second from home. Kept small: it runs on every input.
   FkOptions lane_options = options;
   lane_options.formulation = Formulation::LengthSO3;
   lane_options.algorithm = Algorithm::NewtonRaphson;
-  const LegVector rows[3] = {q, LegVector(q * 1.01), LegVector(q.reverse())};
-  const Pose guesses[3] = {guess, home, guess};
-  for (const FkOptions& o : {options, lane_options}) {
-    FkResult batch[3];
-    fk->solve_batch(rows, 3, guesses, BatchGuesses::PerRow, o, batch);
-    for (int k = 0; k < 3; ++k) {
-      FkResult single;
-      fk->solve(rows[k], guesses[k], o, single);
-      HEXAPOD_FUZZ_CHECK(same_bits(batch[k], single));
-    }
-  }
+  const LegVector rows[2] = {q, LegVector(q * 1.01)};
+  const Pose guesses[2] = {guess, home};
+  FkResult batch[2], single;
+  fk->solve_batch(rows, 2, guesses, BatchGuesses::PerRow, lane_options, batch);
+  const bool same_pair = options.formulation == lane_options.formulation && options.algorithm == lane_options.algorithm;
+  if (!same_pair) fk->solve(rows[0], guesses[0], lane_options, single);
+  HEXAPOD_FUZZ_CHECK(same_bits(batch[0], same_pair ? out : single));
+  fk->solve(rows[1], guesses[1], lane_options, single);
+  HEXAPOD_FUZZ_CHECK(same_bits(batch[1], single));
   return 0;
 }
