@@ -239,6 +239,7 @@ void step(const Geometry& g, const Iterate& x, const Lanes (&lengths)[6], LaneSt
     if (any(~(pivot == splat(k)))) {
       for (int r = k + 1; r < 6; ++r) {
         const M swap = pivot == splat(r);
+        if (kPacks > 1 && !any(swap)) continue;  // pays with two or four packs, not with one AVX-512 register
         for (int j = 0; j < 6; ++j) {
           const W upper = A[k][j];
           A[k][j] = select(swap, A[r][j], upper);
