@@ -703,11 +703,14 @@ class ForwardKinematics:
         """
         One solve; non-convergence is result.status, not an exception.
         """
-    def solve_batch(self, lengths: numpy.typing.ArrayLike, initial_guesses: numpy.typing.ArrayLike, options: FkOptions | None = None, warm_start: bool = False) -> dict:
+    def solve_batch(self, lengths: numpy.typing.ArrayLike, initial_guesses: numpy.typing.ArrayLike, options: FkOptions | None = None, warm_start: bool = False, lanes: bool = True) -> dict:
         """
         Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the
         previous answer. Returns a dict of arrays: poses (N,4,4), status (int, see Status), iterations,
-        evaluations, residual_norm, sigma_min, time_ns (each solve timed in C++).
+        evaluations, residual_norm, sigma_min, time_ns. lanes=True (default): with length_so3 + newton_raphson
+        and no warm_start, ForwardKinematics::solve_batch solves eight rows at a time in SIMD lanes (the same
+        results, bit for bit) and time_ns is the batch's time shared evenly; otherwise (or lanes=False) one
+        solve after another, each timed in C++.
         """
     def supports(self, formulation: Formulation) -> bool:
         ...
