@@ -12,7 +12,7 @@
 #include "fk/solve_steps.hpp"
 #include "fk/solvers.hpp"
 #include "hexapod/errors.hpp"
-#include "hexapod/metrics.hpp"
+#include "smallest_singular_value.hpp"
 
 namespace hexapod {
 
@@ -177,7 +177,7 @@ Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, Solve
   const double bound = std::max(o.residual_tolerance, o.accept_tolerance) * std::max(1.0, q.maxCoeff());
   if (out.status == Status::Ok && !(out.residual_norm <= bound)) out.status = Status::MaxIterations;
   if (o.compute_sigma_min) {
-    out.sigma_min = kinematic_metrics(J, m.characteristic_length).sigma_min;
+    out.sigma_min = normalised_sigma_min(J, m.characteristic_length);
     if (out.status == Status::Ok && out.sigma_min < o.near_singular_sigma) out.status = Status::NearSingular;
   }
   return out.status;

@@ -1,0 +1,194 @@
+#include "smallest_singular_value.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "singular_values.hpp"
+
+namespace hexapod::detail {
+
+namespace {
+
+constexpr int kMaxLaguerreSteps = 16;
+/// An off-diagonal of the tridiagonal below this times its two diagonal entries splits it.
+constexpr double kSplit = 16.0 * std::numeric_limits<double>::epsilon();
+/// A Laguerre step below this (relative) leaves an error of order its cube near a simple root: the
+/// iterate is then tested (see smallest_eigenvalue).
+constexpr double kSettledStep = 1e-5;
+
+/// Step K of the Householder tridiagonalisation of the symmetric s (both triangles updated): the
+/// reflector H = I - v v^T / c, v = x - alpha e_0, c = |x|^2 - x_0 alpha, that maps the column
+/// x = s(K+1 .. 5, K) to alpha e_0. H S H = S - v w^T - w v^T with p = S v / c and
+/// w = p - (p.v / 2c) v. S v = S x - alpha S e_0 and p.v come from products taken before the square
+/// root (fixed sizes, so that the loops unroll and the square root and division overlap them).
+template <int K>
+void tridiagonal_step(Matrix6d& s, double a[6], double b2[5]) noexcept {
+  constexpr int m = 5 - K;
+  double x[m], sx[m], xx = 0.0;
+  for (int i = 0; i < m; ++i) {
+    x[i] = s(K + 1 + i, K);
+    xx += x[i] * x[i];
+  }
+  for (int i = 0; i < m; ++i) {
+    double sum = 0.0;
+    for (int j = 0; j < m; ++j) sum += s(K + 1 + j, K + 1 + i) * x[j];  // column i (symmetric)
+    sx[i] = sum;
+  }
+  double xsx = 0.0;
+  for (int i = 0; i < m; ++i) xsx += x[i] * sx[i];
+  a[K] = s(K, K);
+  b2[K] = xx;  // alpha^2
+  const double x0 = x[0], tail = xx - x0 * x0;
+  if (!(tail > 0.0)) return;  // already tridiagonal in this column
+  const double alpha = x0 > 0.0 ? -std::sqrt(xx) : std::sqrt(xx);
+  const double inverse_c = 1.0 / (xx - x0 * alpha);
+  const double s00 = s(K + 1, K + 1);
+  double v[m], p[m];
+  for (int i = 0; i < m; ++i) {
+    v[i] = x[i];
+    p[i] = (sx[i] - alpha * s(K + 1 + i, K + 1)) * inverse_c;
+  }
+  v[0] -= alpha;
+  // p.v = (x.Sx - 2 alpha (Sx)_0 + alpha^2 s_00) / c
+  const double half = 0.5 * inverse_c * inverse_c * (xsx - 2.0 * alpha * sx[0] + alpha * alpha * s00);
+  for (int i = 0; i < m; ++i) p[i] -= half * v[i];
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) s(K + 1 + i, K + 1 + j) -= v[i] * p[j] + p[i] * v[j];
+}
+
+/// The symmetric s as a tridiagonal with the same eigenvalues (orthogonal similarity): diagonal a,
+/// off-diagonal squares b2 (b2[i] couples i and i + 1).
+void tridiagonalise(Matrix6d& s, double a[6], double b2[5]) noexcept {
+  tridiagonal_step<0>(s, a, b2);
+  tridiagonal_step<1>(s, a, b2);
+  tridiagonal_step<2>(s, a, b2);
+  tridiagonal_step<3>(s, a, b2);
+  a[4] = s(4, 4);
+  a[5] = s(5, 5);
+  b2[4] = s(5, 4) * s(5, 4);
+}
+
+/// The leading principal minors p_i of T - x I by their three-term recurrence (no division, so
+/// the latency is a few multiply-adds per row): T - x I is positive definite iff every p_i > 0
+/// (Sylvester's criterion). With it, g = tr((T - x I)^-1) = sum 1 / (lambda_i - x) = -p6' / p6
+/// and h = tr((T - x I)^-2) = dg/dx = g^2 - p6'' / p6. The minors stay below 36^6 (T's
+/// eigenvalues are at most 36 for A scaled to entries below 1): no overflow.
+bool resolvent_traces(const double* a, const double* b2, int n, double x, double& g, double& h) noexcept {
+  double p0 = 1.0, d0 = 0.0, dd0 = 0.0;             // p_{i-2} and derivatives (p_{-1} = 1)
+  double p1 = a[0] - x, d1 = -1.0, dd1 = 0.0;        // p_{i-1}
+  bool positive = p1 > 0.0;
+  for (int i = 1; i < n; ++i) {
+    const double c = a[i] - x;
+    const double p = c * p1 - b2[i - 1] * p0;
+    const double d = c * d1 - p1 - b2[i - 1] * d0;
+    const double dd = c * dd1 - 2.0 * d1 - b2[i - 1] * dd0;
+    positive &= p > 0.0;
+    p0 = p1, d0 = d1, dd0 = dd1;
+    p1 = p, d1 = d, dd1 = dd;
+  }
+  if (!positive) return false;
+  const double inverse = 1.0 / p1;
+  g = -d1 * inverse;
+  h = g * g - dd1 * inverse;
+  return std::isfinite(g) && std::isfinite(h);
+}
+
+/// Whether T - x I is positive definite (every leading minor > 0), i.e. no eigenvalue at or below x.
+bool positive_definite_above(const double* a, const double* b2, int n, double x) noexcept {
+  double p0 = 1.0, p1 = a[0] - x;
+  bool positive = p1 > 0.0;
+  for (int i = 1; i < n; ++i) {
+    const double p = (a[i] - x) * p1 - b2[i - 1] * p0;
+    positive &= p > 0.0;
+    p0 = p1;
+    p1 = p;
+  }
+  return positive;
+}
+
+/// The smallest eigenvalue of the positive definite tridiagonal (a, b2), whose trace is `trace`, by
+/// Laguerre's iteration from 0. With y_i = 1 / (lambda_i - x), g = sum y_i, h = sum y_i^2, the
+/// largest y_i is at most (g + sqrt((n - 1)(n h - g^2))) / n (Samuelson's inequality), so x plus the
+/// Laguerre step n / (g + sqrt((n - 1)(n h - g^2))) stays below lambda_1: the iteration rises
+/// monotonically, cubically near a simple root. Once a step is below kSettledStep (relative), the
+/// iterate is certified from above: T - lambda (1 + tau) I is not positive definite, tau = 4 eps
+/// trace / lambda (the rounding level of the count); else the iteration goes on. False (not positive
+/// definite, no certificate within kMaxLaguerreSteps) sends the caller to the full SVD.
+bool smallest_eigenvalue(const double* a, const double* b2, int n, double trace, double& lambda) noexcept {
+  if (n == 1) {
+    lambda = a[0];
+    return a[0] > 0.0;
+  }
+  const auto tolerance = [trace](double y) {
+    return std::max(4.0 * std::numeric_limits<double>::epsilon() * trace / y, 1e-15);
+  };
+  double x = 0.0;
+  for (int step = 0; step < kMaxLaguerreSteps; ++step) {
+    double g, h;
+    if (!resolvent_traces(a, b2, n, x, g, h)) {
+      // x (a lower bound by the argument above) is within rounding of lambda_1: certify from below.
+      lambda = x;
+      return step > 0 && positive_definite_above(a, b2, n, x * (1.0 - tolerance(x)));
+    }
+    const double spread = std::max(0.0, n * h - g * g);
+    const double next = x + n / (g + std::sqrt((n - 1) * spread));
+    if (!(next > 0.0) || !std::isfinite(next)) return false;
+    if (next - x <= kSettledStep * next && !positive_definite_above(a, b2, n, next * (1.0 + tolerance(next)))) {
+      lambda = next;
+      return true;
+    }
+    x = next;
+  }
+  return false;
+}
+
+/// smallest_singular_value() of a matrix whose entries are all finite.
+double smallest_of_finite(const Matrix6d& A) noexcept {
+  const double largest = A.cwiseAbs().maxCoeff();
+  if (largest == 0.0) return 0.0;
+  // A power of two (exact) to a largest entry in [0.5, 1): A^T A neither over- nor underflows in the
+  // range the fast path accepts.
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  if (exponent > -1000 && exponent < 1000) {  // else 2^-exponent itself overflows or underflows
+    const Matrix6d scaled = A * std::ldexp(1.0, -exponent);
+    Matrix6d s;
+    s.noalias() = scaled.transpose() * scaled;
+    const double frobenius_squared = s.trace();
+    double a[6], b2[5];
+    tridiagonalise(s, a, b2);
+    // Split where an off-diagonal is negligible (it moves no eigenvalue by more than itself, ~eps |T|):
+    // exactly equal singular values (symmetric hexapods at symmetric poses) then lie in different
+    // blocks, each a simple root there, where Laguerre converges cubically (on a double root it
+    // converges only linearly).
+    double lambda = std::numeric_limits<double>::infinity();
+    bool settled = true;
+    for (int start = 0, end = 0; end < 6 && settled; start = ++end) {
+      while (end < 5 && !(b2[end] <= kSplit * kSplit * (a[end] + a[end + 1]) * (a[end] + a[end + 1]))) ++end;
+      double block = 0.0;
+      settled = smallest_eigenvalue(a + start, b2 + start, end - start + 1, frobenius_squared, block);
+      lambda = std::min(lambda, block);
+    }
+    if (settled && frobenius_squared <= kFastPathRatio * kFastPathRatio * lambda)
+      return std::ldexp(std::sqrt(lambda), exponent);
+  }
+  return singular_values(A)[5];
+}
+
+}  // namespace
+
+double smallest_singular_value(const Matrix6d& A) noexcept {
+  return A.allFinite() ? smallest_of_finite(A) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double normalised_sigma_min(const Matrix6d& J, double characteristic_length) noexcept {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!(characteristic_length > 0.0) || !std::isfinite(characteristic_length)) return nan;
+  // J is finite iff the scaled J is, unless the division overflows (a tiny length): NaN for both.
+  Matrix6d scaled = J;
+  scaled.rightCols<3>() *= 1.0 / characteristic_length;
+  return scaled.allFinite() ? smallest_of_finite(scaled) : nan;
+}
+
+}  // namespace hexapod::detail
