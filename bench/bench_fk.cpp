@@ -127,6 +127,9 @@ int main(int argc, char** argv) {
     print("ForwardKinematics NR length_so3, no sigma_min", fast.first, base.first.median, fast.second);
     const auto full = run(ours(fk), warm);
     print("ForwardKinematics NR length_so3 (default)", full.first, base.first.median, full.second);
+    // Issue 15, item 2: the default (sigma_min) against the same solve without it, same run.
+    std::printf("%-44s %8s %8.3f   (target <= 1.30x)\n", "  default / no sigma_min, median", "",
+                full.first.median / fast.first.median);
     for (int f = 1; f < kNumFormulations; ++f) {
       FkOptions o = no_sigma;
       o.formulation = static_cast<Formulation>(f);

@@ -69,29 +69,30 @@ void tridiagonalise(Matrix6d& s, double a[6], double b2[5]) noexcept {
   b2[4] = s(5, 4) * s(5, 4);
 }
 
-/// The leading principal minors p_i of T - x I by their three-term recurrence (no division, so
-/// the latency is a few multiply-adds per row): T - x I is positive definite iff every p_i > 0
-/// (Sylvester's criterion). With it, g = tr((T - x I)^-1) = sum 1 / (lambda_i - x) = -p6' / p6
-/// and h = tr((T - x I)^-2) = dg/dx = g^2 - p6'' / p6. The minors stay below 36^6 (T's
-/// eigenvalues are at most 36 for A scaled to entries below 1): no overflow.
-bool resolvent_traces(const double* a, const double* b2, int n, double x, double& g, double& h) noexcept {
-  double p0 = 1.0, d0 = 0.0, dd0 = 0.0;             // p_{i-2} and derivatives (p_{-1} = 1)
-  double p1 = a[0] - x, d1 = -1.0, dd1 = 0.0;        // p_{i-1}
+/// Laguerre's step from x for the tridiagonal (a, b2) of size n, when T - x I is positive definite
+/// (else false). The leading principal minors p_i of T - x I follow a three-term recurrence, with
+/// their first and second derivatives in x (no division: a few multiply-adds of latency per row);
+/// T - x I is positive definite iff every p_i > 0 (Sylvester's criterion). With p = p_n, d = p',
+/// e = p'': g = sum 1 / (lambda_i - x) = -d / p, h = sum 1 / (lambda_i - x)^2 = g^2 - e / p, and
+/// the step n / (g + sqrt((n - 1)(n h - g^2))) = n p / (-d + sqrt((n - 1)((n - 1) d^2 - n e p))):
+/// one square root and one division. The minors stay in range: see smallest_of_finite.
+bool laguerre_step(const double* a, const double* b2, int n, double x, double& step) noexcept {
+  double p0 = 1.0, d0 = 0.0, e0 = 0.0;       // p_{i-2} and its derivatives (p_{-1} = 1)
+  double p1 = a[0] - x, d1 = -1.0, e1 = 0.0;  // p_{i-1}
   bool positive = p1 > 0.0;
   for (int i = 1; i < n; ++i) {
     const double c = a[i] - x;
     const double p = c * p1 - b2[i - 1] * p0;
     const double d = c * d1 - p1 - b2[i - 1] * d0;
-    const double dd = c * dd1 - 2.0 * d1 - b2[i - 1] * dd0;
+    const double e = c * e1 - 2.0 * d1 - b2[i - 1] * e0;
     positive &= p > 0.0;
-    p0 = p1, d0 = d1, dd0 = dd1;
-    p1 = p, d1 = d, dd1 = dd;
+    p0 = p1, d0 = d1, e0 = e1;
+    p1 = p, d1 = d, e1 = e;
   }
   if (!positive) return false;
-  const double inverse = 1.0 / p1;
-  g = -d1 * inverse;
-  h = g * g - dd1 * inverse;
-  return std::isfinite(g) && std::isfinite(h);
+  const double m = n - 1.0;
+  step = n * p1 / (-d1 + std::sqrt(m * std::max(0.0, m * d1 * d1 - n * e1 * p1)));
+  return std::isfinite(step) && step >= 0.0;
 }
 
 /// Whether T - x I is positive definite (every leading minor > 0), i.e. no eigenvalue at or below x.
@@ -125,16 +126,15 @@ bool smallest_eigenvalue(const double* a, const double* b2, int n, double trace,
   };
   double x = 0.0;
   for (int step = 0; step < kMaxLaguerreSteps; ++step) {
-    double g, h;
-    if (!resolvent_traces(a, b2, n, x, g, h)) {
+    double step_size = 0.0;
+    if (!laguerre_step(a, b2, n, x, step_size)) {
       // x (a lower bound by the argument above) is within rounding of lambda_1: certify from below.
       lambda = x;
       return step > 0 && positive_definite_above(a, b2, n, x * (1.0 - tolerance(x)));
     }
-    const double spread = std::max(0.0, n * h - g * g);
-    const double next = x + n / (g + std::sqrt((n - 1) * spread));
-    if (!(next > 0.0) || !std::isfinite(next)) return false;
-    if (next - x <= kSettledStep * next && !positive_definite_above(a, b2, n, next * (1.0 + tolerance(next)))) {
+    const double next = x + step_size;
+    if (!(next > 0.0)) return false;
+    if (step_size <= kSettledStep * next && !positive_definite_above(a, b2, n, next * (1.0 + tolerance(next)))) {
       lambda = next;
       return true;
     }
@@ -147,14 +147,20 @@ bool smallest_eigenvalue(const double* a, const double* b2, int n, double trace,
 double smallest_of_finite(const Matrix6d& A) noexcept {
   const double largest = A.cwiseAbs().maxCoeff();
   if (largest == 0.0) return 0.0;
-  // A power of two (exact) to a largest entry in [0.5, 1): A^T A neither over- nor underflows in the
-  // range the fast path accepts.
+  // Entries between 2^-20 and 2^20 (every Jacobian in practice) are used as they are; otherwise A is
+  // scaled by a power of two (exact) to a largest entry in [0.5, 1). Either way neither A^T A nor
+  // the minors of laguerre_step (~lambda^6, lambda >= |A|_F^2 / kFastPathRatio^2) over- or underflow.
   int exponent = 0;
   std::frexp(largest, &exponent);
   if (exponent > -1000 && exponent < 1000) {  // else 2^-exponent itself overflows or underflows
-    const Matrix6d scaled = A * std::ldexp(1.0, -exponent);
+    if (std::abs(exponent) <= 20) exponent = 0;
     Matrix6d s;
-    s.noalias() = scaled.transpose() * scaled;
+    if (exponent == 0) {
+      s.noalias() = A.transpose() * A;
+    } else {
+      const Matrix6d scaled = A * std::ldexp(1.0, -exponent);
+      s.noalias() = scaled.transpose() * scaled;
+    }
     const double frobenius_squared = s.trace();
     double a[6], b2[5];
     tridiagonalise(s, a, b2);
