@@ -160,24 +160,28 @@ Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, Solve
   out.evaluations = c.evaluations;
   out.status = status_of(exit);
   // Judge the answer the same way for every formulation: length residual and sigma_min of J_q_x.
+  // (Read in place from the Newton state when it has them; J only when sigma_min is asked for.)
   const LengthSO3Problem lengths{m, q};
-  Vector6d r;
-  Matrix6d J;
+  Vector6d r_here;
+  Matrix6d J_here;
+  const Vector6d* r = &r_here;
+  const Matrix6d* J = &J_here;
   if (length_jacobian && length_jacobian->valid) {
-    r = length_jacobian->r;
-    J = length_jacobian->J;
-  } else if (!answer.is_finite() || !lengths.jacobian(answer, r, J)) {
+    r = &length_jacobian->r;
+    J = &length_jacobian->J;
+  } else if (!answer.is_finite() ||
+             !(o.compute_sigma_min ? lengths.jacobian(answer, r_here, J_here) : lengths.residual(answer, r_here))) {
     if (has_answer(out.status)) out.status = Status::MaxIterations;
     return out.status;
   }
-  out.residual_norm = r.cwiseAbs().maxCoeff();
+  out.residual_norm = r->cwiseAbs().maxCoeff();
   // A formulation's own error is in length units only to first order (F2's orthogonality rows):
   // "converged" on it is Ok only if the true length residual meets the tolerance too (found by the
   // long fuzz_fk run: F2 + Fletcher-Powell, residual_tolerance 2e-7, Ok with a residual of 9.6e-7).
   const double bound = std::max(o.residual_tolerance, o.accept_tolerance) * std::max(1.0, q.maxCoeff());
   if (out.status == Status::Ok && !(out.residual_norm <= bound)) out.status = Status::MaxIterations;
   if (o.compute_sigma_min) {
-    out.sigma_min = normalised_sigma_min(J, m.characteristic_length);
+    out.sigma_min = normalised_sigma_min(*J, m.characteristic_length);
     if (out.status == Status::Ok && out.sigma_min < o.near_singular_sigma) out.status = Status::NearSingular;
   }
   return out.status;

@@ -61,8 +61,9 @@ struct FkOptions {
   double accept_tolerance = 1e-9;
   /// Reject lengths outside [min_length, max_length] with Status::Unreachable before solving.
   bool check_stroke = true;
-  /// Compute sigma_min of the Jacobian at the answer (a 6x6 SVD; off saves about a third of a
-  /// Newton solve). When off, FkResult::sigma_min is NaN and NearSingular is never reported.
+  /// Compute sigma_min of the Jacobian at the answer (FkResult::sigma_min; ~0.3 us, a quarter of a
+  /// cold Newton solve: docs/fk.md). When off, FkResult::sigma_min is NaN and NearSingular is never
+  /// reported.
   bool compute_sigma_min = true;
   /// Ok answers whose sigma_min (rotation columns divided by the characteristic length, as
   /// kinematic_metrics) is below this are reported as NearSingular.
@@ -75,7 +76,10 @@ struct FkResult {
   int iterations = 0;
   int evaluations = 0;        ///< residual evaluations (a Jacobian counts as one more)
   double residual_norm = 0.0; ///< max_i | |t + R p_i - b_i| - q_i | at the answer, length units
-  double sigma_min = 0.0;     ///< smallest singular value of J_q_x at the answer (see FkOptions)
+  /// Smallest singular value of J_q_x at the answer (the returned pose, any formulation), rotation
+  /// columns divided by the characteristic length: kinematic_metrics(J, L).sigma_min to <= 4e-12
+  /// relative where ||J||_F <= 64 sigma_min, to the full SVD's digits beyond (docs/fk.md).
+  double sigma_min = 0.0;
 };
 
 }  // namespace hexapod
