@@ -57,7 +57,9 @@ TEST_CASE("predictors: coefficients and exactness on SO(3)") {
   const Pose expected = retract(p, v);
   for (Predictor pr : {Predictor::Linear, Predictor::Skip, Predictor::Midpoint, Predictor::Quadratic})
     CHECK(pose_error(predict(pr, h), expected).norm() < 1e-12);
-  CHECK(pose_error(predict(Predictor::Previous, h), p).norm() == 0.0);
+  const Pose previous = predict(Predictor::Previous, h);  // exactly the newest pose (R R^T of a
+  CHECK(previous.rotation == p.rotation);                  // product is not exactly symmetric, so
+  CHECK(previous.translation == p.translation);            // pose_error(p, p) may be ~1e-17)
   CHECK(pose_error(predict(Predictor::Linear, h, 3), retract(p, 3.0 * v)).norm() < 1e-12);
   // Constant acceleration along x: quadratic exact, linear off by a * T^2.
   PoseHistory g;
