@@ -117,12 +117,9 @@ Matrix3d so3_exp(const Vector3d& w) noexcept {
   const double theta2 = w.squaredNorm();
   const Matrix3d k = skew(w);
   double a, b;  // R = I + a [w]x + b [w]x^2
-  if (theta2 < 1e-2) {
-    // Below 0.1 rad (every Newton step and control-cycle increment) the Taylor series of
-    // sin(t) / t and (1 - cos(t)) / t^2, the first omitted terms below 3e-18: no sin/cos call,
-    // and no cancellation in 1 - cos(t).
-    a = 1.0 - theta2 / 6.0 * (1.0 - theta2 / 20.0 * (1.0 - theta2 / 42.0 * (1.0 - theta2 / 72.0)));
-    b = 0.5 * (1.0 - theta2 / 12.0 * (1.0 - theta2 / 30.0 * (1.0 - theta2 / 56.0 * (1.0 - theta2 / 90.0))));
+  if (theta2 < 1e-12) {
+    a = 1.0 - theta2 / 6.0;
+    b = 0.5 - theta2 / 24.0;
   } else if (!(theta2 < 1e16)) {
     // Huge angles (or an overflowing theta2): unit axis and the angle reduced modulo 2 pi, so the
     // result stays a rotation; NaN/Inf input gives NaN.
@@ -148,16 +145,9 @@ Vector3d so3_log(const Matrix3d& rotation) noexcept {
   q.normalize();
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
   const Vector3d v = q.vec();
-  const double s2 = v.squaredNorm(), w = q.w();
-  if (s2 < 1e-3 * w * w) {
-    // atan(t) / t with t = s / w below 0.032 (angles below ~3.6 deg) by its series, the first
-    // omitted term below 1e-22; avoids atan2 and 0/0 at s = 0.
-    const double t2 = s2 / (w * w);
-    const double ratio = 1.0 - t2 * (1.0 / 3 - t2 * (1.0 / 5 - t2 * (1.0 / 7 - t2 * (1.0 / 9 - t2 * (1.0 / 11 - t2 / 13)))));
-    return (2.0 * ratio / w) * v;
-  }
-  const double s = std::sqrt(s2);
-  return (2.0 * std::atan2(s, w) / s) * v;
+  const double s = v.norm();
+  if (s < 1e-12) return 2.0 * v / q.w();  // angle ~ 2 s / w; avoids 0/0
+  return (2.0 * std::atan2(s, q.w()) / s) * v;
 }
 
 Pose retract(const Pose& pose, const Vector6d& twist) noexcept {
