@@ -165,7 +165,9 @@ void bind_workspace(py::module_& m) {
               field("spin_step", &WorkspaceOptions::spin_step),
               field("characteristic_length", &WorkspaceOptions::characteristic_length, "0: the platform's own"),
               field("max_condition_number", &WorkspaceOptions::max_condition_number),
-              field("threads", &WorkspaceOptions::threads, "0: every core"));
+              field("threads", &WorkspaceOptions::threads, "0: every core"),
+              field("prune_outside", &WorkspaceOptions::prune_outside,
+                    "skip points a reach bound proves outside (same results; False visits every point)"));
   options.def("validate", [](const WorkspaceOptions& o) { validate(o); }, "Raises HexapodError naming a bad field.");
 
   py::class_<MetricSummary> summary(m, "MetricSummary", "Mean, min and max of a metric over the working area.");

@@ -17,6 +17,7 @@
 #include "hexapod/pose.hpp"
 #include "number_text.hpp"
 #include "thread_pool.hpp"
+#include "workspace_pruning.hpp"
 
 namespace hexapod {
 
@@ -333,6 +334,7 @@ struct LineSettings {
   double characteristic_length;
   double max_condition_number;
   SpinTable spin_table;
+  const detail::OutsideBound* outside = nullptr;  ///< null: visit every point
 };
 
 /// Evaluates one line of the grid (all iz of one (ix, iy)). `rotations` holds axes x spins
@@ -344,10 +346,21 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
   const int axes = static_cast<int>(axis_order.size());
   const int nz = result.shape[2];
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  int proven_until = -1;  // points iz <= proven_until are proven outside (settings.outside)
   for (int iz = 0; iz < nz; ++iz) {
     const std::size_t index = (static_cast<std::size_t>(ix) * result.shape[1] + iy) * nz + iz;
     Pose T;
     T.translation = result.point(ix, iy, iz);
+    if (settings.outside && iz > proven_until) {
+      const double radius = settings.outside->proven_outside_radius(T.translation);
+      // The points above t within the radius: iz + j for j * step <= radius.
+      if (radius >= 0.0) proven_until = iz + static_cast<int>(std::min<double>(std::floor(radius / result.step), nz));
+    }
+    if (iz <= proven_until) {
+      result.limit[index] = static_cast<std::uint8_t>(settings.outside->limit());
+      result.condition_number[index] = result.sigma_min[index] = result.manipulability[index] = nan;
+      continue;
+    }
     // Pass 1, constraints only: the point is rejected at its first infeasible axis.
     PointLimit limit = PointLimit::Inside;
     if (!may_reach(hexapod, T.translation, limit)) {
@@ -476,7 +489,11 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
   unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::min<std::size_t>(lines, 1024))));
 
-  LineSettings settings{result.characteristic_length, options.max_condition_number, {}};
+  LineSettings settings{result.characteristic_length, options.max_condition_number, {}, nullptr};
+  std::vector<Matrix3d> first_axis(rotations.begin() + static_cast<std::ptrdiff_t>(axis_order[0] * spins.size()),
+                                   rotations.begin() + static_cast<std::ptrdiff_t>((axis_order[0] + 1) * spins.size()));
+  const detail::OutsideBound outside(hexapod, first_axis);
+  if (options.prune_outside) settings.outside = &outside;
   for (double spin : spins) {
     settings.spin_table.cos.push_back(std::cos(spin));
     settings.spin_table.sin.push_back(std::sin(spin));

@@ -58,6 +58,12 @@ struct WorkspaceOptions {
 
   /// Worker threads; 0 = std::thread::hardware_concurrency().
   int threads = 0;
+
+  /// Skip the grid points that a conservative reach bound proves outside (a leg misses its stroke
+  /// or guideway by a margin far above rounding, at every spin of the first tool axis tried; see
+  /// cpp/src/workspace_pruning.hpp): the results are bit-identical either way. false visits every
+  /// point (benchmarks, tests).
+  bool prune_outside = true;
 };
 
 /// Why a grid point is outside the working area: the constraint (values of Constraint) violated at
