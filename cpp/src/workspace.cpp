@@ -337,6 +337,10 @@ struct LineSettings {
   const detail::OutsideBound* outside = nullptr;  ///< null: visit every point
 };
 
+/// The spin-by-spin bound is refined only below this many steps of proven radius (the cheap
+/// bounds cover the rest; measured: fewest bound evaluations x cost for the paper presets).
+constexpr double kPruneWantedSteps = 2.0;
+
 /// Evaluates one line of the grid (all iz of one (ix, iy)). `rotations` holds axes x spins
 /// rotations, axis-major; `axis_order` the axes in evaluation order.
 template <class Hexapod>
@@ -352,7 +356,7 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
     Pose T;
     T.translation = result.point(ix, iy, iz);
     if (settings.outside && iz > proven_until) {
-      const double radius = settings.outside->proven_outside_radius(T.translation);
+      const double radius = settings.outside->proven_outside_radius(T.translation, kPruneWantedSteps * result.step);
       // The points above t within the radius: iz + j for j * step <= radius.
       if (radius >= 0.0) proven_until = iz + static_cast<int>(std::min<double>(std::floor(radius / result.step), nz));
     }

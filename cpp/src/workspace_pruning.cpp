@@ -16,16 +16,25 @@ constexpr double kSafety = 1e-6;
 
 double max_norm(const Anchors& a) { return a.colwise().norm().maxCoeff(); }
 
-/// Distance from x to the segment [a, b] and to its farther end.
-inline void segment_distances(double x, double y, double z, const Vector3d& a, const Vector3d& b, double& nearest,
-                              double& farthest) noexcept {
+/// Squared distance from x to the segment [a, b] and to its farther end.
+inline void segment_squared_distances(double x, double y, double z, const Vector3d& a, const Vector3d& b,
+                                      double& nearest2, double& farthest2) noexcept {
   const double ax = x - a.x(), ay = y - a.y(), az = z - a.z();
   const double bx = x - b.x(), by = y - b.y(), bz = z - b.z();
   const double ux = b.x() - a.x(), uy = b.y() - a.y(), uz = b.z() - a.z();
   const double s = std::clamp((ax * ux + ay * uy + az * uz) / (ux * ux + uy * uy + uz * uz), 0.0, 1.0);
   const double nx = ax - s * ux, ny = ay - s * uy, nz = az - s * uz;
-  nearest = std::sqrt(nx * nx + ny * ny + nz * nz);
-  farthest = std::sqrt(std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz));
+  nearest2 = nx * nx + ny * ny + nz * nz;
+  farthest2 = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
+}
+
+/// Distances from point x to the circle (centre c, unit normal n, radius rho): [nearest, farthest].
+inline void circle_distances(const Vector3d& x, const Vector3d& c, const Vector3d& n, double rho, double& nearest,
+                             double& farthest) noexcept {
+  const Vector3d d = x - c;
+  const double h = d.dot(n), r = (d - h * n).norm();
+  nearest = std::sqrt(h * h + (r - rho) * (r - rho));
+  farthest = std::sqrt(h * h + (r + rho) * (r + rho));
 }
 
 }  // namespace
@@ -42,6 +51,7 @@ OutsideBound::OutsideBound(const StewartPlatform& hexapod, const std::vector<Mat
     reach_hi_[i] = hi_[i] + p.col(i).norm();
   }
   centre_ = b;
+  set_circles(p, first_axis.front());
   size_ = max_norm(b) + max_norm(p) + std::max(lo_.cwiseAbs().maxCoeff(), hi_.cwiseAbs().maxCoeff());
   for (const Matrix3d& R : first_axis)
     for (int i = 0; i < kNumLegs; ++i) {
@@ -63,6 +73,7 @@ OutsideBound::OutsideBound(const GuidewayHexapod& hexapod, const std::vector<Mat
     reach_hi_[i] = strut_ + p.col(i).norm();
   }
   size_ = std::max(max_norm(seg_a_), max_norm(seg_b_)) + max_norm(p) + strut_;
+  set_circles(p, first_axis.front());
   for (const Matrix3d& R : first_axis)
     for (int i = 0; i < kNumLegs; ++i) {
       const Vector3d w = R * p.col(i);
@@ -70,14 +81,50 @@ OutsideBound::OutsideBound(const GuidewayHexapod& hexapod, const std::vector<Mat
     }
 }
 
+void OutsideBound::set_circles(const Anchors& p, const Matrix3d& R_axis) {
+  normal_ = R_axis.col(2);
+  for (int i = 0; i < kNumLegs; ++i) {
+    pz_[i] = p(2, i);
+    rho_[i] = p.col(i).head<2>().norm();
+  }
+}
+
+double OutsideBound::circle_margin(const Vector3d& t) const noexcept {
+  // Over ALL spins joint i lies on its circle, so a leg that misses its stroke / guideway from
+  // every point of the circle misses it at every spin (the bound of axis_may_work in workspace.cpp).
+  double margin = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vector3d c = t + pz_[i] * normal_;
+    double nearest, farthest;
+    if (guideway_) {
+      const Vector3d a = seg_a_.col(i), b = seg_b_.col(i), ab = b - a;
+      double near_a, far_a, near_b, far_b;
+      circle_distances(a, c, normal_, rho_[i], near_a, far_a);
+      circle_distances(b, c, normal_, rho_[i], near_b, far_b);
+      farthest = std::max(far_a, far_b);  // the farthest pair has a segment end
+      // A lower bound of the nearest pair: the centre's distance to the segment minus the radius,
+      // or the height of the segment above or below the circle's plane when it lies on one side.
+      const double s = std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const double ha = (a - c).dot(normal_), hb = (b - c).dot(normal_);
+      const double off_plane = ha * hb <= 0.0 ? 0.0 : std::min(std::abs(ha), std::abs(hb));
+      nearest = std::max((c - (a + s * ab)).norm() - rho_[i], off_plane);
+      margin = std::max(margin, std::max(nearest - strut_, strut_ - farthest));
+    } else {
+      circle_distances(centre_.col(i), c, normal_, rho_[i], nearest, farthest);
+      margin = std::max(margin, std::max(nearest - hi_[i], lo_[i] - farthest));
+    }
+  }
+  return margin;
+}
+
 double OutsideBound::reach_margin(const Vector3d& t) const noexcept {
   double margin = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < kNumLegs; ++i) {
     if (guideway_) {
       // may_reach: some guideway point at a distance in [l - |p_i|, l + |p_i|] from t.
-      double nearest, farthest;
-      segment_distances(t.x(), t.y(), t.z(), seg_a_.col(i), seg_b_.col(i), nearest, farthest);
-      margin = std::max(margin, std::max(nearest - reach_hi_[i], reach_lo_[i] - farthest));
+      double nearest2, farthest2;
+      segment_squared_distances(t.x(), t.y(), t.z(), seg_a_.col(i), seg_b_.col(i), nearest2, farthest2);
+      margin = std::max(margin, std::max(std::sqrt(nearest2) - reach_hi_[i], reach_lo_[i] - std::sqrt(farthest2)));
     } else {
       const double d = (t - centre_.col(i)).norm();
       margin = std::max(margin, std::max(d - reach_hi_[i], reach_lo_[i] - d));
@@ -92,14 +139,23 @@ double OutsideBound::axis_margin(const Vector3d& t, double enough) const noexcep
   const std::size_t spins = wx_.size() / kNumLegs;
   for (std::size_t k = 0; k < spins; ++k) {
     double worst = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < kNumLegs; ++i) {
-      const std::size_t n = k * kNumLegs + static_cast<std::size_t>(i);
-      const double x = t.x() + wx_[n], y = t.y() + wy_[n], z = t.z() + wz_[n];
-      if (guideway_) {
-        double nearest, farthest;
-        segment_distances(x, y, z, seg_a_.col(i), seg_b_.col(i), nearest, farthest);
-        worst = std::max(worst, std::max(nearest - strut_, strut_ - farthest));
-      } else {
+    if (guideway_) {
+      // One strut length for every leg: max_i (nearest_i - l) and max_i (l - farthest_i) need
+      // only the largest nearest and the smallest farthest squared distance (two square roots).
+      double nearest2 = 0.0, farthest2 = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < kNumLegs; ++i) {
+        const std::size_t n = k * kNumLegs + static_cast<std::size_t>(i);
+        const double x = t.x() + wx_[n], y = t.y() + wy_[n], z = t.z() + wz_[n];
+        double near2, far2;
+        segment_squared_distances(x, y, z, seg_a_.col(i), seg_b_.col(i), near2, far2);
+        nearest2 = std::max(nearest2, near2);
+        farthest2 = std::min(farthest2, far2);
+      }
+      worst = std::max(std::sqrt(nearest2) - strut_, strut_ - std::sqrt(farthest2));
+    } else {
+      for (int i = 0; i < kNumLegs; ++i) {
+        const std::size_t n = k * kNumLegs + static_cast<std::size_t>(i);
+        const double x = t.x() + wx_[n], y = t.y() + wy_[n], z = t.z() + wz_[n];
         const double length = std::sqrt(x * x + y * y + z * z);
         worst = std::max(worst, std::max(length - hi_[i], lo_[i] - length));
       }
@@ -110,11 +166,13 @@ double OutsideBound::axis_margin(const Vector3d& t, double enough) const noexcep
   return margin;
 }
 
-double OutsideBound::proven_outside_radius(const Vector3d& t) const noexcept {
+double OutsideBound::proven_outside_radius(const Vector3d& t, double wanted) const noexcept {
+  // Each margin is a lower bound of the same Lipschitz violation (or of may_reach's): the largest
+  // one counts.
   const double safety = kSafety * (t.norm() + size_);
-  const double reach = reach_margin(t);
-  const double margin = std::max(reach, axis_margin(t, std::max(reach, safety)));
-  return margin - safety;
+  const double cheap = std::max(reach_margin(t), circle_margin(t));
+  if (cheap - safety >= wanted) return cheap - safety;
+  return std::max(cheap, axis_margin(t, std::max(cheap, safety))) - safety;
 }
 
 }  // namespace hexapod::detail

@@ -13,6 +13,8 @@
 // the largest over the legs), every point within V(t) - s of t fails the same test in exact
 // arithmetic by at least s, far above the rounding of the evaluation's own tests (s = 1e-6 of the
 // size of the problem; the evaluation's tests err by < 1e-7 of it, type 2's square root included).
+// Any lower bound of the margin will do: (b)'s is taken spin by spin, or more cheaply from the
+// circle each platform joint sweeps over all spins (a leg that misses from every point of it).
 // Those points get the limit the full scan gives them, without being visited; the answers are
 // bit-identical (tests/cpp/test_workspace_pruning.cpp compares both scans).
 
@@ -33,13 +35,16 @@ class OutsideBound {
   OutsideBound(const GuidewayHexapod& hexapod, const std::vector<Matrix3d>& first_axis);
 
   /// A radius r such that every grid point within r of t (t included) is outside with limit();
-  /// r <= 0 when nothing is proven at t.
-  double proven_outside_radius(const Vector3d& t) const noexcept;
+  /// r < 0 when nothing is proven at t. The cheap bounds (reach, the circles the joints sweep)
+  /// come first; the spin-by-spin bound only when they prove less than `wanted`.
+  double proven_outside_radius(const Vector3d& t, double wanted) const noexcept;
 
   PointLimit limit() const noexcept { return limit_; }
 
  private:
   double reach_margin(const Vector3d& t) const noexcept;
+  void set_circles(const Anchors& platform_anchors, const Matrix3d& R_axis);
+  double circle_margin(const Vector3d& t) const noexcept;
   double axis_margin(const Vector3d& t, double enough) const noexcept;
 
   bool guideway_ = false;
@@ -55,6 +60,9 @@ class OutsideBound {
   std::vector<double> wx_, wy_, wz_;
   LegVector lo_, hi_;
   double strut_ = 0.0;
+  // The circle joint i sweeps over all spins: centre t + pz_i n, normal n, radius rho_i.
+  Vector3d normal_ = Vector3d::UnitZ();
+  LegVector pz_, rho_;
 };
 
 }  // namespace hexapod::detail

@@ -121,7 +121,7 @@ int check_claims(const Hexapod& hexapod, std::mt19937_64& rng, int samples) {
   for (int n = 0; n < samples; ++n) {
     Vector3d t;
     for (int k = 0; k < 3; ++k) t[k] = uniform(rng, box[0][k] - 20.0, box[1][k] + 20.0);
-    const double radius = bound.proven_outside_radius(t);
+    const double radius = bound.proven_outside_radius(t, rng() % 2 ? 0.0 : 1e300);
     if (radius < 0.0) continue;
     ++claimed;
     // t itself, a point on the sphere of the radius and one inside it.
