@@ -1,10 +1,15 @@
 // Kinematic evaluation cost: paper type 1 / type 2 working area, wall time vs threads, grid step
-// and orientation count. Usage: bench_workspace [repeats=3] (see bench/README.md).
+// and orientation count. Usage: bench_workspace [repeats=3] [--paper] (see bench/README.md).
+// --paper: only the paper configuration as `hexapod evaluate` runs it, the full scan
+// (prune_outside = false, the baseline) and the pruned one alternating in the same run.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -47,10 +52,71 @@ void print(const char* label, const Timing& t) {
               r.condition_number_summary.mean);
 }
 
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one + " " + five + " " + fifteen;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+bool identical(const WorkspaceResult& a, const WorkspaceResult& b) {
+  return a.limit == b.limit && same_bits(a.condition_number, b.condition_number) && same_bits(a.sigma_min, b.sigma_min) &&
+         same_bits(a.manipulability, b.manipulability) && a.spun_orientations == b.spun_orientations;
+}
+
+/// Full scan vs pruned scan, alternating (so that both see the same load), best-of-N wall times.
+template <class Hexapod>
+void paper_row(const char* label, const Hexapod& hexapod, int repeats) {
+  WorkspaceOptions full, pruned;  // the defaults are the paper configuration
+  full.threads = pruned.threads = 2;
+  full.prune_outside = false;
+  Timing a{}, b{};
+  std::vector<double> wall_a, wall_b, cpu_a, cpu_b;
+  for (int r = 0; r < repeats; ++r) {
+    for (int which = 0; which < 2; ++which) {
+      const Timing t = time_runs(hexapod, which == 0 ? full : pruned, 1);
+      (which == 0 ? wall_a : wall_b).push_back(t.min);
+      (which == 0 ? cpu_a : cpu_b).push_back(t.cpu_median);
+      (which == 0 ? a : b).last = t.last;
+    }
+  }
+  auto best = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+  const WorkspaceResult& r = b.last;
+  std::printf("%s: full scan (baseline) wall best %.3f s, cpu best %.3f s | pruned wall best %.3f s, cpu best %.3f s"
+              " | ratio wall %.2fx, cpu %.2fx | bit-identical: %s\n",
+              label, best(wall_a), best(cpu_a), best(wall_b), best(cpu_b), best(wall_a) / best(wall_b),
+              best(cpu_a) / best(cpu_b), identical(a.last, b.last) ? "yes" : "NO");
+  std::printf("  volume %.17g, kappa %.17g, sigma_min %.17g, det_j %.17g (means; %zu inside of %zu)\n", r.volume,
+              r.condition_number_summary.mean, r.sigma_min_summary.mean, r.manipulability_summary.mean, r.inside_count,
+              r.size());
+}
+
+/// The paper presets as `hexapod evaluate` runs them: TABLE I geometry with the evaluation's
+/// assumed strut diameter 1 (EvaluationSettings.assumed_strut_diameter), default options.
+void paper_configuration(int repeats) {
+  StewartParameters p1;
+  p1.strut_diameter = 1.0;
+  GuidewayParameters p2;
+  p2.strut_diameter = 1.0;
+  std::printf("-- paper configuration (step 1, 49 orientations, strut diameter 1), 2 threads, %d alternating repeats;"
+              " load average before: %s --\n", repeats, load_average().c_str());
+  paper_row("type 1", StewartPlatform::from_parameters(p1), repeats);
+  paper_row("type 2", GuidewayHexapod::from_parameters(p2), repeats);
+  std::printf("load average after: %s\n", load_average().c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  if (argc > 2 && std::strcmp(argv[2], "--paper") == 0) {
+    paper_configuration(repeats);
+    return 0;
+  }
   const StewartPlatform type1 = StewartPlatform::paper_type1();
   const GuidewayHexapod type2 = GuidewayHexapod::paper_type2();
   WorkspaceOptions options;  // defaults: step 1, 49 orientations, spin search on
