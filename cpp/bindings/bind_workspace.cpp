@@ -9,8 +9,10 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <system_error>
 #include <thread>
 
@@ -54,6 +56,8 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
   WorkspaceResult result;
   std::exception_ptr failure;
   std::atomic<bool> finished{false};
+  std::mutex finished_mutex;
+  std::condition_variable finished_signal;  // wakes the polling thread at once (a sleep cost up to 50 ms)
   {
     py::gil_scoped_release release;
     auto run = [&] {
@@ -63,6 +67,8 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
         failure = std::current_exception();
       }
       finished = true;
+      { const std::lock_guard<std::mutex> lock(finished_mutex); }
+      finished_signal.notify_all();
     };
     std::thread runner;
     try {
@@ -72,7 +78,10 @@ WorkspaceResult evaluate(const Hexapod& hexapod, const WorkspaceOptions& options
     }
     try {
       while (!finished.load()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        {
+          std::unique_lock<std::mutex> lock(finished_mutex);
+          if (finished_signal.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished.load(); })) break;
+        }
         py::gil_scoped_acquire acquire;
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
         if (callback) callback(state.done.load(), state.total.load());

@@ -18,6 +18,7 @@
 #include "number_text.hpp"
 #include "thread_pool.hpp"
 #include "workspace_pruning.hpp"
+#include "workspace_spin_screen.hpp"
 
 namespace hexapod {
 
@@ -178,9 +179,18 @@ std::vector<double> spin_sequence(const WorkspaceOptions& o) {
 
 // ---- exact necessary conditions (a point or axis they reject is infeasible) --------------------
 
+/// The guideway ends at the slider readings 0 and 1, computed once per line (unused for type 1).
+struct SliderEnds {
+  Anchors start = Anchors::Zero(), end = Anchors::Zero();
+};
+SliderEnds slider_ends(const StewartPlatform&) noexcept { return {}; }
+SliderEnds slider_ends(const GuidewayHexapod& hexapod) noexcept {
+  return {hexapod.slider_points(LegVector::Zero()), hexapod.slider_points(LegVector::Ones())};
+}
+
 /// A necessary condition for any orientation to be feasible at tool point t (the leg reach alone);
 /// false -> the point is outside, with the limit it returns through `limit`.
-bool may_reach(const StewartPlatform& hexapod, const Vector3d& t, PointLimit& limit) noexcept {
+bool may_reach(const StewartPlatform& hexapod, const SliderEnds&, const Vector3d& t, PointLimit& limit) noexcept {
   // |t + R p_i - b_i| in [l_min, l_max] for some R needs |t - b_i| in [l_min - |p_i|, l_max + |p_i|].
   for (int i = 0; i < kNumLegs; ++i) {
     const double d = (t - hexapod.base_anchors().col(i)).norm(), p = hexapod.platform_anchors().col(i).norm();
@@ -193,10 +203,11 @@ bool may_reach(const StewartPlatform& hexapod, const Vector3d& t, PointLimit& li
   return true;
 }
 
-bool may_reach(const GuidewayHexapod& hexapod, const Vector3d& t, PointLimit& limit) noexcept {
+bool may_reach(const GuidewayHexapod& hexapod, const SliderEnds& ends, const Vector3d& t, PointLimit& limit) noexcept {
   // |t + R p_i - B_i(s)| = l for some R and s in [0, 1] needs a point of the guideway segment at a
   // distance in [l - |p_i|, l + |p_i|] from t: nearest <= l + |p_i| and farthest (an end) >= l - |p_i|.
-  const Anchors start = hexapod.slider_points(LegVector::Zero()), end = hexapod.slider_points(LegVector::Ones());
+  const Anchors& start = ends.start;
+  const Anchors& end = ends.end;
   for (int i = 0; i < kNumLegs; ++i) {
     const Vector3d a = start.col(i), b = end.col(i), ab = b - a;
     const double s = std::clamp((t - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
@@ -220,7 +231,7 @@ std::array<double, 2> circle_distances(const Vector3d& x, const Vector3d& c, con
 
 /// A necessary condition for tool axis R_axis * z at point t to be feasible with SOME spin: every
 /// platform joint then lies on a known circle, and each leg's reach must meet that circle.
-bool axis_may_work(const StewartPlatform& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept {
+bool axis_may_work(const StewartPlatform& hexapod, const SliderEnds&, const Vector3d& t, const Matrix3d& R_axis) noexcept {
   // With R = R_axis Rz(spin), joint i runs on the circle centre t + R_axis (0, 0, p_iz), normal
   // R_axis z, radius |p_i,xy|: some strut length on it must lie in the stroke.
   const Vector3d n = R_axis.col(2);
@@ -233,11 +244,13 @@ bool axis_may_work(const StewartPlatform& hexapod, const Vector3d& t, const Matr
   return true;
 }
 
-bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matrix3d& R_axis) noexcept {
+bool axis_may_work(const GuidewayHexapod& hexapod, const SliderEnds& ends, const Vector3d& t,
+                   const Matrix3d& R_axis) noexcept {
   // Some joint position on the circle (as above) and some slider position on the guideway segment
   // must be exactly l apart: l must lie between a lower bound of their nearest distance and their
   // farthest distance (reached at a guideway end).
-  const Anchors start = hexapod.slider_points(LegVector::Zero()), end = hexapod.slider_points(LegVector::Ones());
+  const Anchors& start = ends.start;
+  const Anchors& end = ends.end;
   const Vector3d n = R_axis.col(2);
   const double l = hexapod.strut_length();
   for (int i = 0; i < kNumLegs; ++i) {
@@ -255,85 +268,12 @@ bool axis_may_work(const GuidewayHexapod& hexapod, const Vector3d& t, const Matr
   return true;
 }
 
-/// cos and sin of every spin of the sequence.
-struct SpinTable {
-  std::vector<double> cos, sin;
-};
-
-/// Marks the spins at which tool axis R_axis at point t certainly violates the stroke: with
-/// R = R_axis Rz(spin), strut i is c_i + cos(spin) e1_i + sin(spin) e2_i (c_i = t - b_i + p_iz n,
-/// e1_i = p_ix u + p_iy v, e2_i = -p_iy u + p_ix v; u, v, n the columns of R_axis, e1 _|_ e2), so its
-/// squared length is |c_i|^2 + rho_i^2 + 2 cos c_i.e1_i + 2 sin c_i.e2_i: two multiply-adds per
-/// leg and spin instead of a constraint check. A spin is marked only beyond a margin of 1e-9 of the
-/// squared size of the problem, far above the rounding of this formula and of
-/// check_constraints(): a marked spin is one check_constraints() rejects with Constraint::Stroke,
-/// an unmarked one it decides, so the evaluation's answers do not change.
-void mark_stroke_violations(const StewartPlatform& hexapod, const Vector3d& t, const Matrix3d& R_axis,
-                            const SpinTable& table, std::vector<char>& violated) noexcept {
-  const Vector3d u = R_axis.col(0), v = R_axis.col(1), n = R_axis.col(2);
-  std::fill(violated.begin(), violated.end(), 0);
-  for (int i = 0; i < kNumLegs; ++i) {
-    // The stroke bounds the readings = geometric length + sensor offset.
-    const double lo = std::max(hexapod.min_length() - hexapod.length_offsets()[i], 0.0);
-    const double hi = hexapod.max_length() - hexapod.length_offsets()[i];
-    if (hi < 0.0) {
-      std::fill(violated.begin(), violated.end(), 1);
-      return;
-    }
-    const double lo2 = lo * lo, hi2 = hi * hi;
-    const Vector3d p = hexapod.platform_anchors().col(i), b = hexapod.base_anchors().col(i);
-    const Vector3d c = t - b + p.z() * n;
-    const Vector3d e1 = p.x() * u + p.y() * v, e2 = p.x() * v - p.y() * u;
-    const double base = c.squaredNorm() + e1.squaredNorm(), a1 = 2.0 * c.dot(e1), a2 = 2.0 * c.dot(e2);
-    const double scale = t.norm() + b.norm() + p.norm(), margin = 1e-9 * scale * scale;
-    for (std::size_t k = 0; k < violated.size(); ++k) {
-      const double squared = base + table.cos[k] * a1 + table.sin[k] * a2;
-      violated[k] |= squared > hi2 + margin || squared < lo2 - margin;
-    }
-  }
-}
-
-/// The same for the guideway's slider: with u = R p_i + t - guide_start_i = c_i + cos e1_i + sin e2_i
-/// (as above), the slider travel of GuidewayHexapod::inverse_kinematics() is b -/+ sqrt(l^2 - |u|^2
-/// + b^2) with b = u.d_i (d_i the unit guideway direction); b and |u|^2 are linear in (cos, sin).
-/// A spin is marked when the discriminant is below -1e-9 of the squared size (no root), or the
-/// branch's travel lies more than 1e-4 of the size outside [0, |guideway|] (the square root turns
-/// a rounding error of 1e-9 size^2 into at most 3.2e-5 size).
-void mark_stroke_violations(const GuidewayHexapod& hexapod, const Vector3d& t, const Matrix3d& R_axis,
-                            const SpinTable& table, std::vector<char>& violated) noexcept {
-  const GuidewayGeometry& g = hexapod.geometry();
-  const Vector3d u_axis = R_axis.col(0), v_axis = R_axis.col(1), n = R_axis.col(2);
-  const double l = hexapod.strut_length(), l2 = l * l;
-  const double sign = g.branch == SliderBranch::NearStart ? -1.0 : 1.0;
-  std::fill(violated.begin(), violated.end(), 0);
-  for (int i = 0; i < kNumLegs; ++i) {
-    const Vector3d p = hexapod.platform_anchors().col(i), start = g.guide_start.col(i);
-    const Vector3d along = g.guide_end.col(i) - start;
-    const double length = along.norm();
-    const Vector3d d = along / length;
-    const Vector3d c = t - start + p.z() * n;
-    const Vector3d e1 = p.x() * u_axis + p.y() * v_axis, e2 = p.x() * v_axis - p.y() * u_axis;
-    const double u0 = c.squaredNorm() + e1.squaredNorm(), u1 = 2.0 * c.dot(e1), u2 = 2.0 * c.dot(e2);
-    const double b0 = c.dot(d), b1 = e1.dot(d), b2 = e2.dot(d);
-    const double size = t.norm() + start.norm() + p.norm() + l + length;
-    const double disc_margin = 1e-9 * size * size, travel_margin = 1e-4 * size;
-    // The readings 0 and 1 bound the slider; reading = (travel + sensor offset) / guideway length.
-    const double first = -hexapod.length_offsets()[i], last = length - hexapod.length_offsets()[i];
-    for (std::size_t k = 0; k < violated.size(); ++k) {
-      const double cs = table.cos[k], sn = table.sin[k];
-      const double b = b0 + cs * b1 + sn * b2, disc = l2 - (u0 + cs * u1 + sn * u2) + b * b;
-      const double travel = b + sign * std::sqrt(std::max(disc, 0.0));
-      violated[k] |= disc < -disc_margin || travel < first - travel_margin || travel > last + travel_margin;
-    }
-  }
-}
-
 // ---- evaluation of the grid lines ----------------------------------------------------------
 
 struct LineSettings {
   double characteristic_length;
   double max_condition_number;
-  SpinTable spin_table;
+  detail::SpinTable spin_table;
   const detail::OutsideBound* outside = nullptr;  ///< null: visit every point
 };
 
@@ -346,7 +286,9 @@ constexpr double kPruneWantedSteps = 2.0;
 template <class Hexapod>
 void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotations, int spins,
                    const std::vector<int>& axis_order, const LineSettings& settings, int ix, int iy, WorkspaceResult& result,
-                   std::vector<int>& chosen, std::vector<char>& violated, std::size_t& spun) {
+                   std::vector<int>& chosen, std::size_t& spun) {
+  detail::SpinScreen<Hexapod> screen(hexapod);
+  const SliderEnds ends = slider_ends(hexapod);
   const int axes = static_cast<int>(axis_order.size());
   const int nz = result.shape[2];
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -367,7 +309,7 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
     }
     // Pass 1, constraints only: the point is rejected at its first infeasible axis.
     PointLimit limit = PointLimit::Inside;
-    if (!may_reach(hexapod, T.translation, limit)) {
+    if (!may_reach(hexapod, ends, T.translation, limit)) {
       result.limit[index] = static_cast<std::uint8_t>(limit);
       result.condition_number[index] = result.sigma_min[index] = result.manipulability[index] = nan;
       continue;
@@ -375,7 +317,7 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
     for (int a : axis_order) {
       chosen[a] = -1;
       Constraint first = Constraint::None;
-      if (spins > 1 && !axis_may_work(hexapod, T.translation, rotations[static_cast<std::size_t>(a) * spins])) {
+      if (spins > 1 && !axis_may_work(hexapod, ends, T.translation, rotations[static_cast<std::size_t>(a) * spins])) {
         T.rotation = rotations[static_cast<std::size_t>(a) * spins];  // report spin 0's reason
         limit = static_cast<PointLimit>(hexapod.check_constraints(T));
         if (limit == PointLimit::Inside) limit = PointLimit::Stroke;  // unreachable: the filter is exact-safe
@@ -384,9 +326,10 @@ void evaluate_line(const Hexapod& hexapod, const std::vector<Matrix3d>& rotation
       for (int k = 0; k < spins; ++k) {
         // Spin 0 failed: screen the other spins of this axis at once (most points that get here
         // are outside, and their failing axis would otherwise cost a check per spin).
-        if (k == 1) mark_stroke_violations(hexapod, T.translation, rotations[static_cast<std::size_t>(a) * spins],
-                                           settings.spin_table, violated);
-        if (k > 0 && violated[static_cast<std::size_t>(k)]) continue;
+        if (k == 1) screen.prepare(T.translation, rotations[static_cast<std::size_t>(a) * spins]);
+        if (k > 0 && screen.rules_out(settings.spin_table.cos[static_cast<std::size_t>(k)],
+                                      settings.spin_table.sin[static_cast<std::size_t>(k)]))
+          continue;
         T.rotation = rotations[static_cast<std::size_t>(a) * spins + k];
         const Constraint c = hexapod.check_constraints(T);
         if (c == Constraint::None) {
@@ -507,7 +450,6 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
   std::vector<std::size_t> spun(threads, 0);
   auto worker = [&](unsigned id) {
     std::vector<int> chosen(axes.size(), 0);
-    std::vector<char> violated(spins.size(), 0);
     for (std::size_t line = next++; line < lines; line = next++) {
       if (failed.load(std::memory_order_relaxed)) return;  // another worker threw (e.g. bad_alloc)
       if (progress && progress->cancel.load(std::memory_order_relaxed)) {
@@ -516,7 +458,7 @@ WorkspaceResult evaluate_workspace_impl(const Hexapod& hexapod, const WorkspaceO
       }
       const int ix = static_cast<int>(line / layout.shape[1]), iy = static_cast<int>(line % layout.shape[1]);
       evaluate_line(hexapod, rotations, static_cast<int>(spins.size()), axis_order, settings, ix, iy, result, chosen,
-                    violated, spun[id]);
+                    spun[id]);
       if (progress) progress->done.fetch_add(1, std::memory_order_relaxed);
     }
   };

@@ -16,13 +16,14 @@ constexpr double kSafety = 1e-6;
 
 double max_norm(const Anchors& a) { return a.colwise().norm().maxCoeff(); }
 
-/// Squared distance from x to the segment [a, b] and to its farther end.
+/// Squared distance from x to the segment [a, b] (u = b - a, inverse = 1 / |u|^2) and to its
+/// farther end.
 inline void segment_squared_distances(double x, double y, double z, const Vector3d& a, const Vector3d& b,
-                                      double& nearest2, double& farthest2) noexcept {
+                                      const Vector3d& u, double inverse, double& nearest2, double& farthest2) noexcept {
   const double ax = x - a.x(), ay = y - a.y(), az = z - a.z();
   const double bx = x - b.x(), by = y - b.y(), bz = z - b.z();
-  const double ux = b.x() - a.x(), uy = b.y() - a.y(), uz = b.z() - a.z();
-  const double s = std::clamp((ax * ux + ay * uy + az * uz) / (ux * ux + uy * uy + uz * uz), 0.0, 1.0);
+  const double ux = u.x(), uy = u.y(), uz = u.z();
+  const double s = std::clamp((ax * ux + ay * uy + az * uz) * inverse, 0.0, 1.0);
   const double nx = ax - s * ux, ny = ay - s * uy, nz = az - s * uz;
   nearest2 = nx * nx + ny * ny + nz * nz;
   farthest2 = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
@@ -66,6 +67,8 @@ OutsideBound::OutsideBound(const GuidewayHexapod& hexapod, const std::vector<Mat
   // The slider readings 0 and 1 bound the travel: the joint on the guideway lies on this segment.
   seg_a_ = hexapod.slider_points(LegVector::Zero());
   seg_b_ = hexapod.slider_points(LegVector::Ones());
+  seg_u_ = seg_b_ - seg_a_;
+  for (int i = 0; i < kNumLegs; ++i) seg_inverse_[i] = 1.0 / seg_u_.col(i).squaredNorm();
   strut_ = hexapod.strut_length();
   const Anchors& p = hexapod.platform_anchors();
   for (int i = 0; i < kNumLegs; ++i) {
@@ -123,7 +126,8 @@ double OutsideBound::reach_margin(const Vector3d& t) const noexcept {
     if (guideway_) {
       // may_reach: some guideway point at a distance in [l - |p_i|, l + |p_i|] from t.
       double nearest2, farthest2;
-      segment_squared_distances(t.x(), t.y(), t.z(), seg_a_.col(i), seg_b_.col(i), nearest2, farthest2);
+      segment_squared_distances(t.x(), t.y(), t.z(), seg_a_.col(i), seg_b_.col(i), seg_u_.col(i), seg_inverse_[i],
+                                nearest2, farthest2);
       margin = std::max(margin, std::max(std::sqrt(nearest2) - reach_hi_[i], reach_lo_[i] - std::sqrt(farthest2)));
     } else {
       const double d = (t - centre_.col(i)).norm();
@@ -147,7 +151,7 @@ double OutsideBound::axis_margin(const Vector3d& t, double enough) const noexcep
         const std::size_t n = k * kNumLegs + static_cast<std::size_t>(i);
         const double x = t.x() + wx_[n], y = t.y() + wy_[n], z = t.z() + wz_[n];
         double near2, far2;
-        segment_squared_distances(x, y, z, seg_a_.col(i), seg_b_.col(i), near2, far2);
+        segment_squared_distances(x, y, z, seg_a_.col(i), seg_b_.col(i), seg_u_.col(i), seg_inverse_[i], near2, far2);
         nearest2 = std::max(nearest2, near2);
         farthest2 = std::min(farthest2, far2);
       }

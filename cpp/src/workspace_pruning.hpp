@@ -52,7 +52,8 @@ class OutsideBound {
   double size_ = 0.0;  ///< geometry part of the size of the problem (the rounding margin scales with it)
   // Reach (a): type 1, |t - centre_i| in [reach_lo_i, reach_hi_i]; type 2, the segment
   // [seg_a_i, seg_b_i] must come within reach_hi_i of t and reach beyond reach_lo_i.
-  Anchors centre_, seg_a_, seg_b_;
+  Anchors centre_, seg_a_, seg_b_, seg_u_;  // seg_u_ = seg_b_ - seg_a_
+  LegVector seg_inverse_ = LegVector::Zero();  // 1 / |seg_u_|^2
   LegVector reach_lo_, reach_hi_;
   // Per spin k and leg i (index 6 k + i), structure of arrays: type 1, the strut is t + w
   // (w = R_k p_i - b_i) with length in [lo_i, hi_i]; type 2, the joint is t + w (w = R_k p_i) at
