@@ -77,9 +77,10 @@ OutsideBound::OutsideBound(const GuidewayHexapod& hexapod, const std::vector<Mat
   }
   size_ = std::max(max_norm(seg_a_), max_norm(seg_b_)) + max_norm(p) + strut_;
   set_circles(p, first_axis.front());
+  for (int i = 0; i < kNumLegs; ++i) ux_[i] = seg_u_(0, i), uy_[i] = seg_u_(1, i), uz_[i] = seg_u_(2, i);
   for (const Matrix3d& R : first_axis)
     for (int i = 0; i < kNumLegs; ++i) {
-      const Vector3d w = R * p.col(i);
+      const Vector3d w = R * p.col(i) - seg_a_.col(i);  // the joint relative to the segment start
       wx_.push_back(w.x()), wy_.push_back(w.y()), wz_.push_back(w.z());
     }
 }
@@ -146,23 +147,35 @@ double OutsideBound::axis_margin(const Vector3d& t, double enough) const noexcep
     if (guideway_) {
       // One strut length for every leg: max_i (nearest_i - l) and max_i (l - farthest_i) need
       // only the largest nearest and the smallest farthest squared distance (two square roots).
-      double nearest2 = 0.0, farthest2 = std::numeric_limits<double>::infinity();
+      // Legs in plain arrays (the loop vectorises): the joint relative to the segment's start a
+      // is t + (R_k p_i - a_i), its end b = a + u.
+      const double* qx = &wx_[k * kNumLegs];
+      const double* qy = &wy_[k * kNumLegs];
+      const double* qz = &wz_[k * kNumLegs];
+      double near2[kNumLegs], far2[kNumLegs];
       for (int i = 0; i < kNumLegs; ++i) {
-        const std::size_t n = k * kNumLegs + static_cast<std::size_t>(i);
-        const double x = t.x() + wx_[n], y = t.y() + wy_[n], z = t.z() + wz_[n];
-        double near2, far2;
-        segment_squared_distances(x, y, z, seg_a_.col(i), seg_b_.col(i), seg_u_.col(i), seg_inverse_[i], near2, far2);
-        nearest2 = std::max(nearest2, near2);
-        farthest2 = std::min(farthest2, far2);
+        const double ax = t.x() + qx[i], ay = t.y() + qy[i], az = t.z() + qz[i];
+        const double along = (ax * ux_[i] + ay * uy_[i] + az * uz_[i]) * seg_inverse_[i];
+        const double s = std::min(std::max(along, 0.0), 1.0);
+        const double nx = ax - s * ux_[i], ny = ay - s * uy_[i], nz = az - s * uz_[i];
+        const double bx = ax - ux_[i], by = ay - uy_[i], bz = az - uz_[i];
+        near2[i] = nx * nx + ny * ny + nz * nz;
+        far2[i] = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
       }
+      double nearest2 = near2[0], farthest2 = far2[0];
+      for (int i = 1; i < kNumLegs; ++i) nearest2 = std::max(nearest2, near2[i]), farthest2 = std::min(farthest2, far2[i]);
       worst = std::max(std::sqrt(nearest2) - strut_, strut_ - std::sqrt(farthest2));
     } else {
+      const double* wx = &wx_[k * kNumLegs];
+      const double* wy = &wy_[k * kNumLegs];
+      const double* wz = &wz_[k * kNumLegs];
+      double violation[kNumLegs];
       for (int i = 0; i < kNumLegs; ++i) {
-        const std::size_t n = k * kNumLegs + static_cast<std::size_t>(i);
-        const double x = t.x() + wx_[n], y = t.y() + wy_[n], z = t.z() + wz_[n];
+        const double x = t.x() + wx[i], y = t.y() + wy[i], z = t.z() + wz[i];
         const double length = std::sqrt(x * x + y * y + z * z);
-        worst = std::max(worst, std::max(length - hi_[i], lo_[i] - length));
+        violation[i] = std::max(length - hi_[i], lo_[i] - length);
       }
+      for (int i = 0; i < kNumLegs; ++i) worst = std::max(worst, violation[i]);
     }
     margin = std::min(margin, worst);
     if (margin <= enough) return margin;

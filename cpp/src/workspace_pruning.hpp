@@ -54,10 +54,11 @@ class OutsideBound {
   // [seg_a_i, seg_b_i] must come within reach_hi_i of t and reach beyond reach_lo_i.
   Anchors centre_, seg_a_, seg_b_, seg_u_;  // seg_u_ = seg_b_ - seg_a_
   LegVector seg_inverse_ = LegVector::Zero();  // 1 / |seg_u_|^2
+  double ux_[kNumLegs] = {}, uy_[kNumLegs] = {}, uz_[kNumLegs] = {};  // seg_u_ by coordinate
   LegVector reach_lo_, reach_hi_;
   // Per spin k and leg i (index 6 k + i), structure of arrays: type 1, the strut is t + w
-  // (w = R_k p_i - b_i) with length in [lo_i, hi_i]; type 2, the joint is t + w (w = R_k p_i) at
-  // distance exactly strut_length from the segment of leg i.
+  // (w = R_k p_i - b_i) with length in [lo_i, hi_i]; type 2, the joint is t + R_k p_i at
+  // distance exactly strut_length from the segment of leg i; stored relative to its start seg_a_.
   std::vector<double> wx_, wy_, wz_;
   LegVector lo_, hi_;
   double strut_ = 0.0;
