@@ -356,7 +356,7 @@ class WorkspaceOptions:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, auto_bounds: bool = True, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = [0.0, 0.0, 0.0], upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = [0.0, 0.0, 0.0], step: typing.SupportsFloat | typing.SupportsIndex = 1.0, cone_half_angle: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, tilt_levels: typing.SupportsInt | typing.SupportsIndex = 3, azimuths: typing.SupportsInt | typing.SupportsIndex = 16, spin_search: bool = True, spin_range: typing.SupportsFloat | typing.SupportsIndex = 1.0471975511965976, spin_step: typing.SupportsFloat | typing.SupportsIndex = 0.08726646259971647, characteristic_length: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_condition_number: typing.SupportsFloat | typing.SupportsIndex = 1000.0, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, auto_bounds: bool = True, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = [0.0, 0.0, 0.0], upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = [0.0, 0.0, 0.0], step: typing.SupportsFloat | typing.SupportsIndex = 1.0, cone_half_angle: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, tilt_levels: typing.SupportsInt | typing.SupportsIndex = 3, azimuths: typing.SupportsInt | typing.SupportsIndex = 16, spin_search: bool = True, spin_range: typing.SupportsFloat | typing.SupportsIndex = 1.0471975511965976, spin_step: typing.SupportsFloat | typing.SupportsIndex = 0.08726646259971647, characteristic_length: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_condition_number: typing.SupportsFloat | typing.SupportsIndex = 1000.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, prune_outside: bool = True) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -405,6 +405,14 @@ class WorkspaceOptions:
         ...
     @max_condition_number.setter
     def max_condition_number(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def prune_outside(self) -> bool:
+        """
+        skip points a reach bound proves outside (same results; False visits every point)
+        """
+    @prune_outside.setter
+    def prune_outside(self, arg0: bool) -> None:
         ...
     @property
     def spin_range(self) -> float:
