@@ -70,10 +70,17 @@ Constraint check_joints_and_collisions(const JointLimits& limits, const Anchors&
   }
   if (limits.strut_diameter > 0.0) {
     const double shared = 1e-9 * std::max(1.0, upper.cwiseAbs().maxCoeff());
+    // Bounding boxes of the struts: two boxes further apart than the diameter (plus a margin far
+    // above the rounding of segment_distance, ~1e-15 of the coordinates) hold struts that do not
+    // collide, and segment_distance() would say so too; the decision is the same, cheaper.
+    const Anchors box_lo = lower.cwiseMin(upper), box_hi = lower.cwiseMax(upper);
+    const double clear = limits.strut_diameter + 1e-9 * std::max({1.0, upper.cwiseAbs().maxCoeff(), lower.cwiseAbs().maxCoeff()});
     for (int i = 0; i < kNumLegs; ++i) {
       for (int j = i + 1; j < kNumLegs; ++j) {
         // Struts that meet in a common joint (3-3 layouts) touch there by design.
         if ((lower.col(i) - lower.col(j)).norm() < shared || (upper.col(i) - upper.col(j)).norm() < shared) continue;
+        const double gap = (box_lo.col(j) - box_hi.col(i)).cwiseMax(box_lo.col(i) - box_hi.col(j)).maxCoeff();
+        if (gap > clear) continue;
         if (segment_distance(lower.col(i), upper.col(i), lower.col(j), upper.col(j)) < limits.strut_diameter)
           return Constraint::Collision;
       }

@@ -156,3 +156,47 @@ TEST_CASE("joint cones and collisions are checked") {
   CHECK(detail::segment_distance(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(2, 1, 0), Vector3d(3, 1, 0)) ==
         doctest::Approx(std::sqrt(2.0)));
 }
+
+// The bounding-box shortcut of the collision check (constraints.cpp) decides as segment_distance()
+// does: random struts, diameters at and around the pair distances, and boxes exactly a diameter apart.
+TEST_CASE("collision check with bounding boxes equals the plain segment-distance check") {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0), unit(0.0, 1.0);
+  auto reference = [](const JointLimits& limits, const Anchors& lower, const Anchors& upper) {
+    const double shared = 1e-9 * std::max(1.0, upper.cwiseAbs().maxCoeff());
+    for (int i = 0; i < kNumLegs; ++i)
+      for (int j = i + 1; j < kNumLegs; ++j) {
+        if ((lower.col(i) - lower.col(j)).norm() < shared || (upper.col(i) - upper.col(j)).norm() < shared) continue;
+        if (detail::segment_distance(lower.col(i), upper.col(i), lower.col(j), upper.col(j)) < limits.strut_diameter)
+          return Constraint::Collision;
+      }
+    return Constraint::None;
+  };
+  int collisions = 0, clear = 0;
+  for (int n = 0; n < 3000; ++n) {
+    Anchors lower, upper;
+    for (int i = 0; i < kNumLegs; ++i)
+      for (int k = 0; k < 3; ++k) lower(k, i) = coordinate(rng), upper(k, i) = coordinate(rng);
+    double d = std::numeric_limits<double>::infinity();  // the closest pair decides
+    for (int i = 0; i < kNumLegs; ++i)
+      for (int j = i + 1; j < kNumLegs; ++j)
+        d = std::min(d, detail::segment_distance(lower.col(i), upper.col(i), lower.col(j), upper.col(j)));
+    JointLimits limits;
+    const double choices[] = {d, std::nextafter(d, 0.0), std::nextafter(d, 1e9), d * (1.0 + 1e-10), 20.0 * unit(rng)};
+    limits.strut_diameter = std::max(choices[rng() % 5], 1e-3);
+    const Constraint got = detail::check_joints_and_collisions(limits, lower, upper, Matrix3d::Identity());
+    CHECK(got == reference(limits, lower, upper));
+    (got == Constraint::Collision ? collisions : clear) += 1;
+  }
+  CHECK(collisions > 300);
+  CHECK(clear > 300);
+  // Two parallel struts whose boxes are exactly one diameter apart, the others far away.
+  Anchors lower = Anchors::Zero(), upper = Anchors::Zero();
+  for (int i = 0; i < kNumLegs; ++i) lower.col(i) = Vector3d(100.0 * i, 0.0, 0.0), upper.col(i) = Vector3d(100.0 * i, 0.0, 5.0);
+  lower.col(1).x() = upper.col(1).x() = 0.75;
+  JointLimits limits;
+  for (double diameter : {0.75, std::nextafter(0.75, 1.0), std::nextafter(0.75, 0.0)}) {
+    limits.strut_diameter = diameter;
+    CHECK(detail::check_joints_and_collisions(limits, lower, upper, Matrix3d::Identity()) == reference(limits, lower, upper));
+  }
+}
