@@ -162,8 +162,9 @@ double OutsideBound::axis_margin(const Vector3d& t, double enough) const noexcep
         near2[i] = nx * nx + ny * ny + nz * nz;
         far2[i] = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
       }
-      double nearest2 = near2[0], farthest2 = far2[0];
-      for (int i = 1; i < kNumLegs; ++i) nearest2 = std::max(nearest2, near2[i]), farthest2 = std::min(farthest2, far2[i]);
+      // A NaN leg (only from degenerate scales) drops out of both: the bound only gets weaker.
+      double nearest2 = 0.0, farthest2 = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < kNumLegs; ++i) nearest2 = std::max(nearest2, near2[i]), farthest2 = std::min(farthest2, far2[i]);
       worst = std::max(std::sqrt(nearest2) - strut_, strut_ - std::sqrt(farthest2));
     } else {
       const double* wx = &wx_[k * kNumLegs];
@@ -177,8 +178,8 @@ double OutsideBound::axis_margin(const Vector3d& t, double enough) const noexcep
       }
       for (int i = 0; i < kNumLegs; ++i) worst = std::max(worst, violation[i]);
     }
-    margin = std::min(margin, worst);
-    if (margin <= enough) return margin;
+    if (!(worst >= margin)) margin = worst;  // a NaN spin makes the whole bound NaN: nothing proven
+    if (!(margin > enough)) return margin;
   }
   return margin;
 }
@@ -187,9 +188,12 @@ double OutsideBound::proven_outside_radius(const Vector3d& t, double wanted) con
   // Each margin is a lower bound of the same Lipschitz violation (or of may_reach's): the largest
   // one counts.
   const double safety = kSafety * (t.norm() + size_);
+  // NaN (overflowing coordinates) proves nothing: every comparison with it is false.
   const double cheap = std::max(reach_margin(t), circle_margin(t));
   if (cheap - safety >= wanted) return cheap - safety;
-  return std::max(cheap, axis_margin(t, std::max(cheap, safety))) - safety;
+  const double spins = axis_margin(t, std::max(cheap, safety));
+  if (std::isnan(spins) || std::isnan(cheap)) return -1.0;
+  return std::max(cheap, spins) - safety;
 }
 
 }  // namespace hexapod::detail

@@ -174,6 +174,24 @@ TEST_CASE("pruning changes nothing on random geometries and sampling settings") 
   check_pruning_changes_nothing(GuidewayHexapod::paper_type2(), o);
 }
 
+TEST_CASE("pruning changes nothing at extreme scales") {
+  // The paper presets scaled by tiny and huge factors (squares near under- and overflow).
+  for (double scale : {1e-150, 1e-100, 1e-5, 1e90}) {
+    CAPTURE(scale);
+    StewartGeometry g = StewartPlatform::paper_type1().geometry();
+    g.base_anchors *= scale, g.platform_anchors *= scale, g.min_length *= scale, g.max_length *= scale;
+    GuidewayGeometry h = GuidewayHexapod::paper_type2().geometry();
+    h.guide_start *= scale, h.guide_end *= scale, h.platform_anchors *= scale, h.strut_length *= scale;
+    WorkspaceOptions o;
+    o.step = 6.0 * scale;
+    o.tilt_levels = 1;
+    o.azimuths = 4;
+    CHECK(check_pruning_changes_nothing(StewartPlatform(g), o) > 10);
+    // (A guideway must be longer than 1e-9 of max(1, its coordinates): no tiny type 2.)
+    if (scale >= 1e-5) CHECK(check_pruning_changes_nothing(GuidewayHexapod(h), o) > 10);
+  }
+}
+
 TEST_CASE("every point within the proven radius is outside with the claimed limit") {
   std::mt19937_64 rng(7);
   CHECK(check_claims(StewartPlatform::paper_type1(), rng, 60) > 20);
