@@ -17,3 +17,9 @@ add_test(NAME perf_singular_values
          COMMAND bench_singular_values 500 30 --json "${CMAKE_BINARY_DIR}/perf/bench_singular_values.json"
                  "${PROJECT_SOURCE_DIR}")
 set_tests_properties(perf_singular_values PROPERTIES LABELS perf RUN_SERIAL TRUE)
+
+# The working-area evaluation's paper configuration at a coarse step (bench/README.md, issue #15 item 3).
+add_test(NAME perf_workspace
+         COMMAND bench_workspace 3 --paper --step 2 --json "${CMAKE_BINARY_DIR}/perf/bench_workspace.json"
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(perf_workspace PROPERTIES LABELS perf RUN_SERIAL TRUE)

@@ -1,7 +1,8 @@
 // Kinematic evaluation cost: paper type 1 / type 2 working area, wall time vs threads, grid step
-// and orientation count. Usage: bench_workspace [repeats=3] [--paper] (see bench/README.md).
-// --paper: only the paper configuration as `hexapod evaluate` runs it, the full scan
-// (prune_outside = false, the baseline) and the pruned one alternating in the same run.
+// and orientation count. Usage: bench_workspace [repeats=3] [--paper [--step S] [--json OUT SOURCE_DIR]]
+// (see bench/README.md). --paper: only the paper configuration as `hexapod evaluate` runs it (grid
+// step S, default 1), the full scan (prune_outside = false, the baseline) and the pruned one
+// alternating in the same run; --json writes the performance record (ctest -L perf).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include <hexapod/hexapod.hpp>
+
+#include "perf_record.hpp"
 
 using namespace hexapod;
 
@@ -70,9 +73,10 @@ bool identical(const WorkspaceResult& a, const WorkspaceResult& b) {
 
 /// Full scan vs pruned scan, alternating (so that both see the same load), best-of-N wall times.
 template <class Hexapod>
-void paper_row(const char* label, const Hexapod& hexapod, int repeats) {
+void paper_row(const char* label, const Hexapod& hexapod, int repeats, double step, std::vector<bench::Record>& records) {
   WorkspaceOptions full, pruned;  // the defaults are the paper configuration
   full.threads = pruned.threads = 2;
+  full.step = pruned.step = step;
   full.prune_outside = false;
   Timing a{}, b{};
   std::vector<double> wall_a, wall_b, cpu_a, cpu_b;
@@ -93,20 +97,31 @@ void paper_row(const char* label, const Hexapod& hexapod, int repeats) {
   std::printf("  volume %.17g, kappa %.17g, sigma_min %.17g, det_j %.17g (means; %zu inside of %zu)\n", r.volume,
               r.condition_number_summary.mean, r.sigma_min_summary.mean, r.manipulability_summary.mean, r.inside_count,
               r.size());
+  char figure[160];
+  std::snprintf(figure, sizeof figure, "%s paper configuration, step %g, 2 threads: pruned, best wall per run", label, step);
+  records.push_back({figure, 1e9 * best(wall_b), "full scan (prune_outside = false)", 1e9 * best(wall_a)});
+  std::snprintf(figure, sizeof figure, "%s paper configuration, step %g, 2 threads: pruned, best CPU per run", label, step);
+  records.push_back({figure, 1e9 * best(cpu_b), "full scan (prune_outside = false)", 1e9 * best(cpu_a)});
+  if (!identical(a.last, b.last)) records.push_back({std::string(label) + ": RESULTS DIFFER", 0.0, "full scan", 0.0});
 }
 
 /// The paper presets as `hexapod evaluate` runs them: TABLE I geometry with the evaluation's
 /// assumed strut diameter 1 (EvaluationSettings.assumed_strut_diameter), default options.
-void paper_configuration(int repeats) {
+int paper_configuration(int repeats, double step, const std::string& json_path, const std::string& source_dir) {
   StewartParameters p1;
   p1.strut_diameter = 1.0;
   GuidewayParameters p2;
   p2.strut_diameter = 1.0;
-  std::printf("-- paper configuration (step 1, 49 orientations, strut diameter 1), 2 threads, %d alternating repeats;"
-              " load average before: %s --\n", repeats, load_average().c_str());
-  paper_row("type 1", StewartPlatform::from_parameters(p1), repeats);
-  paper_row("type 2", GuidewayHexapod::from_parameters(p2), repeats);
+  std::printf("-- paper configuration (step %g, 49 orientations, strut diameter 1), 2 threads, %d alternating repeats;"
+              " load average before: %s --\n", step, repeats, load_average().c_str());
+  std::vector<bench::Record> records;
+  paper_row("type 1", StewartPlatform::from_parameters(p1), repeats, step, records);
+  paper_row("type 2", GuidewayHexapod::from_parameters(p2), repeats, step, records);
   std::printf("load average after: %s\n", load_average().c_str());
+  if (json_path.empty()) return 0;
+  const bool ok = bench::write_records(json_path, "bench_workspace", source_dir, records);
+  std::printf("record: %s\n", ok ? json_path.c_str() : "NOT WRITTEN");
+  return ok ? 0 : 1;
 }
 
 }  // namespace
@@ -114,8 +129,24 @@ void paper_configuration(int repeats) {
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   if (argc > 2 && std::strcmp(argv[2], "--paper") == 0) {
-    paper_configuration(repeats);
-    return 0;
+    double step = 1.0;
+    std::string json_path, source_dir = ".";
+    for (int k = 3; k < argc; ++k) {
+      if (std::strcmp(argv[k], "--step") == 0 && k + 1 < argc) {
+        step = std::atof(argv[++k]);
+      } else if (std::strcmp(argv[k], "--json") == 0 && k + 2 < argc) {
+        json_path = argv[k + 1], source_dir = argv[k + 2];
+        k += 2;
+      } else {
+        std::fprintf(stderr, "usage: bench_workspace [repeats] --paper [--step S] [--json OUT SOURCE_DIR]\n");
+        return 2;
+      }
+    }
+    if (!(step > 0.0)) {
+      std::fprintf(stderr, "--step must be > 0\n");
+      return 2;
+    }
+    return paper_configuration(repeats, step, json_path, source_dir);
   }
   const StewartPlatform type1 = StewartPlatform::paper_type1();
   const GuidewayHexapod type2 = GuidewayHexapod::paper_type2();
