@@ -3,6 +3,8 @@
 // search, the per-line evaluation, the threaded driver and the summary. The driver is a template
 // over the hexapod type (anything with check_constraints(T), jacobian(T, J) and
 // characteristic_length()); its two instances are the public evaluate_workspace() overloads.
+// Beside it: the spin screen (workspace_spin_screen.hpp) and the skipping of the points a bound
+// proves outside (workspace_pruning.hpp, WorkspaceOptions::prune_outside).
 #include "hexapod/workspace.hpp"
 
 #include <algorithm>
