@@ -11,6 +11,7 @@
 // are only validated.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 
@@ -150,6 +151,17 @@ void fuzz_one(FuzzInput& in, const Hexapod& hexa, double scale, const Pose& home
   }
   HEXAPOD_FUZZ_CHECK(valid);
   check_result(o, hexa.characteristic_length(), *r);
+  // The proven-outside skipping (prune_outside, on by default) must change nothing: the full scan
+  // gives the same bits (docs/evaluation_pruning.md).
+  WorkspaceOptions full = o;
+  full.prune_outside = false;
+  const WorkspaceResult f = evaluate_workspace(hexa, full);
+  auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  };
+  HEXAPOD_FUZZ_CHECK(f.limit == r->limit && f.spun_orientations == r->spun_orientations);
+  HEXAPOD_FUZZ_CHECK(same_bits(f.condition_number, r->condition_number) && same_bits(f.sigma_min, r->sigma_min) &&
+                     same_bits(f.manipulability, r->manipulability));
 }
 
 }  // namespace
