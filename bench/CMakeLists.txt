@@ -21,3 +21,10 @@ set_tests_properties(perf_singular_values PROPERTIES LABELS perf RUN_SERIAL TRUE
 add_test(NAME perf_fk_lanes
          COMMAND bench_fk_lanes 5 --json "${CMAKE_BINARY_DIR}/perf/bench_fk_lanes.json" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(perf_fk_lanes PROPERTIES LABELS perf RUN_SERIAL TRUE)
+
+
+# The working-area evaluation's paper configuration at a coarse step (bench/README.md, issue #15 item 3).
+add_test(NAME perf_workspace
+         COMMAND bench_workspace 3 --paper --step 2 --json "${CMAKE_BINARY_DIR}/perf/bench_workspace.json"
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(perf_workspace PROPERTIES LABELS perf RUN_SERIAL TRUE)
