@@ -60,7 +60,12 @@ class Engine {
       // d2x/ds2 = R(s) (w x (w x (p - c))): its norm is constant along the move.
       const Vector3d arm = model.platform_anchors().col(i) - move.pivot;
       accel_[i] = move.rotation_vector.cross(move.rotation_vector.cross(arm)).norm();
-      radius_[i] = model.platform_anchors().col(i).norm();
+      // The Jacobian's rotational entries use R p (p about the platform origin, not the pivot):
+      // (R p)' = R (w x p) and (R p)'' = R (w x (w x p)), norms constant along the move.
+      const Vector3d p = model.platform_anchors().col(i);
+      radius_[i] = p.norm();
+      swing_[i] = move.rotation_vector.cross(p).norm();
+      swing2_[i] = move.rotation_vector.cross(move.rotation_vector.cross(p)).norm();
     }
     if constexpr (kGuideway) {
       for (int i = 0; i < kNumLegs; ++i) directions_.col(i) = (g.guide_end.col(i) - g.guide_start.col(i)) / model.guide_lengths()[i];
@@ -138,7 +143,8 @@ class Engine {
     } else {
       LegVector q;
       model_.inverse_kinematics(T, q);
-      out.aux = q;
+      // The bounds need the geometric strut length; the stroke margins the readings (+ sensor offsets).
+      out.aux = q - model_.length_offsets();
       for (int i = 0; i < kNumLegs; ++i) {
         out.m[i] = q[i] - g.min_length;
         out.m[6 + i] = g.max_length - q[i];
@@ -208,7 +214,7 @@ class Engine {
     // U, U2 = slider travel speed / acceleration; S1, S2 = strut vector rate / second rate;
     // Q1, Q2 = strut length rate / second rate; q_low, q_high = strut length bounds;
     // P1, P2 = speed / acceleration of any point of the strut segment; W = unit-strut rate.
-    LegVector U, U2, S1, S2, Q1, Q2, q_low, q_high, P1, P2, W, g_low;
+    LegVector U, U2, S1, S2, Q1, Q2, q_low, q_high, P1, P2, W, N2, g_low;
     const auto& g = model_.geometry();
     for (int i = 0; i < kNumLegs; ++i) {
       const double V = speed_[i], A = accel_[i];
@@ -237,6 +243,9 @@ class Engine {
         g_low[i] = 1.0;
       }
       W[i] = q_low[i] > 0.0 ? S1[i] / q_low[i] : kInf;
+      // Unit strut n = v / |v|: |n''| <= |v''| / |v| + 2 |v'|^2 / |v|^2 (guideway: |v| = l, n'' = v'' / l).
+      if constexpr (kGuideway) N2[i] = S2[i] / q_low[i];
+      else N2[i] = q_low[i] > 0.0 ? S2[i] / q_low[i] + 2.0 * W[i] * W[i] : kInf;
     }
     for (int j = 0; j < kCount; ++j) {
       const Slot& sl = slots_[j];
@@ -274,12 +283,8 @@ class Engine {
         const double distance_low = 0.5 * (a.m[j] + b.m[j] - L * h) + model_.geometry().joint_limits.strut_diameter;
         K = distance_low > 0.0 ? L * L / distance_low + P2[sl.leg] + P2[sl.other] : kInf;
       } else if (j == kSigma) {
-        L = sigma_rate(W, g_low);  // first order only (docs/controller.md)
-        if constexpr (kGuideway) {
-          // sigma_min(J) >= sigma_min(K) / max |w.d| >= sigma_min(K): proving K's margin suffices.
-          const double floor = relaxed ? -eps_[j] : 0.0;
-          if (0.5 * (a.sigma_k + b.sigma_k - sigma_rate_k(W) * h) - options_.min_sigma > floor) continue;
-        }
+        if (sigma_clean(a, b, h, relaxed ? -eps_[j] : 0.0, W, N2, g_low)) continue;
+        return false;
       } else {
         L = std::abs(move_.pivot_travel[sl.leg]);
         K = 0.0;
@@ -295,32 +300,51 @@ class Engine {
   bool any_active() const noexcept { return any_active_; }
 
  private:
-  /// Bound on ||dK/ds||_F for K = rows [w, (R p) x w / Lc] (the Stewart form of the rows).
-  double sigma_rate_k(const LegVector& W) const noexcept {
-    double sum = 0.0;
+  /// sigma_min(J) - min_sigma > floor on [a, b] (J with rotational columns / Lc, as kinematic_metrics).
+  /// Weyl: |sigma_min(J(s)) - sigma_min(J(t))| <= ||J(s) - J(t)||_2 <= |s - t| sup ||J'||_F, so with
+  /// L >= sup ||J'||_F the first-order test holds and sigma_min >= sigma_low = (sigma(a) + sigma(b) - L h) / 2.
+  /// Second order: sigma_min(s) = min over unit x of f_x(s) = |J(s) x|, and where f_x > 0
+  ///   f_x'' = (|J' x|^2 - f_x'^2 + (J x).(J'' x)) / f_x <= ||J'||^2 / sigma_low + ||J''||_F = K,
+  /// so each f_x lies above min(f_x(a), f_x(b)) - K h^2 / 8 >= min(sigma(a), sigma(b)) - K h^2 / 8, and so
+  /// does their minimum (docs/controller.md).
+  bool sigma_clean(const Sample& a, const Sample& b, double h, double floor, const LegVector& W, const LegVector& N2,
+                   const LegVector& g_low) const noexcept {
+    // Rows K_i = [n_i, (R p_i) x n_i / Lc] (the Stewart platform's J; the guideway's J has K_i / (n_i.d_i)):
+    // |n'| <= W, |n''| <= N2, |((R p) x n)'| <= |w x p| + |p| W,
+    // |((R p) x n)''| <= |w x (w x p)| + 2 |w x p| W + |p| N2.
+    double k1 = 0.0, k2 = 0.0, j1 = 0.0, j2 = 0.0;
     for (int i = 0; i < kNumLegs; ++i) {
-      const double rot = (omega_ * radius_[i] + radius_[i] * W[i]) / length_scale_;
-      sum += W[i] * W[i] + rot * rot;
-    }
-    return std::sqrt(sum);
-  }
-
-  /// Bound on ||dJ/ds||_F >= ||dJ/ds||_2 >= |d sigma_min/ds| (Weyl), J with normalised rotational columns.
-  double sigma_rate(const LegVector& W, const LegVector& g_low) const noexcept {
-    double sum = 0.0;
-    for (int i = 0; i < kNumLegs; ++i) {
-      // Row [w, (R p) x w / Lc]: |w'| <= W, |((R p) x w)'| <= |omega| |p| + |p| W.
-      const double rot = (omega_ * radius_[i] + radius_[i] * W[i]) / length_scale_;
-      double row = std::sqrt(W[i] * W[i] + rot * rot);
+      const double rot1 = (swing_[i] + radius_[i] * W[i]) / length_scale_;
+      const double rot2 = (swing2_[i] + 2.0 * swing_[i] * W[i] + radius_[i] * N2[i]) / length_scale_;
+      const double r1 = std::hypot(W[i], rot1), r2 = std::hypot(N2[i], rot2);
+      k1 += r1 * r1;
+      k2 += r2 * r2;
       if constexpr (kGuideway) {
-        // Row / (w.d): |(w.d)'| <= |w'| <= W, |row| <= sqrt(1 + (|p| / Lc)^2).
-        if (!(g_low[i] > 0.0)) return kInf;
-        const double norm = std::sqrt(1.0 + (radius_[i] / length_scale_) * (radius_[i] / length_scale_));
-        row = row / g_low[i] + norm * W[i] / (g_low[i] * g_low[i]);
+        // J_i = K_i / g, g = n.d: |g| >= g_low, |g'| <= |n'| <= W, |g''| <= N2, |K_i| <= rho; then
+        // (K/g)' = K'/g - K g'/g^2 and (K/g)'' = K''/g - 2 K' g'/g^2 - K g''/g^2 + 2 K g'^2/g^3.
+        const double g = g_low[i], rho = std::sqrt(1.0 + (radius_[i] / length_scale_) * (radius_[i] / length_scale_));
+        const double d1 = g > 0.0 ? r1 / g + rho * W[i] / (g * g) : kInf;
+        const double d2 = g > 0.0 ? r2 / g + (2.0 * r1 * W[i] + rho * N2[i]) / (g * g) + 2.0 * rho * W[i] * W[i] / (g * g * g) : kInf;
+        j1 += d1 * d1;
+        j2 += d2 * d2;
       }
-      sum += row * row;
     }
-    return std::sqrt(sum);
+    if constexpr (!kGuideway) j1 = k1, j2 = k2;
+    const double min_sigma = options_.min_sigma;
+    auto proved = [&](double sigma_a, double sigma_b, double rate, double curvature) {
+      const double ma = sigma_a - min_sigma, mb = sigma_b - min_sigma;
+      if (0.5 * (ma + mb - rate * h) > floor) return true;
+      const double sigma_low = 0.5 * (sigma_a + sigma_b - rate * h);
+      if (!(sigma_low > 0.0)) return false;
+      const double K = rate * rate / sigma_low + curvature;
+      return std::min(ma, mb) - 0.125 * K * h * h > floor;
+    };
+    const double sigma_a = a.m[kSigma] + min_sigma, sigma_b = b.m[kSigma] + min_sigma;
+    if (proved(sigma_a, sigma_b, std::sqrt(j1), std::sqrt(j2))) return true;
+    // Guideway: sigma_min(J) >= sigma_min(K) / max |n.d| >= sigma_min(K), so proving K's margin suffices;
+    // K stays smooth where a strut turns perpendicular to its guideway (g -> 0).
+    if constexpr (kGuideway) return proved(a.sigma_k, b.sigma_k, std::sqrt(k1), std::sqrt(k2));
+    return false;
   }
 
   const Model& model_;
@@ -330,6 +354,7 @@ class Engine {
   std::array<double, kMaxMargins> eps_{};
   std::array<std::array<int, 2>, kPairs> pair_{};
   LegVector speed_ = LegVector::Zero(), accel_ = LegVector::Zero(), radius_ = LegVector::Zero();
+  LegVector swing_ = LegVector::Zero(), swing2_ = LegVector::Zero();
   Anchors directions_ = Anchors::Zero();
   double omega_ = 0.0, length_scale_ = 1.0, cos_base_ = 1.0, cos_platform_ = 1.0;
   bool any_active_ = false;

@@ -1,0 +1,212 @@
+// The sigma_min constraint of validate_move (min_sigma) against a dense reference with root
+// refinement, on random geometries and moves of both types: narrow windows where sigma_min dips
+// below the margin are found and located, moves clearing it by a little pass (in few evaluations,
+// thanks to the second-order bound), sensor offsets do not loosen the bounds.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "controller_test_util.hpp"
+#include "hexapod/metrics.hpp"
+#include "hexapod/move_validation.hpp"
+
+using namespace hexapod;
+using namespace hexapod::test;
+
+namespace {
+
+template <class Model>
+double sigma_at(const Model& model, const Pose& T, double Lc) {
+  Matrix6d J;
+  return model.jacobian(T, J) == Status::Ok ? kinematic_metrics(J, Lc).sigma_min : 0.0;
+}
+
+/// The smallest sigma_min along a move: a dense grid, then golden-section refinement around the
+/// smallest sample. Returns s* and sets sigma_star.
+template <class Model>
+double sigma_minimum(const Model& model, const StraightMove& move, double Lc, double& sigma_star) {
+  constexpr int kGrid = 1000;
+  int best = 0;
+  double best_value = 1e300;
+  for (int k = 0; k <= kGrid; ++k) {
+    const double v = sigma_at(model, move.at(double(k) / kGrid), Lc);
+    if (v < best_value) best_value = v, best = k;
+  }
+  double lo = std::max(0.0, double(best - 1) / kGrid), hi = std::min(1.0, double(best + 1) / kGrid);
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+  double f1 = sigma_at(model, move.at(x1), Lc), f2 = sigma_at(model, move.at(x2), Lc);
+  while (hi - lo > 1e-10) {
+    if (f1 < f2) hi = x2, x2 = x1, f2 = f1, x1 = hi - phi * (hi - lo), f1 = sigma_at(model, move.at(x1), Lc);
+    else lo = x1, x1 = x2, f1 = f2, x2 = lo + phi * (hi - lo), f2 = sigma_at(model, move.at(x2), Lc);
+  }
+  const double s = 0.5 * (lo + hi);
+  sigma_star = std::min({sigma_at(model, move.at(s), Lc), f1, f2});
+  return s;
+}
+
+/// Root of sigma(s) = level between a feasible `good` and an infeasible `bad` s, to 1e-13.
+template <class Model>
+double crossing(const Model& model, const StraightMove& move, double Lc, double level, double good, double bad) {
+  while (std::abs(bad - good) > 1e-13) {
+    const double mid = 0.5 * (good + bad);
+    (sigma_at(model, move.at(mid), Lc) < level ? bad : good) = mid;
+  }
+  return bad;
+}
+
+struct Tally {
+  int windows = 0, clearances = 0, max_window_evaluations = 0, max_clearance_evaluations = 0;
+};
+
+/// One move with an interior minimum of sigma_min: a window `width` wide below the margin is found
+/// at its left end, and a margin 1e-6 (relative) below the minimum passes.
+template <class Model>
+void check_window_and_clearance(const Model& model, const Pose& T_from, const Pose& T_to, double width, Tally& tally) {
+  const double Lc = model.characteristic_length();
+  const StraightMove move = StraightMove::between(T_from, T_to, Vector3d::Zero());
+  double sigma_star = 0.0;
+  const double s_star = sigma_minimum(model, move, Lc, sigma_star);
+  if (!(sigma_star > 1e-3) || s_star < 0.05 || s_star > 0.95) return;  // want a clear interior minimum
+  // Curvature of sigma at the minimum (central difference) sets the margin whose window is `width` wide.
+  const double step = 1e-3;
+  const double c = (sigma_at(model, move.at(s_star - step), Lc) + sigma_at(model, move.at(s_star + step), Lc) - 2.0 * sigma_star) /
+                   (step * step);
+  if (!(c > 1e-3)) return;  // a kink (two singular values crossing) or a flat minimum: skip
+  MoveOptions options;
+  options.min_sigma = sigma_star + 0.125 * c * width * width;  // sigma ~ sigma* + c/2 (s - s*)^2
+  const double left = crossing(model, move, Lc, options.min_sigma, s_star - 0.05, s_star);
+  const double right = crossing(model, move, Lc, options.min_sigma, s_star + 0.05, s_star);
+  if (!(right - left > 0.5 * width && right - left < 2.0 * width)) return;  // not the quadratic dip assumed
+  const MoveValidation r = validate_move(model, T_from, T_to, options);
+  REQUIRE(r.status == Status::Ok);
+  CHECK_FALSE(r.feasible);
+  CHECK(r.reason == MoveLimit::SigmaMin);
+  CHECK(r.margin < 0.0);
+  CHECK(r.clean_until <= r.first_violation);
+  // Located to the tolerance plus the rounding of sigma (~1e-15) over its slope at the crossing.
+  const double slope = c * 0.5 * (right - left);
+  const double located = 1.1e-9 + 1e-14 / slope;
+  CHECK(r.first_violation >= left - located);
+  CHECK(r.first_violation <= left + located);
+  ++tally.windows;
+  tally.max_window_evaluations = std::max(tally.max_window_evaluations, r.evaluations);
+
+  options.min_sigma = sigma_star * (1.0 - 1e-6);
+  const MoveValidation pass = validate_move(model, T_from, T_to, options);
+  CHECK(pass.status == Status::Ok);
+  CHECK(pass.feasible);
+  ++tally.clearances;
+  tally.max_clearance_evaluations = std::max(tally.max_clearance_evaluations, pass.evaluations);
+}
+
+template <class Model, class Make>
+void random_windows(Make make, uint64_t seed, double width) {
+  std::mt19937_64 rng(seed);
+  Tally tally;
+  const int wanted = sample_count(6);
+  for (int attempt = 0; tally.windows < wanted && attempt < 200 * wanted; ++attempt) {
+    const Model model = make(rng);
+    const Pose home = model.home_pose();
+    const double Lc = model.characteristic_length();
+    // A move through a pose M near home along a twist xi orthogonal to the gradient of sigma_min at M:
+    // between retract(M, -xi) and retract(M, xi) the straight move passes M at s = 1/2 with tangent
+    // 2 xi, so s = 1/2 is a critical point of sigma_min (a minimum when it curves upwards).
+    const Pose M = random_pose_near(rng, home, 0.1 * Lc, 0.15);
+    Vector6d gradient, xi;
+    for (int k = 0; k < 6; ++k) {
+      const double h = k < 3 ? 1e-6 * Lc : 1e-6;
+      const Vector6d e = Vector6d::Unit(k) * h;
+      gradient[k] = (sigma_at(model, retract(M, e), Lc) - sigma_at(model, retract(M, -e), Lc)) / (2.0 * h);
+    }
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    // sigma_min, a minimum of smooth functions, curves downwards along most lines: try directions
+    // (orthogonal to the gradient in the metric where Lc is a unit of length) until one curves upwards.
+    Vector6d scale;
+    scale << Vector3d::Constant(Lc), Vector3d::Ones();
+    const Vector6d g_scaled = gradient.cwiseProduct(scale);
+    const double sigma_M = sigma_at(model, M, Lc);
+    bool upwards = false;
+    for (int tries = 0; tries < 30 && !upwards; ++tries) {
+      Vector6d xi_scaled;
+      for (int k = 0; k < 6; ++k) xi_scaled[k] = (k < 3 ? 0.15 : 0.25) * unit(rng);
+      xi = (xi_scaled - g_scaled * (g_scaled.dot(xi_scaled) / g_scaled.squaredNorm())).cwiseProduct(scale);
+      upwards = sigma_at(model, retract(M, 0.05 * xi), Lc) + sigma_at(model, retract(M, -0.05 * xi), Lc) > 2.0 * sigma_M;
+    }
+    if (!upwards) continue;
+    const Pose T_from = retract(M, -xi), T_to = retract(M, xi);
+    if (!validate_move(model, T_from, T_to).feasible) continue;
+    check_window_and_clearance(model, T_from, T_to, width, tally);
+  }
+  MESSAGE(tally.windows << " windows " << width << " wide found (at most " << tally.max_window_evaluations
+                        << " evaluations), " << tally.clearances << " clearances of 1e-6 passed (at most "
+                        << tally.max_clearance_evaluations << " evaluations)");
+  CHECK(tally.windows == wanted);
+  CHECK(tally.clearances == wanted);
+}
+
+StewartPlatform loose_stewart(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  StewartParameters p;
+  p.base_radius = 30.0 + 50.0 * u(rng);
+  p.platform_radius = 15.0 + 25.0 * u(rng);
+  p.alpha = 0.5 * u(rng);
+  p.beta = 0.5 * u(rng);
+  p.min_length = 1.0;  // stroke, cones and struts out of the way: sigma_min alone decides
+  p.max_length = 500.0;
+  p.tool_length = 20.0 * (u(rng) - 0.5);
+  return StewartPlatform::from_parameters(p);
+}
+
+GuidewayHexapod loose_guideway(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  GuidewayParameters p;
+  p.strut_length = 60.0 + 20.0 * u(rng);
+  p.outer_radius = 65.0 + 20.0 * u(rng);
+  p.inner_radius = 5.0 + 10.0 * u(rng);
+  p.height = 10.0 + 20.0 * u(rng);
+  p.platform_radius = 20.0 + 15.0 * u(rng);
+  return GuidewayHexapod::from_parameters(p);
+}
+
+}  // namespace
+
+TEST_CASE("sigma_min: narrow windows on random Stewart platforms are found, small clearances pass") {
+  random_windows<StewartPlatform>(loose_stewart, 1701, 1e-3);
+  random_windows<StewartPlatform>(loose_stewart, 1702, 1e-4);
+}
+
+TEST_CASE("sigma_min: narrow windows on random guideway hexapods are found, small clearances pass") {
+  random_windows<GuidewayHexapod>(loose_guideway, 1703, 1e-3);
+  random_windows<GuidewayHexapod>(loose_guideway, 1704, 1e-4);
+}
+
+TEST_CASE("sigma_min with sensor offsets: the bounds use geometric lengths, not readings") {
+  // Large positive offsets would make readings-as-lengths overestimate the strut length and
+  // underestimate the unit-strut rate; the certified answer must not change with the offsets.
+  std::mt19937_64 rng(1705);
+  const StewartPlatform plain = loose_stewart(rng);
+  const StewartPlatform offset = plain.with_length_offsets(LegVector::Constant(100.0));
+  const Pose home = plain.home_pose();
+  const double Lc = plain.characteristic_length();
+  int compared = 0;
+  for (int k = 0; k < 20 && compared < 5; ++k) {
+    const Pose T_from = random_pose_near(rng, home, 0.15 * Lc, 0.25);
+    const Pose T_to = random_pose_near(rng, home, 0.15 * Lc, 0.25);
+    double sigma_star = 0.0;
+    sigma_minimum(plain, StraightMove::between(T_from, T_to, Vector3d::Zero()), Lc, sigma_star);
+    MoveOptions options;
+    options.min_sigma = sigma_star * (1.0 + 1e-4);
+    const MoveValidation a = validate_move(plain, T_from, T_to, options);
+    StewartGeometry g = offset.geometry();
+    g.max_length += 100.0;
+    const MoveValidation b = validate_move(StewartPlatform(g), T_from, T_to, options);
+    if (a.reason != MoveLimit::SigmaMin) continue;
+    ++compared;
+    CHECK(b.reason == MoveLimit::SigmaMin);
+    CHECK(std::abs(a.first_violation - b.first_violation) < 1e-8);
+    CHECK(a.evaluations == b.evaluations);  // the same bounds: the same search
+  }
+  CHECK(compared > 0);
+}
