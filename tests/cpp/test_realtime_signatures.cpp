@@ -106,6 +106,23 @@ static_assert(!noexcept(validate_fk_options(cref<FkOptions>())));
 static_assert(!noexcept(validate_tracker_options(cref<TrackerOptions>())));
 static_assert(!noexcept(ForwardKinematics(cref<StewartPlatform>())));
 
+// framed.hpp (issue 16: IK/FK/trackers/validate_move in the user's frames)
+static_assert(noexcept(inverse_kinematics(cref<StewartPlatform>(), cref<Frames>(), cref<Pose>(), ref<LegVector>())));
+static_assert(noexcept(inverse_kinematics(cref<GuidewayHexapod>(), cref<Frames>(), cref<Pose>(), ref<LegVector>())));
+static_assert(noexcept(solve(cref<ForwardKinematics>(), cref<Frames>(), cref<LegVector>(), cref<Pose>(), ref<FramedFkResult>())));
+static_assert(noexcept(solve(cref<ForwardKinematics>(), cref<Frames>(), cref<LegVector>(), cref<Pose>(), cref<FkOptions>(),
+                             ref<FramedFkResult>())));
+static_assert(noexcept(solve(cref<GuidewayForwardKinematics>(), cref<Frames>(), cref<LegVector>(), cref<Pose>(),
+                             ref<FramedFkResult>())));
+static_assert(noexcept(solve(cref<GuidewayForwardKinematics>(), cref<Frames>(), cref<LegVector>(), cref<Pose>(),
+                             cref<FkOptions>(), ref<FramedFkResult>())));
+static_assert(noexcept(update(ref<StewartTracker>(), cref<Frames>(), cref<LegVector>(), ref<FramedTrackResult>())));
+static_assert(noexcept(update(ref<GuidewayTracker>(), cref<Frames>(), cref<LegVector>(), ref<FramedTrackResult>())));
+static_assert(noexcept(reset(ref<StewartTracker>(), cref<Frames>(), cref<Pose>())));
+static_assert(noexcept(reset(ref<GuidewayTracker>(), cref<Frames>(), cref<Pose>())));
+static_assert(noexcept(validate_move(cref<StewartPlatform>(), cref<Frames>(), cref<Pose>(), cref<Pose>(), cref<MoveOptions>())));
+static_assert(noexcept(validate_move(cref<GuidewayHexapod>(), cref<Frames>(), cref<Pose>(), cref<Pose>(), cref<MoveOptions>())));
+
 }  // namespace
 
 TEST_CASE("real-time entry points are noexcept (checked at compile time above)") { CHECK(true); }

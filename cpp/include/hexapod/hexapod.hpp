@@ -30,5 +30,6 @@
 #include "hexapod/move_validation.hpp"
 #include "hexapod/trajectory_validation.hpp"
 #include "hexapod/velocity_statics.hpp"
+#include "hexapod/framed.hpp"  // IK/FK/trackers/validate_move in the user's frames
 
 #include "hexapod/version.hpp"  // generated: HEXAPOD_VERSION, HEXAPOD_VERSION_MAJOR/MINOR/PATCH
