@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "convert.hpp"
+#include "frames_argument.hpp"
+#include "hexapod/framed.hpp"
 #include "hexapod/axis_limits.hpp"
 #include "hexapod/frames.hpp"
 #include "hexapod/move_validation.hpp"
@@ -213,19 +215,25 @@ void bind_controller(py::module_& m) {
 
   m.def("validate_move",
         [](const ModelArgument& model, const ArrayLike& T_from, const ArrayLike& T_to, const OptionalArrayLike& pivot, double min_sigma,
-           const OptionalFloat& length, const OptionalArrayLike& wmin, const OptionalArrayLike& wmax, double tolerance, int max_evaluations) {
+           const OptionalFloat& length, const OptionalArrayLike& wmin, const OptionalArrayLike& wmax, double tolerance, int max_evaluations,
+           const OptionalFrames& frames_object) {
           const MoveOptions o = move_options(pivot, min_sigma, length, wmin, wmax, tolerance, max_evaluations);
           const Pose a = pose_arg(T_from, "T_from"), b = pose_arg(T_to, "T_to");
+          const std::optional<Frames> frames = frames_argument(frames_object);
+          if (frames && !pivot.is_none())
+            throw InvalidArgument("pivot: with frames the pivot is frames.pivot (in the tool frame); pass pivot=None");
           return with_model(model, [&](const auto& mdl) {
             py::gil_scoped_release release;
-            return validate_move(mdl, a, b, o);
+            return frames ? validate_move(mdl, *frames, a, b, o) : validate_move(mdl, a, b, o);
           });
         },
-        py::arg("model"), py::arg("T_from"), py::arg("T_to"), HEXAPOD_MOVE_KWARGS,
+        py::arg("model"), py::arg("T_from"), py::arg("T_to"), HEXAPOD_MOVE_KWARGS, py::arg("frames") = py::none(),
         "Certified check of the straight move T_from -> T_to (translation of the pivot linear in s, rotation on the\n"
         "geodesic about the pivot; pivot in the platform frame, default its origin). Every constraint of the model\n"
         "(stroke or slider range, joint cones, strut collisions) plus optional min_sigma and a workspace box on the\n"
-        "pivot's base-frame position. No violation between samples is missed (docs/controller.md).");
+        "pivot's base-frame position. No violation between samples is missed (docs/controller.md). With frames (a\n"
+        "Frames), T_from and T_to are tool poses in the user frame and the pivot is frames.pivot (pivot must be None);\n"
+        "the move is the same motion in every frame.");
 
   m.def("validate_trajectory",
         [](const ModelArgument& model, const ArrayLike& poses, const ArrayLike& times, const OptionalArrayLike& pivot, double min_sigma,

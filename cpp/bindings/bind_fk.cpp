@@ -9,6 +9,8 @@
 #include <chrono>
 
 #include "convert.hpp"
+#include "frames_argument.hpp"
+#include "hexapod/framed.hpp"
 #include "interrupt.hpp"
 #include "value_class.hpp"
 #include "hexapod/fk/forward_kinematics.hpp"
@@ -80,6 +82,29 @@ py::dict batch(const char* name, const ArrayLike& lengths_object, const ArrayLik
   out["sigma_min"] = sigma;
   out["time_ns"] = time_ns;
   return out;
+}
+
+/// One solve of either FK; with frames (framed.hpp) the guess and the answer's pose are the tool's in
+/// the user frame (the rest of the result is the solver's).
+template <class Fk>
+FkResult solve_one(const Fk& fk, const LegVector& legs, const ArrayLike& guess_object, const OptionalFkOptions& options,
+                   const OptionalFrames& frames_object) {
+  const Pose guess = pose_from_object(guess_object, "initial_guess");
+  const std::optional<Frames> frames = frames_argument(frames_object);
+  const bool own_options = !options.is_none();
+  const FkOptions o = own_options ? cast_argument<FkOptions>(options, "options", "FkOptions or None") : FkOptions{};
+  FkResult r;
+  if (!frames) {
+    if (own_options) fk.solve(legs, guess, o, r);
+    else fk.solve(legs, guess, r);
+    return r;
+  }
+  FramedFkResult framed;
+  if (own_options) solve(fk, *frames, legs, guess, o, framed);
+  else solve(fk, *frames, legs, guess, framed);
+  r = framed.fk;
+  r.T_base_platform = framed.T_user_tool;
+  return r;
 }
 
 const char* kBatchDoc =
@@ -154,16 +179,12 @@ void bind_fk(py::module_& m) {
       .def(
           "solve",
           [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guess,
-             const OptionalFkOptions& options) {
-            const LegVector q = legs_from_object(lengths, "lengths");
-            const Pose g = pose_from_object(guess, "initial_guess");
-            FkResult r;
-            if (options.is_none()) fk.solve(q, g, r);
-            else fk.solve(q, g, cast_argument<FkOptions>(options, "options", "FkOptions or None"), r);
-            return r;
+             const OptionalFkOptions& options, const OptionalFrames& frames) {
+            return solve_one(fk, legs_from_object(lengths, "lengths"), guess, options, frames);
           },
-          py::arg("lengths"), py::arg("initial_guess"), py::arg("options") = py::none(),
-          "One solve; non-convergence is result.status, not an exception.")
+          py::arg("lengths"), py::arg("initial_guess"), py::arg("options") = py::none(), py::kw_only(),
+          py::arg("frames") = py::none(),
+          (std::string("One solve; non-convergence is result.status, not an exception.") + kFramesDoc).c_str())
       .def(
           "solve_batch",
           [](const ForwardKinematics& fk, const ArrayLike& lengths, const ArrayLike& guesses,
@@ -186,15 +207,11 @@ void bind_fk(py::module_& m) {
       .def(
           "solve",
           [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guess,
-             const OptionalFkOptions& options) {
-            const LegVector s = legs_from_object(sliders, "sliders");
-            const Pose g = pose_from_object(guess, "initial_guess");
-            FkResult r;
-            if (options.is_none()) fk.solve(s, g, r);
-            else fk.solve(s, g, cast_argument<FkOptions>(options, "options", "FkOptions or None"), r);
-            return r;
+             const OptionalFkOptions& options, const OptionalFrames& frames) {
+            return solve_one(fk, legs_from_object(sliders, "sliders"), guess, options, frames);
           },
-          py::arg("sliders"), py::arg("initial_guess"), py::arg("options") = py::none())
+          py::arg("sliders"), py::arg("initial_guess"), py::arg("options") = py::none(), py::kw_only(),
+          py::arg("frames") = py::none(), (std::string("One solve, as ForwardKinematics.solve.") + kFramesDoc).c_str())
       .def(
           "solve_batch",
           [](const GuidewayForwardKinematics& fk, const ArrayLike& sliders, const ArrayLike& guesses,

@@ -4,6 +4,8 @@
 #include <pybind11/stl.h>
 
 #include "convert.hpp"
+#include "frames_argument.hpp"
+#include "hexapod/framed.hpp"
 #include "model_argument.hpp"
 #include "value_class.hpp"
 #include "hexapod/guideway.hpp"
@@ -55,21 +57,42 @@ py::array_t<T> column(std::size_t n, F&& f) {
 template <class Tracker, class Model>
 void bind_tracker(py::module_& m, const char* name, const char* doc) {
   py::class_<Tracker> cls(m, name, doc);
-  cls.def(py::init([](const Model& model, const ArrayLike& pose, const TrackerOptions& options) {
-             return Tracker(model, pose_from_object(pose, "initial_pose"), options);
+  cls.def(py::init([](const Model& model, const ArrayLike& pose, const TrackerOptions& options, const OptionalFrames& frames) {
+             const Pose T = pose_from_object(pose, "initial_pose");
+             const std::optional<Frames> f = frames_argument(frames);
+             return Tracker(model, f ? f->platform_from_user_tool(T) : T, options);
            }),
-           py::arg("model"), py::arg("initial_pose"), py::arg("options") = TrackerOptions{})
+           py::arg("model"), py::arg("initial_pose"), py::arg("options") = TrackerOptions{}, py::kw_only(),
+           py::arg("frames") = py::none(), (std::string("Starts at initial_pose. The pose property is always the platform pose in the base frame.") + kFramesDoc).c_str())
       .def(
           "update",
-          [](Tracker& t, const ArrayLike& measurement) {
+          [](Tracker& t, const ArrayLike& measurement, const OptionalFrames& frames_object) {
+            const LegVector legs = legs_from_object(measurement, "measurement");
+            const std::optional<Frames> frames = frames_argument(frames_object);
             TrackResult r;
-            t.update(legs_from_object(measurement, "measurement"), r);
+            if (!frames) {
+              t.update(legs, r);
+              return r;
+            }
+            FramedTrackResult framed;  // framed.hpp: pose and prediction as the tool's in the user frame
+            update(t, *frames, legs, framed);
+            r = framed.track;
+            r.T_base_platform = framed.T_user_tool;
+            r.prediction = framed.prediction_user_tool;
             return r;
           },
-          py::arg("measurement"), "One control cycle; returns a TrackResult.")
+          py::arg("measurement"), py::kw_only(), py::arg("frames") = py::none(),
+          (std::string("One control cycle; returns a TrackResult.") + kFramesDoc).c_str())
       .def(
-          "reset", [](Tracker& t, const ArrayLike& pose) { t.reset(pose_from_object(pose, "pose")); },
-          py::arg("pose"))
+          "reset",
+          [](Tracker& t, const ArrayLike& pose, const OptionalFrames& frames_object) {
+            const Pose T = pose_from_object(pose, "pose");
+            const std::optional<Frames> frames = frames_argument(frames_object);
+            if (frames) reset(t, *frames, T);
+            else t.reset(T);
+          },
+          py::arg("pose"), py::kw_only(), py::arg("frames") = py::none(),
+          (std::string("Restarts from a known pose.") + kFramesDoc).c_str())
       .def_property_readonly("pose", [](const Tracker& t) { return pose_to_array(t.pose()); })
       // A copy, not a reference into the tracker: `tracker.options.max_iterations = -1` must not
       // reach update() unvalidated. Changes go through set_options, which validates.

@@ -3,7 +3,12 @@
 
 #include <pybind11/pybind11.h>
 
+#include <optional>
+#include <string>
+
 #include "batch.hpp"
+#include "frames_argument.hpp"
+#include "hexapod/framed.hpp"
 #include "value_class.hpp"
 
 // metrics, check_constraints and reachable return one value for one pose and arrays for N poses:
@@ -13,8 +18,21 @@ namespace hexapod::bindings {
 
 template <class Model, class PyClass>
 void add_pose_methods(PyClass& cls, const char* ik_doc) {
-  cls.def("inverse_kinematics", [](const Model& m, const ArrayLike& poses) { return batch_inverse_kinematics(m, poses); },
-          py::arg("poses"), ik_doc)
+  cls.def("inverse_kinematics",
+          [](const Model& m, const ArrayLike& poses, const OptionalFrames& frames_object) {
+            const std::optional<Frames> frames = frames_argument(frames_object);
+            if (!frames) return batch_inverse_kinematics(m, poses);
+            return map_poses(
+                poses, {kNumLegs},
+                [&](const Pose& T_user_tool, double* row) {  // framed.hpp: the same algebra as C++ callers get
+                  LegVector q;
+                  if (inverse_kinematics(m, *frames, T_user_tool, q) == Status::InvalidInput) return false;
+                  Eigen::Map<LegVector>{row} = q;
+                  return true;
+                },
+                false, "inverse_kinematics");
+          },
+          py::arg("poses"), py::kw_only(), py::arg("frames") = py::none(), (std::string(ik_doc) + kFramesDoc).c_str())
       .def("jacobian", [](const Model& m, const ArrayLike& poses) { return batch_jacobian(m, poses); }, py::arg("poses"),
            "Jacobian (6,6) at one pose, (N,6,6) for N poses (NaN where singular). Twist (v, w) in the base frame.")
       .def("metrics",

@@ -123,9 +123,10 @@ from .presets import PRESETS, preset  # noqa: F401
 _fk_solvers = weakref.WeakKeyDictionary()
 
 
-def forward_kinematics(model, lengths, initial_guess, options=None):
+def forward_kinematics(model, lengths, initial_guess, options=None, *, frames=None):
     """Forward kinematics of one length set. The solver of each model is built on the first call and
-    kept while the model lives, so a repeated call costs about one ForwardKinematics.solve."""
+    kept while the model lives, so a repeated call costs about one ForwardKinematics.solve. With
+    frames (a Frames), initial_guess and the result's pose are the tool's pose in the user frame."""
     try:
         solver = _fk_solvers.get(model)
     except TypeError:  # not weak-referenceable or not hashable: no cache
@@ -136,7 +137,7 @@ def forward_kinematics(model, lengths, initial_guess, options=None):
             _fk_solvers[model] = solver
         except TypeError:
             pass
-    return solver.solve(lengths, initial_guess, options)
+    return solver.solve(lengths, initial_guess, options, frames=frames)
 
 
 

@@ -149,10 +149,12 @@ class StewartPlatform:
         """
     def home_pose(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
-    def inverse_kinematics(self, poses: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    def inverse_kinematics(self, poses: numpy.typing.ArrayLike, *, frames: Frames | None = None) -> numpy.typing.NDArray[numpy.float64]:
         """
         Strut lengths (6,) at one pose, (N,6) for N poses. Poses are 4x4 matrices ((N,4,4)) or
         (x, y, z, roll, pitch, yaw) rows ((N,6)). Out-of-stroke lengths are returned as computed; reachable() tells.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
         """
     def jacobian(self, poses: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -257,10 +259,12 @@ class GuidewayHexapod:
         """
     def home_pose(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
-    def inverse_kinematics(self, poses: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    def inverse_kinematics(self, poses: numpy.typing.ArrayLike, *, frames: Frames | None = None) -> numpy.typing.NDArray[numpy.float64]:
         """
         Slider parameters s (6,) in [0,1] at one pose, (N,6) for N poses, on the configured branch. Values
         outside [0,1] (off the guideway) or NaN (strut cannot reach the guideway line) mean unreachable.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
         """
     def jacobian(self, poses: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -666,9 +670,11 @@ class ForwardKinematics:
         ...
     def __repr__(self) -> str:
         ...
-    def solve(self, lengths: numpy.typing.ArrayLike, initial_guess: numpy.typing.ArrayLike, options: FkOptions | None = None) -> FkResult:
+    def solve(self, lengths: numpy.typing.ArrayLike, initial_guess: numpy.typing.ArrayLike, options: FkOptions | None = None, *, frames: Frames | None = None) -> FkResult:
         """
         One solve; non-convergence is result.status, not an exception.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
         """
     def solve_batch(self, lengths: numpy.typing.ArrayLike, initial_guesses: numpy.typing.ArrayLike, options: FkOptions | None = None, warm_start: bool = False) -> dict:
         """
@@ -693,8 +699,12 @@ class GuidewayForwardKinematics:
         ...
     def __repr__(self) -> str:
         ...
-    def solve(self, sliders: numpy.typing.ArrayLike, initial_guess: numpy.typing.ArrayLike, options: FkOptions | None = None) -> FkResult:
-        ...
+    def solve(self, sliders: numpy.typing.ArrayLike, initial_guess: numpy.typing.ArrayLike, options: FkOptions | None = None, *, frames: Frames | None = None) -> FkResult:
+        """
+        One solve, as ForwardKinematics.solve.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
+        """
     def solve_batch(self, sliders: numpy.typing.ArrayLike, initial_guesses: numpy.typing.ArrayLike, options: FkOptions | None = None, warm_start: bool = False) -> dict:
         """
         Batch solve: lengths (N,6); initial_guesses one pose or N poses; warm_start seeds each row with the
@@ -1084,19 +1094,29 @@ class StewartTracker:
         ...
     def __deepcopy__(self, memo: dict) -> StewartTracker:
         ...
-    def __init__(self, model: StewartPlatform, initial_pose: numpy.typing.ArrayLike, options: TrackerOptions = ...) -> None:
-        ...
+    def __init__(self, model: StewartPlatform, initial_pose: numpy.typing.ArrayLike, options: TrackerOptions = ..., *, frames: Frames | None = None) -> None:
+        """
+        Starts at initial_pose. The pose property is always the platform pose in the base frame.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
+        """
     def __repr__(self) -> str:
         ...
-    def reset(self, pose: numpy.typing.ArrayLike) -> None:
-        ...
+    def reset(self, pose: numpy.typing.ArrayLike, *, frames: Frames | None = None) -> None:
+        """
+        Restarts from a known pose.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
+        """
     def set_options(self, options: TrackerOptions) -> None:
         """
         Validates (HexapodError naming the field; the tracker is unchanged then) and replaces the options.
         """
-    def update(self, measurement: numpy.typing.ArrayLike) -> TrackResult:
+    def update(self, measurement: numpy.typing.ArrayLike, *, frames: Frames | None = None) -> TrackResult:
         """
         One control cycle; returns a TrackResult.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
         """
     @property
     def options(self) -> TrackerOptions:
@@ -1114,19 +1134,29 @@ class GuidewayTracker:
         ...
     def __deepcopy__(self, memo: dict) -> GuidewayTracker:
         ...
-    def __init__(self, model: GuidewayHexapod, initial_pose: numpy.typing.ArrayLike, options: TrackerOptions = ...) -> None:
-        ...
+    def __init__(self, model: GuidewayHexapod, initial_pose: numpy.typing.ArrayLike, options: TrackerOptions = ..., *, frames: Frames | None = None) -> None:
+        """
+        Starts at initial_pose. The pose property is always the platform pose in the base frame.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
+        """
     def __repr__(self) -> str:
         ...
-    def reset(self, pose: numpy.typing.ArrayLike) -> None:
-        ...
+    def reset(self, pose: numpy.typing.ArrayLike, *, frames: Frames | None = None) -> None:
+        """
+        Restarts from a known pose.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
+        """
     def set_options(self, options: TrackerOptions) -> None:
         """
         Validates (HexapodError naming the field; the tracker is unchanged then) and replaces the options.
         """
-    def update(self, measurement: numpy.typing.ArrayLike) -> TrackResult:
+    def update(self, measurement: numpy.typing.ArrayLike, *, frames: Frames | None = None) -> TrackResult:
         """
         One control cycle; returns a TrackResult.
+        With frames (a Frames), pose arguments and answers are the tool's pose in the user frame
+        (T_user_tool; frames.platform_from_user_tool converts), see docs/controller.md.
         """
     @property
     def options(self) -> TrackerOptions:
@@ -1879,12 +1909,14 @@ def twist_from_leg_rates(model: StewartPlatform | GuidewayHexapod, T: numpy.typi
     """
     J^-1 qdot; raises at a singular pose.
     """
-def validate_move(model: StewartPlatform | GuidewayHexapod, T_from: numpy.typing.ArrayLike, T_to: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000) -> MoveValidation:
+def validate_move(model: StewartPlatform | GuidewayHexapod, T_from: numpy.typing.ArrayLike, T_to: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000, frames: Frames | None = None) -> MoveValidation:
     """
     Certified check of the straight move T_from -> T_to (translation of the pivot linear in s, rotation on the
     geodesic about the pivot; pivot in the platform frame, default its origin). Every constraint of the model
     (stroke or slider range, joint cones, strut collisions) plus optional min_sigma and a workspace box on the
-    pivot's base-frame position. No violation between samples is missed (docs/controller.md).
+    pivot's base-frame position. No violation between samples is missed (docs/controller.md). With frames (a
+    Frames), T_from and T_to are tool poses in the user frame and the pivot is frames.pivot (pivot must be None);
+    the move is the same motion in every frame.
     """
 def validate_trajectory(model: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, times: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000, max_leg_speed: typing.SupportsFloat | typing.SupportsIndex = ..., max_leg_acceleration: typing.SupportsFloat | typing.SupportsIndex = ...) -> MoveValidation:
     """

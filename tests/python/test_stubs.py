@@ -34,15 +34,16 @@ def test_committed_stubs_are_up_to_date():
 @NEEDS_NLOPT
 def test_stale_stubs_are_detected(tmp_path):
     stale = tmp_path / "_core.pyi"
-    stale.write_text(STUB.read_text().replace("def inverse_kinematics(self, poses: numpy.typing.ArrayLike)",
-                                              "def inverse_kinematics(self, poses: object)", 1))
+    stale.write_text(STUB.read_text().replace("def inverse_kinematics(self, poses: numpy.typing.ArrayLike,",
+                                              "def inverse_kinematics(self, poses: object,", 1))
     run = stubs("--check", "--output", str(stale))
     assert run.returncode == 1 and "inverse_kinematics" in run.stdout
 
 
 def test_stubs_type_arrays_as_numpy():
     text = STUB.read_text()
-    assert "def inverse_kinematics(self, poses: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]" in text
+    assert ("def inverse_kinematics(self, poses: numpy.typing.ArrayLike, *, frames: Frames | None = None) -> "
+            "numpy.typing.NDArray[numpy.float64]") in text
     assert "OK = 0" in text and "class HexapodError(ValueError)" in text
     untyped = re.findall(r"\b(\w*(?:pose|poses|lengths|sliders|anchors|axes|offset|rpy|translation|jacobian|guess|guesses|"
                          r"measurement|quaternion|rotation|twist|vector|current))(?:\w*): (?:typing\.Any|object)\b", text)
@@ -69,8 +70,8 @@ def test_mypy_passes_on_the_examples(tmp_path):
 
 def test_inspect_signature_works():
     sig = inspect.signature(hx.StewartPlatform.inverse_kinematics)
-    assert list(sig.parameters) == ["self", "poses"]
-    assert list(inspect.signature(hx.StewartPlatform.paper_type1().inverse_kinematics).parameters) == ["poses"]
+    assert list(sig.parameters) == ["self", "poses", "frames"]
+    assert list(inspect.signature(hx.StewartPlatform.paper_type1().inverse_kinematics).parameters) == ["poses", "frames"]
     options = inspect.signature(hx.TrackerOptions)
     assert all(p.kind is inspect.Parameter.KEYWORD_ONLY for p in options.parameters.values())
     assert options.parameters["max_iterations"].default == 6
