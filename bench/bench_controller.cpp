@@ -1,6 +1,7 @@
 // Controller features: certified validate_move against the naive check (check_constraints at 1000
 // equally spaced poses, which can miss narrow windows), axis_limits, and the frame / leg-map calls
 // against one IK. Usage: bench_controller [moves=200] [repeats=15] (see bench/README.md).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -59,6 +60,55 @@ void run(const char* name, const Model& model, int moves, int repeats) {
     for (int k = 0; k < moves; ++k) keep(validate_move(model, from[k], to[k], sigma));
   }, moves, repeats);
   print_row("validate_move with min_sigma = 0.05", with_sigma, sampled.median);
+  // sigma_min near a tangency: per move, min_sigma 1e-6 (relative) below the smallest sigma_min of
+  // 1001 samples, i.e. the move clears the margin by about that much (the certificate's hard case);
+  // the baseline samples sigma_min (an SVD) at the same 1001 poses.
+  const double Lc = model.characteristic_length();
+  auto sigma_at = [&](const Pose& T) {
+    Matrix6d J;
+    return model.jacobian(T, J) == Status::Ok ? kinematic_metrics(J, Lc).sigma_min : 0.0;
+  };
+  // Only the moves feasible without min_sigma: on the others the search stops at the first violation.
+  std::vector<int> clear;
+  for (int k = 0; k < moves; ++k)
+    if (validate_move(model, from[k], to[k]).feasible) clear.push_back(k);
+  const int n_clear = std::max<int>(1, static_cast<int>(clear.size()));
+  std::vector<MoveOptions> tangent(moves);
+  for (const int k : clear) {
+    const StraightMove move = StraightMove::between(from[k], to[k], Vector3d::Zero());
+    double least = 1e300;
+    for (int i = 0; i <= 1000; ++i) least = std::min(least, sigma_at(move.at(i / 1000.0)));
+    tangent[k].min_sigma = least * (1.0 - 1e-6);
+  }
+  long tangent_evaluations = 0;
+  int tangent_undecided = 0;
+  int tangent_infeasible = 0;
+  for (const int k : clear) {
+    const MoveValidation r = validate_move(model, from[k], to[k], tangent[k]);
+    tangent_evaluations += r.evaluations;
+    tangent_undecided += r.status == Status::MaxIterations;
+    tangent_infeasible += !r.feasible;
+  }
+  const auto sampled_sigma = time_per_item([&] {
+    for (const int k : clear) {
+      const StraightMove move = StraightMove::between(from[k], to[k], Vector3d::Zero());
+      double least = 1e300;
+      for (int i = 0; i <= 1000; ++i) {
+        const Pose T = move.at(i / 1000.0);
+        keep(model.check_constraints(T));
+        least = std::min(least, sigma_at(T));
+      }
+      keep(least);
+    }
+  }, n_clear, repeats);
+  print_row("baseline: check_constraints + sigma_min at 1001 poses", sampled_sigma);
+  const auto certified_tangent = time_per_item([&] {
+    for (const int k : clear) keep(validate_move(model, from[k], to[k], tangent[k]));
+  }, n_clear, repeats);
+  print_row("validate_move, min_sigma 1e-6 below the move's least sigma_min", certified_tangent, sampled_sigma.median);
+  std::printf("   on the %d moves feasible without min_sigma: %.1f pose evaluations per move on average, %d infeasible "
+              "(a dip between the 1001 samples), %d undecided (evaluation cap)\n",
+              static_cast<int>(clear.size()), double(tangent_evaluations) / n_clear, tangent_infeasible, tangent_undecided);
   const int poses = std::max(1, moves / 10);
   const auto limits = time_per_item([&] {
     for (int k = 0; k < poses; ++k) keep(axis_limits(model, from[k]));
@@ -84,6 +134,13 @@ void run(const char* name, const Model& model, int moves, int repeats) {
     }
   }, moves, repeats);
   print_row("platform_from_user_tool + IK", frames_ik, ik.median);
+  const auto framed_ik = time_per_item([&] {
+    for (int k = 0; k < moves; ++k) {
+      inverse_kinematics(model, frames, from[k], q);  // framed.hpp: the tool pose in the user frame
+      keep(q);
+    }
+  }, moves, repeats);
+  print_row("inverse_kinematics(model, frames, T_user_tool)", framed_ik, ik.median);
   const auto rates = time_per_item([&] {
     for (int k = 0; k < moves; ++k) {
       leg_rates_from_twist(model, from[k], twist, q);
