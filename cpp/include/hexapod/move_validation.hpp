@@ -13,7 +13,8 @@
 // right, so the first violation found is the first one of the move; it is bracketed to `tolerance`
 // in s. A violation between samples cannot be missed, except one shallower than the margins'
 // rounding floor (1e-12 of the geometry's size), which intervals narrower than `tolerance` accept
-// as a touch. sigma_min has a first-order bound only. Bounded work: at most `max_evaluations`
+// as a touch. sigma_min is certified like the others (Weyl's inequality for the first order, sigma_min
+// as a minimum of |J x| over unit x for the second). Bounded work: at most `max_evaluations`
 // poses; when the cap is hit the result is undecided (feasible = false, status MaxIterations,
 // clean_until = how far the move is proved clean).
 
