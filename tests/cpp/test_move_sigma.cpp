@@ -4,12 +4,14 @@
 // thanks to the second-order bound), sensor offsets do not loosen the bounds.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "controller_test_util.hpp"
 #include "hexapod/metrics.hpp"
 #include "hexapod/move_validation.hpp"
+#include "move_margins.hpp"
 
 using namespace hexapod;
 using namespace hexapod::test;
@@ -101,6 +103,42 @@ void check_window_and_clearance(const Model& model, const Pose& T_from, const Po
   tally.max_clearance_evaluations = std::max(tally.max_clearance_evaluations, pass.evaluations);
 }
 
+/// A move through a pose M near home along a twist xi orthogonal to the gradient of sigma_min at M:
+/// between retract(M, -xi) and retract(M, beta xi) the straight move passes M at s = 1 / (1 + beta)
+/// with tangent (1 + beta) xi, so that s (not a dyadic point of the search) is a critical point of
+/// sigma_min, a minimum when sigma_min curves upwards along xi. False when no such direction was found.
+template <class Model>
+bool move_with_interior_minimum(const Model& model, std::mt19937_64& rng, Pose& T_from, Pose& T_to) {
+  const Pose home = model.home_pose();
+  const double Lc = model.characteristic_length();
+  const Pose M = random_pose_near(rng, home, 0.1 * Lc, 0.15);
+  Vector6d gradient, xi;
+  for (int k = 0; k < 6; ++k) {
+    const double h = k < 3 ? 1e-6 * Lc : 1e-6;
+    const Vector6d e = Vector6d::Unit(k) * h;
+    gradient[k] = (sigma_at(model, retract(M, e), Lc) - sigma_at(model, retract(M, -e), Lc)) / (2.0 * h);
+  }
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  // sigma_min, a minimum of smooth functions, curves downwards along most lines: try directions
+  // (orthogonal to the gradient in the metric where Lc is a unit of length) until one curves upwards.
+  Vector6d scale;
+  scale << Vector3d::Constant(Lc), Vector3d::Ones();
+  const Vector6d g_scaled = gradient.cwiseProduct(scale);
+  const double sigma_M = sigma_at(model, M, Lc);
+  for (int tries = 0; tries < 30; ++tries) {
+    Vector6d xi_scaled;
+    for (int k = 0; k < 6; ++k) xi_scaled[k] = (k < 3 ? 0.15 : 0.25) * unit(rng);
+    xi = (xi_scaled - g_scaled * (g_scaled.dot(xi_scaled) / g_scaled.squaredNorm())).cwiseProduct(scale);
+    if (sigma_at(model, retract(M, 0.05 * xi), Lc) + sigma_at(model, retract(M, -0.05 * xi), Lc) > 2.0 * sigma_M) {
+      const double beta = 0.6 + unit(rng) * 0.3 + 0.5;  // in [0.8, 1.4]: M at s in [0.42, 0.56]
+      T_from = retract(M, -xi);
+      T_to = retract(M, beta * xi);
+      return true;
+    }
+  }
+  return false;
+}
+
 template <class Model, class Make>
 void random_windows(Make make, uint64_t seed, double width) {
   std::mt19937_64 rng(seed);
@@ -110,32 +148,8 @@ void random_windows(Make make, uint64_t seed, double width) {
     const Model model = make(rng);
     const Pose home = model.home_pose();
     const double Lc = model.characteristic_length();
-    // A move through a pose M near home along a twist xi orthogonal to the gradient of sigma_min at M:
-    // between retract(M, -xi) and retract(M, xi) the straight move passes M at s = 1/2 with tangent
-    // 2 xi, so s = 1/2 is a critical point of sigma_min (a minimum when it curves upwards).
-    const Pose M = random_pose_near(rng, home, 0.1 * Lc, 0.15);
-    Vector6d gradient, xi;
-    for (int k = 0; k < 6; ++k) {
-      const double h = k < 3 ? 1e-6 * Lc : 1e-6;
-      const Vector6d e = Vector6d::Unit(k) * h;
-      gradient[k] = (sigma_at(model, retract(M, e), Lc) - sigma_at(model, retract(M, -e), Lc)) / (2.0 * h);
-    }
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    // sigma_min, a minimum of smooth functions, curves downwards along most lines: try directions
-    // (orthogonal to the gradient in the metric where Lc is a unit of length) until one curves upwards.
-    Vector6d scale;
-    scale << Vector3d::Constant(Lc), Vector3d::Ones();
-    const Vector6d g_scaled = gradient.cwiseProduct(scale);
-    const double sigma_M = sigma_at(model, M, Lc);
-    bool upwards = false;
-    for (int tries = 0; tries < 30 && !upwards; ++tries) {
-      Vector6d xi_scaled;
-      for (int k = 0; k < 6; ++k) xi_scaled[k] = (k < 3 ? 0.15 : 0.25) * unit(rng);
-      xi = (xi_scaled - g_scaled * (g_scaled.dot(xi_scaled) / g_scaled.squaredNorm())).cwiseProduct(scale);
-      upwards = sigma_at(model, retract(M, 0.05 * xi), Lc) + sigma_at(model, retract(M, -0.05 * xi), Lc) > 2.0 * sigma_M;
-    }
-    if (!upwards) continue;
-    const Pose T_from = retract(M, -xi), T_to = retract(M, xi);
+    Pose T_from, T_to;
+    if (!move_with_interior_minimum(model, rng, T_from, T_to)) continue;
     if (!validate_move(model, T_from, T_to).feasible) continue;
     check_window_and_clearance(model, T_from, T_to, width, tally);
   }
@@ -209,4 +223,103 @@ TEST_CASE("sigma_min with sensor offsets: the bounds use geometric lengths, not 
     CHECK(a.evaluations == b.evaluations);  // the same bounds: the same search
   }
   CHECK(compared > 0);
+}
+
+namespace {
+
+/// The certificate itself, interval by interval: the largest min_sigma for which the search's
+/// interval test accepts [a, b] (found by bisection) is a proved lower bound of sigma_min on [a, b];
+/// it must lie below sigma_min sampled densely on [a, b] (with refinement around the smallest sample).
+struct IntervalTally {
+  int intervals = 0, interior = 0;
+  double tightest = 0.0;
+};
+
+template <class Model>
+void check_interval(const Model& model, const StraightMove& move, double a, double b, IntervalTally& tally) {
+  const double Lc = model.characteristic_length();
+  MoveOptions options;
+  auto accepted = [&](double min_sigma) {
+    options.min_sigma = min_sigma;
+    const detail::Engine<Model> engine(model, move, options);
+    detail::Sample sa, sb;
+    engine.evaluate(a, sa);
+    engine.evaluate(b, sb);
+    return engine.violated(sa) < 0 && engine.violated(sb) < 0 && engine.clean(sa, sb, false);
+  };
+  if (!accepted(1e-9)) return;  // another constraint (slider range) or sigma ~ 0 on the interval
+  double lo = 1e-9, hi = 10.0;
+  while (hi - lo > 1e-12 * hi) ((accepted(0.5 * (lo + hi))) ? lo : hi) = 0.5 * (lo + hi);
+  constexpr int kGrid = 400;
+  const double width = b - a;
+  int best = 0;
+  double least = 1e300;
+  for (int i = 0; i <= kGrid; ++i) {
+    const double v = sigma_at(model, move.at(a + width * i / kGrid), Lc);
+    if (v < least) least = v, best = i;
+  }
+  double x0 = a + width * std::max(0, best - 1) / kGrid, x1 = a + width * std::min(kGrid, best + 1) / kGrid;
+  for (int it = 0; it < 80; ++it) {
+    const double m1 = x0 + (x1 - x0) / 3.0, m2 = x1 - (x1 - x0) / 3.0;
+    const double f1 = sigma_at(model, move.at(m1), Lc), f2 = sigma_at(model, move.at(m2), Lc);
+    least = std::min({least, f1, f2});
+    (f1 < f2 ? x1 : x0) = f1 < f2 ? m2 : m1;
+  }
+  CHECK(lo <= least + 1e-12);  // the proved bound holds
+  ++tally.intervals;
+  tally.tightest = std::max(tally.tightest, lo / least);
+  tally.interior += least < std::min(sigma_at(model, move.at(a), Lc), sigma_at(model, move.at(b), Lc)) - 1e-12;
+}
+
+/// Intervals of random moves, and intervals around interior minima of sigma_min (where the bound
+/// matters: elsewhere sigma_min is mostly concave along a move and smallest at an end).
+template <class Model, class Make>
+IntervalTally interval_bounds(Make make, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  IntervalTally tally;
+  const int wanted = sample_count(8);
+  int minima = 0;
+  for (int attempt = 0; attempt < 400 * wanted && (minima < wanted || tally.intervals < 8 * wanted); ++attempt) {
+    const Model model = make(rng);
+    const double Lc = model.characteristic_length();
+    Pose T_from, T_to;
+    if (minima < wanted && move_with_interior_minimum(model, rng, T_from, T_to)) {
+      const StraightMove move = StraightMove::between(T_from, T_to, Vector3d::Zero());
+      double sigma_star = 0.0;
+      const double s_star = sigma_minimum(model, move, Lc, sigma_star);
+      if (s_star < 0.05 || s_star > 0.95) continue;
+      ++minima;
+      for (int k = 0; k < 4; ++k) {
+        const double width = std::pow(10.0, -0.5 - 2.5 * u(rng));
+        const double a = std::clamp(s_star - width * (0.1 + 0.8 * u(rng)), 0.0, 1.0 - width);
+        check_interval(model, move, a, a + width, tally);
+      }
+    } else if (tally.intervals < 8 * wanted) {
+      const Pose home = model.home_pose();
+      const double reach = 0.05 + 0.3 * u(rng);
+      T_from = random_pose_near(rng, home, 0.1 * Lc, 0.1);
+      T_to = random_pose_near(rng, home, reach * Lc, reach);
+      const StraightMove move = StraightMove::between(T_from, T_to, Vector3d(Vector3d::Random() * 0.3 * Lc));
+      const double width = std::pow(10.0, -3.0 * u(rng));
+      const double a = (1.0 - width) * u(rng);
+      check_interval(model, move, a, a + width, tally);
+    }
+  }
+  CHECK(minima == wanted);
+  return tally;
+}
+
+}  // namespace
+
+TEST_CASE("sigma_min: the interval certificate is a lower bound of densely sampled sigma_min (both types)") {
+  const IntervalTally stewart = interval_bounds<StewartPlatform>(loose_stewart, 1711);
+  const IntervalTally guideway = interval_bounds<GuidewayHexapod>(loose_guideway, 1712);
+  for (const IntervalTally& t : {stewart, guideway}) {
+    MESSAGE(t.intervals << " intervals (" << t.interior << " with sigma_min smallest inside); the best bound is "
+                        << t.tightest << " of the sampled minimum");
+    CHECK(t.intervals >= 64);
+    CHECK(t.interior >= 16);
+    CHECK(t.tightest > 0.5);  // the bounds are not vacuous
+  }
 }
