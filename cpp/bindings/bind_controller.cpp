@@ -238,19 +238,25 @@ void bind_controller(py::module_& m) {
   m.def("validate_trajectory",
         [](const ModelArgument& model, const ArrayLike& poses, const ArrayLike& times, const OptionalArrayLike& pivot, double min_sigma,
            const OptionalFloat& length, const OptionalArrayLike& wmin, const OptionalArrayLike& wmax, double tolerance, int max_evaluations,
-           double max_leg_speed, double max_leg_acceleration) {
+           double max_leg_speed, double max_leg_acceleration, const OptionalFrames& frames_object) {
           TrajectoryLimits limits;
           limits.move = move_options(pivot, min_sigma, length, wmin, wmax, tolerance, max_evaluations);
           limits.max_leg_speed = max_leg_speed;
           limits.max_leg_acceleration = max_leg_acceleration;
           const std::vector<Pose> p = poses_arg(poses, "poses");
           const std::vector<double> t = times_arg(times, p.size());
-          return with_model(model, [&](const auto& mdl) { return validate_trajectory(mdl, p, t, limits); });
+          const std::optional<Frames> frames = frames_argument(frames_object);
+          if (frames && !pivot.is_none())
+            throw InvalidArgument("pivot: with frames the pivot is frames.pivot (in the tool frame); pass pivot=None");
+          return with_model(model, [&](const auto& mdl) {
+            return frames ? validate_trajectory(mdl, *frames, p, t, limits) : validate_trajectory(mdl, p, t, limits);
+          });
         },
         py::arg("model"), py::arg("poses"), py::arg("times"), HEXAPOD_MOVE_KWARGS, py::arg("max_leg_speed") = kInf,
-        py::arg("max_leg_acceleration") = kInf,
+        py::arg("max_leg_acceleration") = kInf, py::arg("frames") = py::none(),
         "Validates poses (N,4,4) at increasing times (N,): each segment a certified straight move, plus leg speed and\n"
-        "acceleration limits on divided differences. first_violation is a time.");
+        "acceleration limits on divided differences. first_violation is a time. With frames (a Frames), the poses\n"
+        "are tool poses in the user frame and the pivot is frames.pivot (pivot must be None).");
 
   py::class_<ConstraintMargins> margins(m, "ConstraintMargins", "Smallest margin of each kind at one pose (negative = violated).");
   def_result(margins, field("stroke", &ConstraintMargins::stroke), field("joint", &ConstraintMargins::joint),

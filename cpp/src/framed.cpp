@@ -30,6 +30,16 @@ MoveValidation framed_validate_move(const Model& model, const Frames& frames, co
   return validate_move(model, frames.platform_from_user_tool(from), frames.platform_from_user_tool(to), o);
 }
 
+template <class Model>
+MoveValidation framed_validate_trajectory(const Model& model, const Frames& frames, const std::vector<Pose>& poses,
+                                          const std::vector<double>& times, const TrajectoryLimits& limits) {
+  std::vector<Pose> platform(poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) platform[k] = frames.platform_from_user_tool(poses[k]);
+  TrajectoryLimits l = limits;
+  l.move.pivot = frames.pivot_in_platform();
+  return validate_trajectory(model, platform, times, l);
+}
+
 }  // namespace
 
 Status inverse_kinematics(const StewartPlatform& model, const Frames& frames, const Pose& T_user_tool, LegVector& lengths) noexcept {
@@ -84,6 +94,15 @@ MoveValidation validate_move(const StewartPlatform& model, const Frames& frames,
 MoveValidation validate_move(const GuidewayHexapod& model, const Frames& frames, const Pose& from, const Pose& to,
                              const MoveOptions& options) noexcept {
   return framed_validate_move(model, frames, from, to, options);
+}
+
+MoveValidation validate_trajectory(const StewartPlatform& model, const Frames& frames, const std::vector<Pose>& poses,
+                                   const std::vector<double>& times, const TrajectoryLimits& limits) {
+  return framed_validate_trajectory(model, frames, poses, times, limits);
+}
+MoveValidation validate_trajectory(const GuidewayHexapod& model, const Frames& frames, const std::vector<Pose>& poses,
+                                   const std::vector<double>& times, const TrajectoryLimits& limits) {
+  return framed_validate_trajectory(model, frames, poses, times, limits);
 }
 
 }  // namespace hexapod

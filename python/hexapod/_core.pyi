@@ -1918,10 +1918,11 @@ def validate_move(model: StewartPlatform | GuidewayHexapod, T_from: numpy.typing
     Frames), T_from and T_to are tool poses in the user frame and the pivot is frames.pivot (pivot must be None);
     the move is the same motion in every frame.
     """
-def validate_trajectory(model: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, times: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000, max_leg_speed: typing.SupportsFloat | typing.SupportsIndex = ..., max_leg_acceleration: typing.SupportsFloat | typing.SupportsIndex = ...) -> MoveValidation:
+def validate_trajectory(model: StewartPlatform | GuidewayHexapod, poses: numpy.typing.ArrayLike, times: numpy.typing.ArrayLike, pivot: numpy.typing.ArrayLike | None = None, *, min_sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, characteristic_length: float | None = None, workspace_min: numpy.typing.ArrayLike | None = None, workspace_max: numpy.typing.ArrayLike | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, max_evaluations: typing.SupportsInt | typing.SupportsIndex = 200000, max_leg_speed: typing.SupportsFloat | typing.SupportsIndex = ..., max_leg_acceleration: typing.SupportsFloat | typing.SupportsIndex = ..., frames: Frames | None = None) -> MoveValidation:
     """
     Validates poses (N,4,4) at increasing times (N,): each segment a certified straight move, plus leg speed and
-    acceleration limits on divided differences. first_violation is a time.
+    acceleration limits on divided differences. first_violation is a time. With frames (a Frames), the poses
+    are tool poses in the user frame and the pivot is frames.pivot (pivot must be None).
     """
 def wrench_from_leg_forces(model: StewartPlatform | GuidewayHexapod, T: numpy.typing.ArrayLike, leg_forces: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
     """

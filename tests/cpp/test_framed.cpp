@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "hexapod/framed.hpp"
 #include "test_support.hpp"
@@ -112,6 +113,18 @@ void moves_in_frames(const Model& model, uint64_t seed) {
     CHECK(framed.leg == plain.leg);
     CHECK(framed.evaluations == plain.evaluations);
     if (!plain.feasible) CHECK(std::abs(framed.first_violation - plain.first_violation) < 1e-9);
+    // A trajectory of tool poses in the user frame, likewise.
+    TrajectoryLimits limits;
+    limits.move = options;
+    limits.max_leg_speed = 50.0 * size;
+    const std::vector<double> times = {0.0, 0.5, 1.0};
+    const Pose middle = frames.user_tool_from_platform(StraightMove::between(from, to, Vector3d::Zero()).at(0.5));
+    const MoveValidation framed_path = validate_trajectory(model, frames, {from_ut, middle, to_ut}, times, limits);
+    const MoveValidation plain_path =
+        validate_trajectory(model, {by_hand(frames, from_ut), by_hand(frames, middle), by_hand(frames, to_ut)}, times, limits);
+    CHECK(framed_path.feasible == plain_path.feasible);
+    CHECK(framed_path.reason == plain_path.reason);
+    CHECK(framed_path.evaluations == plain_path.evaluations);
     // The straight move between tool poses in the user frame about the tool-frame pivot is the
     // straight move between the platform poses about the same point in the platform frame.
     const StraightMove tool_move = StraightMove::between(from_ut, to_ut, frames.p_tool_pivot);

@@ -102,6 +102,10 @@ def test_validate_move_with_frames_is_the_platform_move_about_the_pivot(kind):
         plain = hx.validate_move(model, ends[0], ends[1], frames.pivot_in_platform(), min_sigma=1e-2)
         assert (framed.feasible, framed.reason, framed.leg, framed.evaluations) == (
             plain.feasible, plain.reason, plain.leg, plain.evaluations)
+        path = hx.validate_trajectory(model, np.array([a, b]), [0.0, 1.0], frames=frames, min_sigma=1e-2)
+        plain_path = hx.validate_trajectory(model, ends, [0.0, 1.0], frames.pivot_in_platform(), min_sigma=1e-2)
+        assert (path.feasible, path.reason, path.evaluations) == (plain_path.feasible, plain_path.reason,
+                                                                  plain_path.evaluations)
 
 
 def test_frames_argument_errors():

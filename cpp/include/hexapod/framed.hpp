@@ -6,7 +6,7 @@
 // `frames` is read on every call, so a new tool, work frame or pivot takes effect on the next call;
 // the trackers keep their state in the model's frame, so changing the frames never disturbs tracking.
 // Every function here is noexcept and allocation-free (Real-time safe: no allocation, no exceptions),
-// except where the wrapped call is not (none is).
+// except validate_trajectory (set-up path, as the unframed one).
 
 #include "hexapod/fk/forward_kinematics.hpp"
 #include "hexapod/fk/guideway_fk.hpp"
@@ -15,6 +15,9 @@
 #include "hexapod/move_validation.hpp"
 #include "hexapod/stewart.hpp"
 #include "hexapod/tracking/tracker.hpp"
+#include "hexapod/trajectory_validation.hpp"
+
+#include <vector>
 
 namespace hexapod {
 
@@ -66,5 +69,13 @@ MoveValidation validate_move(const StewartPlatform& model, const Frames& frames,
                              const Pose& T_user_tool_to, const MoveOptions& options = {}) noexcept;
 MoveValidation validate_move(const GuidewayHexapod& model, const Frames& frames, const Pose& T_user_tool_from,
                              const Pose& T_user_tool_to, const MoveOptions& options = {}) noexcept;
+
+/// validate_trajectory of tool poses given in the user frame, about the frames' pivot
+/// (limits.move.pivot is replaced by frames.pivot_in_platform()). Set-up path, as validate_trajectory
+/// (it takes vectors): allocates.
+MoveValidation validate_trajectory(const StewartPlatform& model, const Frames& frames, const std::vector<Pose>& poses_user_tool,
+                                   const std::vector<double>& times, const TrajectoryLimits& limits = {});
+MoveValidation validate_trajectory(const GuidewayHexapod& model, const Frames& frames, const std::vector<Pose>& poses_user_tool,
+                                   const std::vector<double>& times, const TrajectoryLimits& limits = {});
 
 }  // namespace hexapod
