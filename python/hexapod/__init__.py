@@ -143,17 +143,18 @@ def _fk_solver(model):
     return solver
 
 
-def forward_kinematics(model, lengths, initial_guess, options=None):
+def forward_kinematics(model, lengths, initial_guess, options=None, *, frames=None):
     """Forward kinematics of one length set (slider parameters for a GuidewayHexapod). The solver of
     each model is built on the first call and kept while the model lives (thread-safe), so a repeated
-    call costs about one ForwardKinematics.solve."""
+    call costs about one ForwardKinematics.solve. With frames (a Frames), initial_guess and the
+    result's pose are the tool's pose in the user frame."""
     try:
         solver = _fk_solvers.get(model)
     except TypeError:  # not weak-referenceable or not hashable: _fk_solver builds one, uncached
         solver = None
     if solver is None:
         solver = _fk_solver(model)
-    return solver.solve(lengths, initial_guess, options)
+    return solver.solve(lengths, initial_guess, options, frames=frames)
 
 
 # kinematic calibration (docs/calibration.md)
