@@ -24,45 +24,43 @@ if(HEXAPOD_HAS_CX_LIMITED_RANGE)
   file(GLOB HEXAPOD_ALL_SOLUTIONS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/*.cpp")
   set_source_files_properties(${HEXAPOD_ALL_SOLUTIONS_SOURCES} PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
 endif()
-# The eight-lane kernels of the all-solutions path tracker are compiled once more for AVX2 and for
-# AVX-512; all_solutions/lanes.cpp picks at run time what the CPU runs. Those two files share no
-# inline code with the rest (no Eigen, no standard headers), so the rule "-march=native on every
-# target or on none" is kept. HEXAPOD_NATIVE compiles the baseline file for the native CPU instead.
-if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" OR CMAKE_CXX_COMPILER_FRONTEND_VARIANT STREQUAL "MSVC")
-  message(FATAL_ERROR "hexapod needs GCC or Clang with the GNU command line (the path tracker's lane "
-                      "kernels use vector extensions and builtins); got ${CMAKE_CXX_COMPILER_ID}")
-endif()
+# SIMD lane kernels: the all-solutions path tracker's (src/all_solutions/lanes_*.cpp) and the FK
+# batches' (src/fk/newton_lanes_*.cpp), each compiled once more for AVX2 and for AVX-512 (the files
+# <stem>_avx2.cpp, <stem>_avx512.cpp); lane_isa.cpp picks at run time what the CPU runs. Those files
+# share no inline code with the rest (no Eigen, no standard headers), so the rule "-march=native on
+# every target or on none" is kept. HEXAPOD_NATIVE compiles the baseline files for the native CPU
+# instead. The sanitizer and fuzz builds leave the kernels uninstrumented: clang's coverage and
+# sanitizer instrumentation of their large straight-line functions took 200-450 s per file (1.7 s
+# without), g++'s ASan ~25 s per file (a tenth of that build's CPU in CI). They only index fixed-size
+# arrays with compile-time constants (no pointer arithmetic, no allocation); the code around them,
+# which builds their inputs and reads their outputs, is instrumented in both builds.
+set(HEXAPOD_LANES_X86 OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT HEXAPOD_NATIVE)
-  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/lanes_avx2.cpp" APPEND PROPERTY
-               COMPILE_OPTIONS -mavx2 -mfma)
-  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/lanes_avx512.cpp" APPEND PROPERTY
-               COMPILE_OPTIONS -mavx512f -mavx512dq -mavx2 -mfma)
+  set(HEXAPOD_LANES_X86 ON)
   target_compile_definitions(hexapod PRIVATE HEXAPOD_LANES_X86=1)
 endif()
-# The fuzz build leaves the lane kernels uninstrumented: clang's coverage and sanitizer
-# instrumentation of their large straight-line functions took 200-450 s per file (1.7 s without).
-# They only index fixed-size arrays with compile-time constants, and the ASan test build (g++)
-# instruments them.
-if(HEXAPOD_BUILD_FUZZ)
-  file(GLOB HEXAPOD_LANE_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/all_solutions/lanes_*.cpp")
-  set_property(SOURCE ${HEXAPOD_LANE_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
-endif()
-# The eight-lane Newton kernels of the forward kinematics (fk/newton_lanes_*.cpp): the same
-# instruction-set flags and fuzz-build exemption as the path tracker's kernels above, and no
-# floating-point contraction, so that every lane rounds as the scalar solve does (solve_batch
-# reproduces solve bit for bit). The lanes are used only where the scalar path is compiled without
-# contraction as well: x86-64 without HEXAPOD_NATIVE (HEXAPOD_FK_LANES); elsewhere the scalar loop.
+function(hexapod_lane_kernels stem)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${stem}_*.cpp")
+  if(HEXAPOD_LANES_X86)
+    set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/${stem}_avx2.cpp" APPEND PROPERTY
+                 COMPILE_OPTIONS -mavx2 -mfma)
+    set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/${stem}_avx512.cpp" APPEND PROPERTY
+                 COMPILE_OPTIONS -mavx512f -mavx512dq -mavx2 -mfma)
+  endif()
+  if(HEXAPOD_BUILD_FUZZ OR HEXAPOD_SANITIZE)
+    set_property(SOURCE ${sources} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
+  endif()
+endfunction()
+hexapod_lane_kernels(all_solutions/lanes)
+hexapod_lane_kernels(fk/newton_lanes)
+# The FK kernels also without floating-point contraction, so that every lane rounds as the scalar
+# solve does (solve_batch reproduces solve bit for bit). The lanes are used only where the scalar
+# path is compiled without contraction as well: x86-64 without HEXAPOD_NATIVE (HEXAPOD_FK_LANES);
+# elsewhere the scalar loop.
 file(GLOB HEXAPOD_FK_LANE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/newton_lanes_*.cpp")
 set_property(SOURCE ${HEXAPOD_FK_LANE_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT HEXAPOD_NATIVE)
-  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/newton_lanes_avx2.cpp" APPEND PROPERTY
-               COMPILE_OPTIONS -mavx2 -mfma)
-  set_property(SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/src/fk/newton_lanes_avx512.cpp" APPEND PROPERTY
-               COMPILE_OPTIONS -mavx512f -mavx512dq -mavx2 -mfma)
+if(HEXAPOD_LANES_X86)
   target_compile_definitions(hexapod PRIVATE HEXAPOD_FK_LANES=1)
-endif()
-if(HEXAPOD_BUILD_FUZZ)
-  set_property(SOURCE ${HEXAPOD_FK_LANE_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=all)
 endif()
 add_library(hexapod::hexapod ALIAS hexapod)
 target_include_directories(hexapod PUBLIC

@@ -50,9 +50,10 @@ echo "== sanitizer build (ASan + UBSan, $ASAN_BUILD)"
 # The Python module is staged with a copy of the package, so the dev module in python/hexapod stays.
 STAGE="$ASAN_BUILD/python"
 # -O1 -g1: line tables for the reports, and a quarter of the compile time of -O2 -g. No benches,
-# no NLopt comparators (not real-time, a system library we do not instrument).
+# no NLopt comparators (not real-time, a system library we do not instrument), no examples (the dev
+# ctest runs the C++ ones, the sanitized pytest the Python ones).
 cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DHEXAPOD_SANITIZE=ON -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_PYTHON=ON \
+  -DHEXAPOD_SANITIZE=ON -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_EXAMPLES=OFF -DHEXAPOD_BUILD_PYTHON=ON \
   -DPython_EXECUTABLE="$VENV/bin/python" -DHEXAPOD_PYTHON_OUTPUT_DIR="$STAGE/hexapod" >/dev/null
 cmake --build "$ASAN_BUILD" -j "$JOBS"
 # The sanitized pytest (one process) runs next to ctest: its output waits in a log, shown after.

@@ -11,7 +11,7 @@ TEST_CASE("guideway IK: |A_i - B_i(s_i)| = l with s in [0, 1] on the NearStart b
   const GuidewayHexapod g = GuidewayHexapod::paper_type2();
   std::mt19937_64 rng(5);
   int reachable = 0;
-  const int n = test::sample_count(1000);
+  const int n = test::sample_count(1000, 250);
   for (int k = 0; k < n; ++k) {
     const Pose T = test::random_pose_near(rng, g.home_pose(), 15.0, 0.3);
     LegVector s;
@@ -39,7 +39,7 @@ TEST_CASE("guideway Jacobian J = L^-1 K matches central differences of the slide
   p.beta = 0.2, p.tool_length = 4.0;
   const GuidewayHexapod g = GuidewayHexapod::from_parameters(p);
   std::mt19937_64 rng(6);
-  const int n = test::sample_count(1000);
+  const int n = test::sample_count(1000, 250);
   double worst = 0.0;
   int tested = 0;
   for (int k = 0; k < n; ++k) {

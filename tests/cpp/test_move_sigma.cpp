@@ -143,7 +143,7 @@ template <class Model, class Make>
 void random_windows(Make make, uint64_t seed, double width) {
   std::mt19937_64 rng(seed);
   Tally tally;
-  const int wanted = sample_count(6);
+  const int wanted = sample_count(6, 2);
   for (int attempt = 0; tally.windows < wanted && attempt < 200 * wanted; ++attempt) {
     const Model model = make(rng);
     const Pose home = model.home_pose();
@@ -278,7 +278,7 @@ IntervalTally interval_bounds(Make make, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   IntervalTally tally;
-  const int wanted = sample_count(8);
+  const int wanted = sample_count(8, 3);
   int minima = 0;
   for (int attempt = 0; attempt < 400 * wanted && (minima < wanted || tally.intervals < 8 * wanted); ++attempt) {
     const Model model = make(rng);

@@ -8,6 +8,14 @@
 
 namespace hexapod::test {
 
+/// True in sanitizer builds (HEXAPOD_SANITIZED, set by tests/CMakeLists.txt), which run 20-40x
+/// slower than the dev build.
+#ifdef HEXAPOD_SANITIZED
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 /// Number of random samples: `ci_default`, or HEXAPOD_TEST_SAMPLES when set (for long runs).
 inline int sample_count(int ci_default) {
   if (const char* env = std::getenv("HEXAPOD_TEST_SAMPLES")) {
@@ -15,6 +23,12 @@ inline int sample_count(int ci_default) {
     if (n > 0) return n;
   }
   return ci_default;
+}
+
+/// The same with a smaller default in sanitizer builds: the same code paths and assertions on less
+/// work (only for the few tests that dominate the sanitizer run's time).
+inline int sample_count(int ci_default, int sanitized_default) {
+  return sample_count(kSanitized ? sanitized_default : ci_default);
 }
 
 /// A pose near `centre`: translation within +-position per axis, rotation vector within +-angle per axis.

@@ -6,6 +6,8 @@
 
 #include <hexapod/hexapod.hpp>
 
+#include "test_support.hpp"
+
 using namespace hexapod;
 
 namespace {
@@ -208,8 +210,10 @@ TEST_CASE("working area equals a direct search over axes and spins (both types)"
     CHECK(inside > 50);
     CHECK(mismatches == 0);
   };
-  check(StewartPlatform::paper_type1());
-  check(GuidewayHexapod::paper_type2());
+  if (!test::kSanitized) {  // the offset cases below take the same paths (the sanitizer run is ~20x slower)
+    check(StewartPlatform::paper_type1());
+    check(GuidewayHexapod::paper_type2());
+  }
   // Sensor offsets move the stroke of each leg on its own (the spin screens must follow them).
   LegVector offsets;
   offsets << 2.0, -3.0, 0.5, 4.0, -1.5, 0.0;

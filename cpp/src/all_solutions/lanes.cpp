@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "all_solutions/path_tracker_internal.hpp"
+#include "lane_isa.hpp"
 
 namespace hexapod::all_solutions::detail {
 
@@ -51,28 +52,28 @@ LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& 
   return H;
 }
 
-const LaneKernels* lane_kernels_named(const char* name) noexcept {
-  if (name == nullptr) return nullptr;
-  if (std::strcmp(name, "baseline") == 0) return &baseline::kernels;
+namespace {
+
+const LaneKernels* kernels_for(hexapod::detail::LaneIsa isa) noexcept {
+  using hexapod::detail::LaneIsa;
+  switch (isa) {
+    case LaneIsa::Baseline: return &baseline::kernels;
 #if defined(HEXAPOD_LANES_X86)
-  // The flags of all_solutions/lanes_avx2.cpp / lanes_avx512.cpp (cpp/CMakeLists.txt), checked here.
-  __builtin_cpu_init();
-  const bool has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  if (std::strcmp(name, "avx2") == 0 && has_avx2) return &avx2::kernels;
-  if (std::strcmp(name, "avx512") == 0 && has_avx2 && __builtin_cpu_supports("avx512f") &&
-      __builtin_cpu_supports("avx512dq"))
-    return &avx512::kernels;
+    case LaneIsa::Avx2: return &avx2::kernels;
+    case LaneIsa::Avx512: return &avx512::kernels;
 #endif
-  return nullptr;
+    default: return nullptr;
+  }
+}
+
+}  // namespace
+
+const LaneKernels* lane_kernels_named(const char* name) noexcept {
+  return kernels_for(hexapod::detail::lane_isa_named(name));
 }
 
 const LaneKernels& lane_kernels() noexcept {
-  static const LaneKernels& chosen = []() -> const LaneKernels& {
-    if (const LaneKernels* forced = lane_kernels_named(std::getenv("HEXAPOD_LANE_KERNELS"))) return *forced;
-    for (const char* name : {"avx512", "avx2"})
-      if (const LaneKernels* k = lane_kernels_named(name)) return *k;
-    return baseline::kernels;
-  }();
+  static const LaneKernels& chosen = *kernels_for(hexapod::detail::chosen_lane_isa());
   return chosen;
 }
 
