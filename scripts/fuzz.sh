@@ -9,7 +9,6 @@
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
 ensure_venv
-FUZZ_BUILD="${HEXAPOD_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}"
 FUZZ_SCALE="${HEXAPOD_FUZZ_SCALE:-1}"
 # A safety cap only (a run that reaches it is no longer deterministic, and says so): the budgets
 # take about 5 s each.
@@ -19,12 +18,7 @@ export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_stri
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 
 echo "== fuzz build (clang + libFuzzer, $FUZZ_BUILD, log $FUZZ_BUILD.log)"
-mkdir -p "$FUZZ_BUILD"
-if ! (cmake -S "$ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-        -DCMAKE_CXX_COMPILER=clang++ \
-        -DHEXAPOD_BUILD_FUZZ=ON -DHEXAPOD_BUILD_TESTS=OFF -DHEXAPOD_BUILD_BENCH=OFF -DHEXAPOD_BUILD_PYTHON=OFF \
-        -DHEXAPOD_BUILD_NLOPT=OFF -DHEXAPOD_BUILD_EXAMPLES=OFF && cmake --build "$FUZZ_BUILD" -j "$JOBS") \
-     >"$FUZZ_BUILD.log" 2>&1; then
+if ! build_fuzz_targets "$JOBS"; then
   tail -40 "$FUZZ_BUILD.log"
   echo "fuzz build FAILED (log: $FUZZ_BUILD.log)"
   exit 1

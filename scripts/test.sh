@@ -3,6 +3,15 @@
 # and Python (pytest against the in-tree module). Idempotent; CI runs exactly this.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
+ensure_build_tools
+# The fuzz build needs only clang and CMake: it starts now, next to pip (scripts/fuzz.sh, run by the
+# sanitizer step below, waits for it and finds it done).
+if [ "${HEXAPOD_SKIP_SANITIZE:-0}" != 1 ] && [ "${HEXAPOD_FUZZ_SCALE:-1}" != 0 ]; then
+  echo "== fuzz build in the background ($FUZZ_BUILD, log $FUZZ_BUILD.log)"
+  setsid bash -c "source '$ROOT/scripts/common.sh'; build_fuzz_targets" &
+  fuzz_build_pid=$!
+  trap '[ -n "${fuzz_build_pid:-}" ] && kill -- -"$fuzz_build_pid" 2>/dev/null; true' EXIT
+fi
 ensure_venv
 build_tree
 # Reliability: C++ and Python tests under ASan + UBSan, and short seeded fuzz runs (docs/reliability.md).
@@ -14,7 +23,7 @@ if [ "${HEXAPOD_SKIP_SANITIZE:-0}" != 1 ]; then
   echo "== sanitizers and fuzzing in the background (log $sanitize_log)"
   setsid bash "$ROOT/scripts/sanitize.sh" >"$sanitize_log" 2>&1 &
   sanitize_pid=$!
-  trap '[ -n "${sanitize_pid:-}" ] && kill -- -"$sanitize_pid" 2>/dev/null; true' EXIT
+  trap 'for pid in ${sanitize_pid:-} ${fuzz_build_pid:-}; do kill -- -"$pid" 2>/dev/null; done; true' EXIT
   trap 'exit 143' TERM INT  # run the EXIT trap when stopped too
 fi
 echo "== ctest"

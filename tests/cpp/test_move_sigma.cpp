@@ -144,7 +144,8 @@ void random_windows(Make make, uint64_t seed, double width) {
   std::mt19937_64 rng(seed);
   Tally tally;
   const int wanted = sample_count(6, 2);
-  for (int attempt = 0; tally.windows < wanted && attempt < 200 * wanted; ++attempt) {
+  // Random moves with an interior minimum that are feasible are rare: the cap does not shrink with `wanted`.
+  for (int attempt = 0; tally.windows < wanted && attempt < 200 * std::max(wanted, 6); ++attempt) {
     const Model model = make(rng);
     const Pose home = model.home_pose();
     const double Lc = model.characteristic_length();
@@ -280,7 +281,8 @@ IntervalTally interval_bounds(Make make, uint64_t seed) {
   IntervalTally tally;
   const int wanted = sample_count(8, 3);
   int minima = 0;
-  for (int attempt = 0; attempt < 400 * wanted && (minima < wanted || tally.intervals < 8 * wanted); ++attempt) {
+  for (int attempt = 0; attempt < 400 * std::max(wanted, 8) && (minima < wanted || tally.intervals < 8 * wanted);
+       ++attempt) {
     const Model model = make(rng);
     const double Lc = model.characteristic_length();
     Pose T_from, T_to;
@@ -315,11 +317,12 @@ IntervalTally interval_bounds(Make make, uint64_t seed) {
 TEST_CASE("sigma_min: the interval certificate is a lower bound of densely sampled sigma_min (both types)") {
   const IntervalTally stewart = interval_bounds<StewartPlatform>(loose_stewart, 1711);
   const IntervalTally guideway = interval_bounds<GuidewayHexapod>(loose_guideway, 1712);
+  const int wanted = sample_count(8, 3);  // the minima interval_bounds() places, four intervals each
   for (const IntervalTally& t : {stewart, guideway}) {
     MESSAGE(t.intervals << " intervals (" << t.interior << " with sigma_min smallest inside); the best bound is "
                         << t.tightest << " of the sampled minimum");
-    CHECK(t.intervals >= 64);
-    CHECK(t.interior >= 16);
+    CHECK(t.intervals >= 8 * wanted);
+    CHECK(t.interior >= 2 * wanted);
     CHECK(t.tightest > 0.5);  // the bounds are not vacuous
   }
 }
