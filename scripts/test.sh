@@ -23,7 +23,8 @@ if [ "${HEXAPOD_SKIP_SANITIZE:-0}" != 1 ]; then
   echo "== sanitizers and fuzzing in the background (log $sanitize_log)"
   setsid bash "$ROOT/scripts/sanitize.sh" >"$sanitize_log" 2>&1 &
   sanitize_pid=$!
-  trap 'for pid in ${sanitize_pid:-} ${fuzz_build_pid:-}; do kill -- -"$pid" 2>/dev/null; done; true' EXIT
+  # (|| true: the trap runs under set -e, and a step that already ended cannot be killed)
+  trap 'for pid in ${sanitize_pid:-} ${fuzz_build_pid:-}; do kill -- -"$pid" 2>/dev/null || true; done' EXIT
   trap 'exit 143' TERM INT  # run the EXIT trap when stopped too
 fi
 echo "== ctest"
