@@ -10,7 +10,6 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 ensure_system_packages
 ensure_venv
 ASAN_BUILD="${HEXAPOD_ASAN_BUILD_DIR:-$ROOT/build/asan}"
-FUZZ_BUILD="${HEXAPOD_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}"
 FUZZ_SCALE="${HEXAPOD_FUZZ_SCALE:-1}"
 JOBS="${HEXAPOD_JOBS:-$(nproc)}"
 export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1"

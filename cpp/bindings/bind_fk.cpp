@@ -34,6 +34,47 @@ Array lengths_batch(const py::handle& object, const char* name) {
   return a;
 }
 
+/// The initial guesses of a batch of n rows: one pose or n poses.
+PoseBatch batch_guesses(const ArrayLike& guesses, py::ssize_t n) {
+  PoseBatch g = pose_batch(guesses, "initial_guesses");
+  if (!g.single && g.count != n)
+    throw InvalidArgument("initial_guesses: expected one pose or " + std::to_string(n) + " poses; got " +
+                          std::to_string(g.count));
+  return g;
+}
+
+/// The arrays a batch solve returns, one row per length set (written with the GIL released).
+struct FkBatchArrays {
+  py::array_t<double> poses, residual, sigma, time_ns;
+  py::array_t<int> status, iterations, evaluations;
+
+  explicit FkBatchArrays(py::ssize_t n)
+      : poses({n, py::ssize_t{4}, py::ssize_t{4}}), residual(n), sigma(n), time_ns(n), status(n), iterations(n),
+        evaluations(n) {}
+
+  void store(py::ssize_t row, const FkResult& r, double nanoseconds) {
+    time_ns.mutable_at(row) = nanoseconds;
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(poses.mutable_data(row, 0, 0)) = r.T_base_platform.matrix();
+    status.mutable_at(row) = static_cast<int>(r.status);
+    iterations.mutable_at(row) = r.iterations;
+    evaluations.mutable_at(row) = r.evaluations;
+    residual.mutable_at(row) = r.residual_norm;
+    sigma.mutable_at(row) = r.sigma_min;
+  }
+
+  py::dict to_dict() const {
+    py::dict out;
+    out["poses"] = poses;
+    out["status"] = status;
+    out["iterations"] = iterations;
+    out["evaluations"] = evaluations;
+    out["residual_norm"] = residual;
+    out["sigma_min"] = sigma;
+    out["time_ns"] = time_ns;
+    return out;
+  }
+};
+
 /// Runs `solve(k, lengths, guess, result)` for every row; guesses are one pose or N poses, or with
 /// warm_start the previous answer (the first row starts from the first guess).
 template <class Solve>
@@ -41,12 +82,8 @@ py::dict batch(const char* name, const ArrayLike& lengths_object, const ArrayLik
                Solve solve) {
   const Array lengths = lengths_batch(lengths_object, name);
   const py::ssize_t n = lengths.shape(0);
-  const PoseBatch g = pose_batch(guesses, "initial_guesses");
-  if (!g.single && g.count != n)
-    throw InvalidArgument("initial_guesses: expected one pose or " + std::to_string(n) + " poses; got " +
-                          std::to_string(g.count));
-  py::array_t<double> poses({n, py::ssize_t{4}, py::ssize_t{4}}), residual(n), sigma(n), time_ns(n);
-  py::array_t<int> status(n), iterations(n), evaluations(n);
+  const PoseBatch g = batch_guesses(guesses, n);
+  FkBatchArrays out(n);
   py::ssize_t bad_guess = -1;
   {
     py::gil_scoped_release release;
@@ -65,26 +102,12 @@ py::dict batch(const char* name, const ArrayLike& lengths_object, const ArrayLik
       const auto t0 = std::chrono::steady_clock::now();
       solve(row_of(lengths, k), guess, r);
       const auto t1 = std::chrono::steady_clock::now();
-      time_ns.mutable_at(k) = std::chrono::duration<double, std::nano>(t1 - t0).count();
-      Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(poses.mutable_data(k, 0, 0)) = r.T_base_platform.matrix();
-      status.mutable_at(k) = static_cast<int>(r.status);
-      iterations.mutable_at(k) = r.iterations;
-      evaluations.mutable_at(k) = r.evaluations;
-      residual.mutable_at(k) = r.residual_norm;
-      sigma.mutable_at(k) = r.sigma_min;
+      out.store(k, r, std::chrono::duration<double, std::nano>(t1 - t0).count());
       previous = has_answer(r.status) ? r.T_base_platform : guess;
     }
   }
   if (bad_guess >= 0) throw_bad_pose("initial_guesses", bad_guess, g.single);
-  py::dict out;
-  out["poses"] = poses;
-  out["status"] = status;
-  out["iterations"] = iterations;
-  out["evaluations"] = evaluations;
-  out["residual_norm"] = residual;
-  out["sigma_min"] = sigma;
-  out["time_ns"] = time_ns;
-  return out;
+  return out.to_dict();
 }
 
 /// ForwardKinematics::solve_batch (rows in SIMD lanes where the options allow, fk/solve_batch.cpp),
@@ -96,12 +119,8 @@ py::dict lane_batch(const ForwardKinematics& fk, const ArrayLike& lengths_object
                     const FkOptions& o) {
   const Array lengths = lengths_batch(lengths_object, "lengths");
   const py::ssize_t n = lengths.shape(0);
-  const PoseBatch g = pose_batch(guesses, "initial_guesses");
-  if (!g.single && g.count != n)
-    throw InvalidArgument("initial_guesses: expected one pose or " + std::to_string(n) + " poses; got " +
-                          std::to_string(g.count));
-  py::array_t<double> poses({n, py::ssize_t{4}, py::ssize_t{4}}), residual(n), sigma(n), time_ns(n);
-  py::array_t<int> status(n), iterations(n), evaluations(n);
+  const PoseBatch g = batch_guesses(guesses, n);
+  FkBatchArrays out(n);
   py::ssize_t bad_guess = -1;
   {
     py::gil_scoped_release release;
@@ -121,29 +140,11 @@ py::dict lane_batch(const ForwardKinematics& fk, const ArrayLike& lengths_object
                      g.single ? BatchGuesses::One : BatchGuesses::PerRow, o, results.data());
       const auto t1 = std::chrono::steady_clock::now();
       const double shared = std::chrono::duration<double, std::nano>(t1 - t0).count() / double(count);
-      for (py::ssize_t k = 0; k < count; ++k) {
-        const FkResult& r = results[k];
-        const py::ssize_t row = start + k;
-        time_ns.mutable_at(row) = shared;
-        Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(poses.mutable_data(row, 0, 0)) = r.T_base_platform.matrix();
-        status.mutable_at(row) = static_cast<int>(r.status);
-        iterations.mutable_at(row) = r.iterations;
-        evaluations.mutable_at(row) = r.evaluations;
-        residual.mutable_at(row) = r.residual_norm;
-        sigma.mutable_at(row) = r.sigma_min;
-      }
+      for (py::ssize_t k = 0; k < count; ++k) out.store(start + k, results[k], shared);
     }
   }
   if (bad_guess >= 0) throw_bad_pose("initial_guesses", bad_guess, g.single);
-  py::dict out;
-  out["poses"] = poses;
-  out["status"] = status;
-  out["iterations"] = iterations;
-  out["evaluations"] = evaluations;
-  out["residual_norm"] = residual;
-  out["sigma_min"] = sigma;
-  out["time_ns"] = time_ns;
-  return out;
+  return out.to_dict();
 }
 
 const char* kLaneBatchDoc =
