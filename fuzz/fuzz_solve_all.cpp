@@ -96,6 +96,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     o.max_attempts = static_cast<int>(in.byte() % 8) - 2;  // clamped to [1, 4]
     o.max_residual = in.log_number(1e-14, 1e-3);
     o.imaginary_tolerance = in.log_number(1e-9, 1e-2);
+    const auto valid = [](double t) { return t > 0.0 && t < HUGE_VAL; };
+    if (!valid(o.max_residual) || !valid(o.imaginary_tolerance)) {  // an error, never a silent empty answer
+      bool rejected = false;
+      try {
+        solve_all(*hexa, LegVector::Ones(), o);  // the options are checked first
+      } catch (const InvalidOptions&) {
+        rejected = true;
+      }
+      HEXAPOD_FUZZ_CHECK(rejected);
+      return 0;
+    }
   }
   const Pose home = hexa->home_pose();
   Pose truth = in.pose(0.3 * scale, -0.3 * scale, 0.3 * scale);
@@ -126,10 +137,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
 
   // nearby_assembly_modes (a second solve: one time in eight): sorted by distance, within the
-  // bound, nothing for a non-finite current pose.
+  // bound, nothing for a non-finite current pose; a negative or NaN bound is InvalidOptions.
   if (in.byte() % 8 == 3) {
     const Pose current = in.pose(scale, -scale, 3.0 * scale);
     const double max_distance = in.byte() & 1 ? in.log_number(1e-3 * scale, 1e3 * scale) : HUGE_VAL;
+    if (!(max_distance >= 0.0)) {  // negative or NaN: an error, never a silent empty answer
+      bool rejected = false;
+      try {
+        nearby_assembly_modes(*hexa, q, current, max_distance, o);
+      } catch (const InvalidOptions&) {
+        rejected = true;
+      }
+      HEXAPOD_FUZZ_CHECK(rejected);
+      return 0;
+    }
+    if (!(max_distance >= 0.0)) {  // negative or NaN: an error, never a silent empty answer
+      bool rejected = false;
+      try {
+        nearby_assembly_modes(*hexa, q, current, max_distance, o);
+      } catch (const InvalidOptions&) {
+        rejected = true;
+      }
+      HEXAPOD_FUZZ_CHECK(rejected);
+      return 0;
+    }
     const std::vector<NearbyAssemblyMode> near = nearby_assembly_modes(*hexa, q, current, max_distance, o);
     if (!current.is_finite()) HEXAPOD_FUZZ_CHECK(near.empty());
     HEXAPOD_FUZZ_CHECK(near.size() <= r.solutions.size());

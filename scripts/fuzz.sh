@@ -30,13 +30,16 @@ fuzz_one() {
   local name="$1"
   shift
   local work="$FUZZ_BUILD/corpus/$name" log="$FUZZ_BUILD/$name.log"
+  # A fresh work corpus each run: the inputs depend only on the commit (and the CPU's lane ISA),
+  # so a local run repeats CI's.
+  rm -rf "$work"
   mkdir -p "$work"
   local mutations seeds runs
   mutations="$(awk -v t="$name" '$1 == t { print $2 }' "$ROOT/fuzz/budget")"
   mutations="$(awk -v m="${mutations:-1000}" -v f="$FUZZ_SCALE" 'BEGIN { printf "%d", m * f }')"
   seeds="$(find "$work" "$ROOT/fuzz/corpus/$name" -type f 2>/dev/null | wc -l)"
   runs=$((seeds + mutations))
-  if ! (cd "$ROOT" && "$@" -seed=1 -runs="$runs" -max_total_time="$FUZZ_CAP_SECONDS" -timeout=10 -rss_limit_mb=2048 \
+  if ! (cd "$ROOT" && "$@" -seed=1 -runs="$runs" -reload=0 -max_total_time="$FUZZ_CAP_SECONDS" -timeout=10 -rss_limit_mb=2048 \
           -print_final_stats=1 -artifact_prefix="$FUZZ_BUILD/crash-$name-" "$work" "$ROOT/fuzz/corpus/$name") \
        >"$log" 2>&1; then
     tail -40 "$log"

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
@@ -83,6 +84,24 @@ TEST_CASE("solve_all_batch checks num_threads and stops on its cancel flag witho
   const auto results = solve_all_batch(s, rows, 2, {}, &running);
   REQUIRE(results.size() == 3);
   CHECK(results[2].solutions.size() == results[0].solutions.size());
+}
+
+TEST_CASE("solve_all rejects acceptance tolerances that would accept no end point or every one") {
+  const StewartPlatform s = StewartPlatform::paper_type1();
+  const LegVector q = lengths_of(s, s.home_pose());
+  for (const double bad : {0.0, -1e-9, -HUGE_VAL, HUGE_VAL, std::nan("")}) {
+    AllSolutionsOptions o;
+    o.max_residual = bad;
+    CHECK_THROWS_AS(solve_all(s, q, o), InvalidOptions);
+    CHECK_THROWS_AS(solve_all_batch(s, {q}, 1, o), InvalidOptions);
+    CHECK_THROWS_AS(nearby_assembly_modes(s, q, s.home_pose(), HUGE_VAL, o), InvalidOptions);
+    o = {};
+    o.imaginary_tolerance = bad;
+    CHECK_THROWS_AS(solve_all(s, q, o), InvalidOptions);
+  }
+  AllSolutionsOptions o;
+  o.imaginary_tolerance = -HUGE_VAL;
+  CHECK_THROWS_WITH_AS(solve_all(s, q, o), "imaginary_tolerance must be finite and > 0 (got -inf)", InvalidOptions);
 }
 
 TEST_CASE("solve_all: the work budget bounds the path-tracker steps and says so") {

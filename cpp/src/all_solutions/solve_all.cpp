@@ -128,10 +128,22 @@ std::string incomplete_reason(const StewartPlatform& platform, const LegVector& 
   return reason;
 }
 
+// The two acceptance tolerances: NaN, zero, negative or infinite would accept no end point or
+// every one, an empty or a meaningless answer with status Ok, so they are errors.
+void check_options(const AllSolutionsOptions& options) {
+  const auto check = [](double value, const char* name) {
+    if (!(value > 0.0 && value < HUGE_VAL))
+      throw InvalidOptions(std::string(name) + " must be finite and > 0 (got " + detail::number(value) + ")");
+  };
+  check(options.max_residual, "max_residual");
+  check(options.imaginary_tolerance, "imaginary_tolerance");
+}
+
 }  // namespace
 
 AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& lengths,
                              const AllSolutionsOptions& options) {
+  check_options(options);
   AllSolutionsResult result;
   // `lengths` are sensor readings; the homotopy and the polish work on the geometric lengths.
   const LegVector geometric = lengths - platform.length_offsets();
@@ -269,6 +281,7 @@ std::vector<AllSolutionsResult> solve_all_batch(const StewartPlatform& platform,
   if (num_threads < 0 || num_threads > kMaxBatchThreads)
     throw InvalidOptions("num_threads must be in [0, " + std::to_string(kMaxBatchThreads) +
                          "] (0 = all cores; got " + std::to_string(num_threads) + ")");
+  check_options(options);  // here, not once per row inside the workers
   std::vector<AllSolutionsResult> results(lengths.size());
   if (lengths.empty()) return results;
   all_solutions::stored_start_system();  // build the static start system before the threads start

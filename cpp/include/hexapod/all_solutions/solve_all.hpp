@@ -72,7 +72,8 @@ struct AllSolutionsOptions {
 };
 
 /// Every real solution for `lengths`. Lengths with no real solution give an empty list and
-/// status Ok; non-finite or non-positive lengths give status InvalidInput.
+/// status Ok; non-finite or non-positive lengths give status InvalidInput. Throws InvalidOptions
+/// when options.max_residual or options.imaginary_tolerance is not finite and > 0.
 AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& lengths,
                              const AllSolutionsOptions& options = {});
 
