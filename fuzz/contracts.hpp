@@ -5,6 +5,7 @@
 
 #include "fuzz_input.hpp"
 #include "hexapod/constraints.hpp"
+#include "hexapod/errors.hpp"
 #include "hexapod/fk/options.hpp"
 #include "hexapod/metrics.hpp"
 #include "hexapod/status.hpp"
@@ -24,6 +25,17 @@ inline bool is_defined(Status s) {
 /// from the mechanism (relative to its size) that double precision cannot resolve the struts.
 inline bool is_huge(const Pose& T, double size = 1.0) {
   return T.translation.cwiseAbs().maxCoeff() > 1e12 * size || T.rotation.cwiseAbs().maxCoeff() > 1e100;
+}
+
+/// Whether call() throws InvalidOptions (the answer to options no answer can honour).
+template <class Call>
+bool throws_invalid_options(Call call) {
+  try {
+    call();
+  } catch (const InvalidOptions&) {
+    return true;
+  }
+  return false;
 }
 
 inline bool is_defined(Constraint c) { return static_cast<int>(c) >= 0 && static_cast<int>(c) <= 6; }

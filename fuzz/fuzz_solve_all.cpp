@@ -98,13 +98,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     o.imaginary_tolerance = in.log_number(1e-9, 1e-2);
     const auto valid = [](double t) { return t > 0.0 && t < HUGE_VAL; };
     if (!valid(o.max_residual) || !valid(o.imaginary_tolerance)) {  // an error, never a silent empty answer
-      bool rejected = false;
-      try {
-        solve_all(*hexa, LegVector::Ones(), o);  // the options are checked first
-      } catch (const InvalidOptions&) {
-        rejected = true;
-      }
-      HEXAPOD_FUZZ_CHECK(rejected);
+      // The options are checked first, whatever the lengths.
+      HEXAPOD_FUZZ_CHECK(hexapod::fuzz::throws_invalid_options([&] { solve_all(*hexa, LegVector::Ones(), o); }));
       return 0;
     }
   }
@@ -142,23 +137,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const Pose current = in.pose(scale, -scale, 3.0 * scale);
     const double max_distance = in.byte() & 1 ? in.log_number(1e-3 * scale, 1e3 * scale) : HUGE_VAL;
     if (!(max_distance >= 0.0)) {  // negative or NaN: an error, never a silent empty answer
-      bool rejected = false;
-      try {
-        nearby_assembly_modes(*hexa, q, current, max_distance, o);
-      } catch (const InvalidOptions&) {
-        rejected = true;
-      }
-      HEXAPOD_FUZZ_CHECK(rejected);
-      return 0;
-    }
-    if (!(max_distance >= 0.0)) {  // negative or NaN: an error, never a silent empty answer
-      bool rejected = false;
-      try {
-        nearby_assembly_modes(*hexa, q, current, max_distance, o);
-      } catch (const InvalidOptions&) {
-        rejected = true;
-      }
-      HEXAPOD_FUZZ_CHECK(rejected);
+      const auto nearby = [&] { nearby_assembly_modes(*hexa, q, current, max_distance, o); };
+      HEXAPOD_FUZZ_CHECK(hexapod::fuzz::throws_invalid_options(nearby));
       return 0;
     }
     const std::vector<NearbyAssemblyMode> near = nearby_assembly_modes(*hexa, q, current, max_distance, o);
