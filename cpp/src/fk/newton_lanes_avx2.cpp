@@ -4,4 +4,5 @@
 #define HEXAPOD_LANE_ISA avx2
 #define HEXAPOD_LANE_ISA_NAME "avx2"
 #include "fk/newton_lane_kernels.inc"
+#include "fk/sigma_lane_kernels.inc"  // sigma_min on the same lanes (fk/sigma_lanes.hpp)
 #endif

@@ -3,3 +3,4 @@
 #define HEXAPOD_LANE_ISA baseline
 #define HEXAPOD_LANE_ISA_NAME "baseline"
 #include "fk/newton_lane_kernels.inc"
+#include "fk/sigma_lane_kernels.inc"  // sigma_min on the same lanes (fk/sigma_lanes.hpp)

@@ -5,6 +5,9 @@
 // arithmetic (r, J, the LU and the step; the retraction), this file keeps each lane's counters and
 // exits exactly as the scalar loop does, and judges every answer with the scalar finish_fk (the
 // same residual_norm, sigma_min and NearSingular test). A lane that finishes takes the next row.
+// With compute_sigma_min, the converged rows' sigma_min is computed eight at a time by the lane
+// kernel of fk/sigma_lanes.hpp (the scalar normalised_sigma_min's bits; the lanes it does not
+// answer, and the rows that end otherwise, by the scalar function), then the NearSingular test.
 // The rare lanes the kernels do not reproduce (a non-finite LU diagonal, so3_exp's huge-angle
 // branch) are solved again from their guess by the scalar solve.
 
@@ -14,7 +17,9 @@
 
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
+#include "fk/sigma_lanes.hpp"
 #include "fk/solve_steps.hpp"
+#include "smallest_singular_value.hpp"
 
 namespace hexapod {
 namespace detail {
@@ -77,7 +82,14 @@ class LaneBatch {
   LaneBatch(const FkModel& m, const LegVector* lengths, std::size_t count, const Pose* guesses, bool per_row,
             const FkOptions& o, FkResult* results, const fk_lanes::LaneKernels& kernels) noexcept
       : m_(m), lengths_(lengths), count_(count), guesses_(guesses), per_row_(per_row), o_(o), results_(results),
-        kernels_(kernels) {
+        kernels_(kernels), sigma_kernel_(fk_lanes::sigma_lane_kernel(kernels)) {
+    const double length = m.characteristic_length;
+    sigma_lanes_ = o.compute_sigma_min && length > 0.0 && std::isfinite(length);
+    if (sigma_lanes_) {
+      inverse_length_ = 1.0 / length;  // as normalised_sigma_min scales J
+      judge_options_ = o;
+      judge_options_.compute_sigma_min = false;  // finish_fk leaves sigma_min to flush_sigma()
+    }
     for (int i = 0; i < kNumLegs; ++i)
       for (int k = 0; k < 3; ++k) {
         geometry_.base[i][k] = m.base(k, i);
@@ -92,7 +104,7 @@ class LaneBatch {
   void run() noexcept {
     for (;;) {
       for (int l = 0; l < kLanes; ++l) fill(l);
-      if (active_ == 0) return;
+      if (active_ == 0) return flush_sigma();
       kernels_.step(geometry_, x_, q_, step_);
       bool stepping[kLanes] = {};
       for (int l = 0; l < kLanes; ++l) {
@@ -170,9 +182,46 @@ class LaneBatch {
 
   void finish(int l, SolverExit exit, const Evaluation<LengthSO3Problem>* at_answer) noexcept {
     Slot& s = slot_[l];
-    finish_fk(m_, s.q, lane_pose(x_, l), exit, s.counters, o_, results_[s.row], at_answer);
+    if (sigma_lanes_ && at_answer != nullptr) {  // converged: J is on lane l of step_
+      finish_fk(m_, s.q, lane_pose(x_, l), exit, s.counters, judge_options_, results_[s.row], at_answer);
+      queue_sigma(l, s.row);
+    } else {
+      finish_fk(m_, s.q, lane_pose(x_, l), exit, s.counters, o_, results_[s.row], at_answer);
+    }
     s.active = false;
     --active_;
+  }
+
+  /// Keeps lane l's Jacobian for the sigma_min of row `row`; eight kept: flush_sigma().
+  void queue_sigma(int l, std::size_t row) noexcept {
+    for (int i = 0; i < kNumLegs; ++i)
+      for (int j = 0; j < 6; ++j) sigma_J_[i][j].v[queued_] = step_.J[i][j].v[l];
+    sigma_row_[queued_++] = row;
+    if (queued_ == kLanes) flush_sigma();
+  }
+
+  /// sigma_min and the NearSingular test of the queued rows (finish_fk's last step).
+  void flush_sigma() noexcept {
+    if (queued_ == 0) return;
+    for (int k = queued_; k < kLanes; ++k)  // unused lanes: a copy of the first
+      for (int i = 0; i < kNumLegs; ++i)
+        for (int j = 0; j < 6; ++j) sigma_J_[i][j].v[k] = sigma_J_[i][j].v[0];
+    fk_lanes::Lanes sigma;
+    bool answered[kLanes];
+    sigma_kernel_.sigma_min(sigma_J_, inverse_length_, sigma, answered);
+    for (int k = 0; k < queued_; ++k) {
+      FkResult& out = results_[sigma_row_[k]];
+      if (answered[k]) {
+        out.sigma_min = sigma.v[k];
+      } else {
+        Matrix6d J;
+        for (int i = 0; i < kNumLegs; ++i)
+          for (int j = 0; j < 6; ++j) J(i, j) = sigma_J_[i][j].v[k];
+        out.sigma_min = normalised_sigma_min(J, m_.characteristic_length);
+      }
+      if (out.status == Status::Ok && out.sigma_min < o_.near_singular_sigma) out.status = Status::NearSingular;
+    }
+    queued_ = 0;
   }
 
   void solve_again(int l) noexcept {
@@ -190,6 +239,13 @@ class LaneBatch {
   const FkOptions& o_;
   FkResult* results_;
   const fk_lanes::LaneKernels& kernels_;
+  const fk_lanes::SigmaLaneKernel& sigma_kernel_;
+  bool sigma_lanes_ = false;  ///< converged rows get their sigma_min from sigma_kernel_
+  double inverse_length_ = 1.0;
+  FkOptions judge_options_;  ///< o_ without sigma_min (sigma_lanes_)
+  fk_lanes::Lanes sigma_J_[kNumLegs][6];
+  std::size_t sigma_row_[kLanes] = {};
+  int queued_ = 0;
   fk_lanes::Geometry geometry_;
   fk_lanes::Iterate x_, next_;
   fk_lanes::Lanes q_[kNumLegs], a_, b_;
