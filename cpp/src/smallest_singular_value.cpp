@@ -22,6 +22,7 @@ constexpr double kSettledStep = 1e-5;
 /// x = s(K+1 .. 5, K) to alpha e_0. H S H = S - v w^T - w v^T with p = S v / c and
 /// w = p - (p.v / 2c) v. S v = S x - alpha S e_0 and p.v come from products taken before the square
 /// root (fixed sizes, so that the loops unroll and the square root and division overlap them).
+/// Only the lower triangle of the trailing block is read and updated (its upper one is left stale).
 template <int K>
 void tridiagonal_step(Matrix6d& s, double a[6], double b2[5]) noexcept {
   constexpr int m = 5 - K;
@@ -32,7 +33,7 @@ void tridiagonal_step(Matrix6d& s, double a[6], double b2[5]) noexcept {
   }
   for (int i = 0; i < m; ++i) {
     double sum = 0.0;
-    for (int j = 0; j < m; ++j) sum += s(K + 1 + j, K + 1 + i) * x[j];  // column i (symmetric)
+    for (int j = 0; j < m; ++j) sum += (j >= i ? s(K + 1 + j, K + 1 + i) : s(K + 1 + i, K + 1 + j)) * x[j];
     sx[i] = sum;
   }
   double xsx = 0.0;
@@ -54,11 +55,11 @@ void tridiagonal_step(Matrix6d& s, double a[6], double b2[5]) noexcept {
   const double half = 0.5 * inverse_c * inverse_c * (xsx - 2.0 * alpha * sx[0] + alpha * alpha * s00);
   for (int i = 0; i < m; ++i) p[i] -= half * v[i];
   for (int j = 0; j < m; ++j)
-    for (int i = 0; i < m; ++i) s(K + 1 + i, K + 1 + j) -= v[i] * p[j] + p[i] * v[j];
+    for (int i = j; i < m; ++i) s(K + 1 + i, K + 1 + j) -= v[i] * p[j] + p[i] * v[j];
 }
 
-/// The symmetric s as a tridiagonal with the same eigenvalues (orthogonal similarity): diagonal a,
-/// off-diagonal squares b2 (b2[i] couples i and i + 1).
+/// The symmetric s (its lower triangle) as a tridiagonal with the same eigenvalues (orthogonal
+/// similarity): diagonal a, off-diagonal squares b2 (b2[i] couples i and i + 1).
 void tridiagonalise(Matrix6d& s, double a[6], double b2[5]) noexcept {
   tridiagonal_step<0>(s, a, b2);
   tridiagonal_step<1>(s, a, b2);
@@ -143,50 +144,64 @@ bool smallest_eigenvalue(const double* a, const double* b2, int n, double trace,
   return false;
 }
 
-/// smallest_singular_value() of a matrix whose entries are all finite.
-double smallest_of_finite(const Matrix6d& A) noexcept {
+/// The lower triangle of A^T A: Eigen's dot products of the columns, which are the bits of its
+/// product A.transpose() * A (fk/sigma_lane_kernels.inc repeats them), at 21 of its 36 entries.
+void gram(const Matrix6d& A, Matrix6d& s) noexcept {
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i) s(i, j) = A.col(i).dot(A.col(j));
+}
+
+/// The fast path on the lower triangle of s = A^T A (scaled so that neither s nor the minors of
+/// laguerre_step, ~lambda^6 with lambda >= trace / kFastPathRatio^2, over- or underflow): the
+/// smallest eigenvalue, or false for the full SVD.
+bool smallest_eigenvalue_of_gram(Matrix6d& s, double& lambda) noexcept {
+  const double frobenius_squared = (s(0, 0) + (s(1, 1) + s(2, 2))) + (s(3, 3) + (s(4, 4) + s(5, 5)));  // s.trace()
+  double a[6], b2[5];
+  tridiagonalise(s, a, b2);
+  // Split where an off-diagonal is negligible (it moves no eigenvalue by more than itself, ~eps |T|):
+  // exactly equal singular values (symmetric hexapods at symmetric poses) then lie in different
+  // blocks, each a simple root there, where Laguerre converges cubically (on a double root it
+  // converges only linearly).
+  lambda = std::numeric_limits<double>::infinity();
+  bool settled = true;
+  for (int start = 0, end = 0; end < 6 && settled; start = ++end) {
+    while (end < 5 && !(b2[end] <= kSplit * kSplit * (a[end] + a[end + 1]) * (a[end] + a[end + 1]))) ++end;
+    double block = 0.0;
+    settled = smallest_eigenvalue(a + start, b2 + start, end - start + 1, frobenius_squared, block);
+    lambda = std::min(lambda, block);
+  }
+  return settled && frobenius_squared <= kFastPathRatio * kFastPathRatio * lambda;
+}
+
+/// smallest_singular_value() of A, entries not checked for finiteness yet.
+double smallest_of(const Matrix6d& A) noexcept {
+  // The common case first: columns of A^T A with squared norms (its diagonal) in [2^-40, 2^40]
+  // (entries of A below 2^20, one per column above ~2^-21: every Jacobian in practice) and finite
+  // (a NaN or infinite entry makes its column's one NaN or infinite).
+  Matrix6d s;
+  gram(A, s);
+  double lambda = 0.0;
+  const Vector6d column_norms2 = s.diagonal();
+  if ((column_norms2.array() >= 0x1p-40).all() && (column_norms2.array() <= 0x1p40).all())
+    return smallest_eigenvalue_of_gram(s, lambda) ? std::sqrt(lambda) : singular_values(A)[5];
+  if (!A.allFinite()) return std::numeric_limits<double>::quiet_NaN();
   const double largest = A.cwiseAbs().maxCoeff();
   if (largest == 0.0) return 0.0;
-  // Entries between 2^-20 and 2^20 (every Jacobian in practice) are used as they are; otherwise A is
-  // scaled by a power of two (exact) to a largest entry in [0.5, 1). Either way neither A^T A nor
-  // the minors of laguerre_step (~lambda^6, lambda >= |A|_F^2 / kFastPathRatio^2) over- or underflow.
+  // Otherwise A is scaled by a power of two (exact) to a largest entry in [0.5, 1), which bounds
+  // s and the minors alike, unless 2^-exponent itself overflows or underflows (the SVD then).
   int exponent = 0;
   std::frexp(largest, &exponent);
-  if (exponent > -1000 && exponent < 1000) {  // else 2^-exponent itself overflows or underflows
-    if (std::abs(exponent) <= 20) exponent = 0;
-    Matrix6d s;
-    if (exponent == 0) {
-      s.noalias() = A.transpose() * A;
-    } else {
-      const Matrix6d scaled = A * std::ldexp(1.0, -exponent);
-      s.noalias() = scaled.transpose() * scaled;
-    }
-    const double frobenius_squared = s.trace();
-    double a[6], b2[5];
-    tridiagonalise(s, a, b2);
-    // Split where an off-diagonal is negligible (it moves no eigenvalue by more than itself, ~eps |T|):
-    // exactly equal singular values (symmetric hexapods at symmetric poses) then lie in different
-    // blocks, each a simple root there, where Laguerre converges cubically (on a double root it
-    // converges only linearly).
-    double lambda = std::numeric_limits<double>::infinity();
-    bool settled = true;
-    for (int start = 0, end = 0; end < 6 && settled; start = ++end) {
-      while (end < 5 && !(b2[end] <= kSplit * kSplit * (a[end] + a[end + 1]) * (a[end] + a[end + 1]))) ++end;
-      double block = 0.0;
-      settled = smallest_eigenvalue(a + start, b2 + start, end - start + 1, frobenius_squared, block);
-      lambda = std::min(lambda, block);
-    }
-    if (settled && frobenius_squared <= kFastPathRatio * kFastPathRatio * lambda)
-      return std::ldexp(std::sqrt(lambda), exponent);
+  if (exponent > -1000 && exponent < 1000) {
+    const Matrix6d scaled = A * std::ldexp(1.0, -exponent);
+    gram(scaled, s);
+    if (smallest_eigenvalue_of_gram(s, lambda)) return std::ldexp(std::sqrt(lambda), exponent);
   }
   return singular_values(A)[5];
 }
 
 }  // namespace
 
-double smallest_singular_value(const Matrix6d& A) noexcept {
-  return A.allFinite() ? smallest_of_finite(A) : std::numeric_limits<double>::quiet_NaN();
-}
+double smallest_singular_value(const Matrix6d& A) noexcept { return smallest_of(A); }
 
 double normalised_sigma_min(const Matrix6d& J, double characteristic_length) noexcept {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -194,7 +209,7 @@ double normalised_sigma_min(const Matrix6d& J, double characteristic_length) noe
   // J is finite iff the scaled J is, unless the division overflows (a tiny length): NaN for both.
   Matrix6d scaled = J;
   scaled.rightCols<3>() *= 1.0 / characteristic_length;
-  return scaled.allFinite() ? smallest_of_finite(scaled) : nan;
+  return smallest_of(scaled);
 }
 
 }  // namespace hexapod::detail

@@ -1,7 +1,7 @@
 // normalised_sigma_min (smallest_singular_value.cpp) on eight Jacobians at once (fk/sigma_lanes.hpp).
 //
 // Included by fk/newton_lanes_{baseline,avx2,avx512}.cpp after fk/newton_lane_kernels.inc, whose
-// lane types and helpers (W, M, load, store, splat, select, abs, sqrt, finite_probe) it uses; the same
+// lane types and helpers (W, M, load, store, splat, select, sqrt) it uses; the same
 // instruction set, no floating-point contraction. Every operation is the scalar fast path's, in its
 // order (smallest_singular_value.cpp; Eigen 3.4's for J^T J and its trace):
 //   - (J^T J)(i, j) = (t0 + (t2 + t4)) + (t1 + (t3 + t5)), t_k = J(k, i) J(k, j) (the lazy 6x6
@@ -9,7 +9,7 @@
 //   - tridiagonal_step, the split test, laguerre_step, positive_definite_above and smallest_eigenvalue
 //     as written there, each lane taking its own branches by masks.
 // A lane leaves the vector path (answered = false) wherever the scalar code does something else:
-// a non-finite scaled J, a largest entry outside [2^-21, 2^20) (the scalar code rescales it), a
+// a diagonal entry of J^T J outside [2^-40, 2^40] or not finite (the scalar code checks and rescales), a
 // split tridiagonal, a Laguerre iterate without a positive definite T - x I, no certificate, or
 // ||J||_F > kFastPathRatio sigma_min (the SVD).
 
@@ -176,23 +176,10 @@ HEXAPOD_SIGMA_INLINE void smallest_eigenvalue(const W (&a)[6], const W (&b2)[5],
 }
 
 void sigma_min(const Lanes (&J)[6][6], double inverse_length, Lanes& out, bool (&answered)[kLanes]) noexcept {
-  // normalised_sigma_min: the rotation columns times 1 / L; the scaled J must be finite.
+  // normalised_sigma_min: the rotation columns times 1 / L.
   W A[6][6];
-  W probe = splat(0.0);
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      A[i][j] = j < 3 ? load(J[i][j]) : load(J[i][j]) * inverse_length;
-      probe = probe + finite_probe(A[i][j]);
-    }
-  // smallest_of_finite: the largest entry in [2^-21, 2^20) (frexp exponent within +-20) is used as it is.
-  W largest = abs(A[0][0]);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const W e = abs(A[i][j]);
-      largest = select(greater(e, largest), e, largest);
-    }
-  M fast = both(equal(probe, probe),
-                both(greater_equal(largest, splat(0x1p-21)), less(largest, splat(0x1p20))));
+    for (int j = 0; j < 6; ++j) A[i][j] = j < 3 ? load(J[i][j]) : load(J[i][j]) * inverse_length;
   W s[6][6];
   for (int j = 0; j < 6; ++j)
     for (int i = j; i < 6; ++i) {
@@ -200,6 +187,11 @@ void sigma_min(const Lanes (&J)[6][6], double inverse_length, Lanes& out, bool (
       for (int k = 0; k < 6; ++k) t[k] = A[k][i] * A[k][j];
       s[i][j] = s[j][i] = (t[0] + (t[2] + t[4])) + (t[1] + (t[3] + t[5]));
     }
+  // smallest_of: the fast path when every diagonal entry of J^T J is in [2^-40, 2^40] (so finite).
+  M fast = none();
+  fast = ~fast;
+  for (int k = 0; k < 6; ++k)
+    fast = both(fast, both(greater_equal(s[k][k], splat(0x1p-40)), less_equal(s[k][k], splat(0x1p40))));
   const W trace = (s[0][0] + (s[1][1] + s[2][2])) + (s[3][3] + (s[4][4] + s[5][5]));
   W a[6], b2[5];
   tridiagonal_step<0>(s, a, b2);
