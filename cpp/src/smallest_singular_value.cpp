@@ -76,8 +76,10 @@ void tridiagonalise(Matrix6d& s, double a[6], double b2[5]) noexcept {
 /// T - x I is positive definite iff every p_i > 0 (Sylvester's criterion). With p = p_n, d = p',
 /// e = p'': g = sum 1 / (lambda_i - x) = -d / p, h = sum 1 / (lambda_i - x)^2 = g^2 - e / p, and
 /// the step n / (g + sqrt((n - 1)(n h - g^2))) = n p / (-d + sqrt((n - 1)((n - 1) d^2 - n e p))):
-/// one square root and one division. The minors stay in range: see smallest_of_finite.
-bool laguerre_step(const double* a, const double* b2, int n, double x, double& step) noexcept {
+/// one square root and one division. The minors stay in range: see smallest_eigenvalue_of_gram.
+/// (n fixed, so that the rows unroll.)
+template <int n>
+bool laguerre_step(const double* a, const double* b2, double x, double& step) noexcept {
   double p0 = 1.0, d0 = 0.0, e0 = 0.0;       // p_{i-2} and its derivatives (p_{-1} = 1)
   double p1 = a[0] - x, d1 = -1.0, e1 = 0.0;  // p_{i-1}
   bool positive = p1 > 0.0;
@@ -97,7 +99,8 @@ bool laguerre_step(const double* a, const double* b2, int n, double x, double& s
 }
 
 /// Whether T - x I is positive definite (every leading minor > 0), i.e. no eigenvalue at or below x.
-bool positive_definite_above(const double* a, const double* b2, int n, double x) noexcept {
+template <int n>
+bool positive_definite_above(const double* a, const double* b2, double x) noexcept {
   double p0 = 1.0, p1 = a[0] - x;
   bool positive = p1 > 0.0;
   for (int i = 1; i < n; ++i) {
@@ -117,7 +120,8 @@ bool positive_definite_above(const double* a, const double* b2, int n, double x)
 /// iterate is certified from above: T - lambda (1 + tau) I is not positive definite, tau = 4 eps
 /// trace / lambda (the rounding level of the count); else the iteration goes on. False (not positive
 /// definite, no certificate within kMaxLaguerreSteps) sends the caller to the full SVD.
-bool smallest_eigenvalue(const double* a, const double* b2, int n, double trace, double& lambda) noexcept {
+template <int n>
+bool smallest_eigenvalue(const double* a, const double* b2, double trace, double& lambda) noexcept {
   if (n == 1) {
     lambda = a[0];
     return a[0] > 0.0;
@@ -128,20 +132,32 @@ bool smallest_eigenvalue(const double* a, const double* b2, int n, double trace,
   double x = 0.0;
   for (int step = 0; step < kMaxLaguerreSteps; ++step) {
     double step_size = 0.0;
-    if (!laguerre_step(a, b2, n, x, step_size)) {
+    if (!laguerre_step<n>(a, b2, x, step_size)) {
       // x (a lower bound by the argument above) is within rounding of lambda_1: certify from below.
       lambda = x;
-      return step > 0 && positive_definite_above(a, b2, n, x * (1.0 - tolerance(x)));
+      return step > 0 && positive_definite_above<n>(a, b2, x * (1.0 - tolerance(x)));
     }
     const double next = x + step_size;
     if (!(next > 0.0)) return false;
-    if (step_size <= kSettledStep * next && !positive_definite_above(a, b2, n, next * (1.0 + tolerance(next)))) {
+    if (step_size <= kSettledStep * next && !positive_definite_above<n>(a, b2, next * (1.0 + tolerance(next)))) {
       lambda = next;
       return true;
     }
     x = next;
   }
   return false;
+}
+
+/// smallest_eigenvalue<n> of a block of n = 1 .. 6 rows.
+bool smallest_eigenvalue(const double* a, const double* b2, int n, double trace, double& lambda) noexcept {
+  switch (n) {
+    case 1: return smallest_eigenvalue<1>(a, b2, trace, lambda);
+    case 2: return smallest_eigenvalue<2>(a, b2, trace, lambda);
+    case 3: return smallest_eigenvalue<3>(a, b2, trace, lambda);
+    case 4: return smallest_eigenvalue<4>(a, b2, trace, lambda);
+    case 5: return smallest_eigenvalue<5>(a, b2, trace, lambda);
+    default: return smallest_eigenvalue<6>(a, b2, trace, lambda);
+  }
 }
 
 /// The lower triangle of A^T A: Eigen's dot products of the columns, which are the bits of its
