@@ -5,6 +5,9 @@
 // monotonically (cubically) to the smallest eigenvalue from below and brackets it at every step; the
 // rest (||A||_F / sigma_min above kFastPathRatio, rank deficient, non-converged) goes to the full
 // singular_values() and gets its digits. Tests: tests/cpp/test_smallest_singular_value.cpp.
+// fk/sigma_lane_kernels.inc repeats the fast path operation for operation on eight SIMD lanes
+// (ForwardKinematics::solve_batch, the same bits: tests/cpp/test_sigma_lanes.cpp, test_fk_lanes.cpp):
+// a change of the arithmetic here must be made there too.
 
 #include "hexapod/types.hpp"
 
