@@ -79,12 +79,17 @@ TEST_CASE("sigma_min lanes: random hexapod poses and geometries, bit for bit the
   std::mt19937_64 rng(1512);
   const StewartPlatform industrial = fk_test::industrial_hexapod();
   Tally tally;
-  for (int n = 0; n < fk_test::samples(40); ++n) {
+  const int sets = fk_test::samples(40);
+  for (int n = 0; n < sets; ++n) {
     std::vector<Matrix6d> set;
     for (int l = 0; l < kLanes; ++l)
       set.push_back(jacobian_at(industrial, fk_test::random_pose(rng, fk_test::industrial_home(), 0.1, fk_test::deg(15))));
-    run_set(set, industrial.characteristic_length(), std::vector<int>(kLanes, 1), tally);
+    run_set(set, industrial.characteristic_length(), std::vector<int>(kLanes, -1), tally);
   }
+  // Nearly all of the industrial hexapod's Jacobians take the vector path (the rest, e.g. a Laguerre
+  // iterate that lands within rounding of lambda, the scalar code: a few in a thousand).
+  const int lanes_run = sets * kLanes * static_cast<int>(kernels_here().size());
+  CHECK(tally.answered >= 0.97 * lanes_run);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int n = 0; n < fk_test::samples(40); ++n) {  // random matrices of every conditioning
     std::vector<Matrix6d> set;
@@ -96,8 +101,7 @@ TEST_CASE("sigma_min lanes: random hexapod poses and geometries, bit for bit the
     run_set(set, 0.3 + 0.1 * (n % 5), std::vector<int>(kLanes, -1), tally);
   }
   CHECK(tally.mismatches == 0);
-  CHECK(tally.answered > 40 * kLanes);  // the vector path is taken
-  CHECK(tally.left > 0);                // and left where the scalar code does something else
+  CHECK(tally.left > 0);  // random matrices: left where the scalar code does something else
 }
 
 TEST_CASE("sigma_min lanes: split, near-singular, rescaled and non-finite lanes are left to the scalar code") {
