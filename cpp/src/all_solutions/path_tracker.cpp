@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "all_solutions/path_tracker_internal.hpp"
 #include "all_solutions/lanes.hpp"
@@ -20,11 +22,18 @@ namespace hexapod::all_solutions {
 void detail::hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept {
   // The cardinal basis of Hermite interpolation: with the Lagrange basis polynomial l_j of the nodes,
   // alpha_j = (1 - 2 (t - s_j) l_j'(s_j)) l_j(t)^2 and beta_j = (t - s_j) l_j(t)^2.
+  // One division per pair of nodes: 1 / (s_m - s_j) = -(1 / (s_j - s_m)) exactly.
+  double inverse[kHistory][kHistory];
+  for (int j = 0; j < count; ++j)
+    for (int m = j + 1; m < count; ++m) {
+      inverse[j][m] = 1.0 / (nodes[j] - nodes[m]);
+      inverse[m][j] = -inverse[j][m];
+    }
   for (int j = 0; j < count; ++j) {
     double l = 1.0, dl = 0.0;  // l_j(t) and l_j'(s_j)
     for (int m = 0; m < count; ++m) {
       if (m == j) continue;
-      const double inv = 1.0 / (nodes[j] - nodes[m]);
+      const double inv = inverse[j][m];
       l *= (t - nodes[m]) * inv;
       dl += inv;
     }
@@ -53,10 +62,32 @@ struct LaneControl {
   double history_s[kHistory] = {};
 };
 
-// y^(1/n) for the predictor orders n = 2, 4, 6 without pow (a tenth of the tracker's own time).
-double root(double y, int n) noexcept {
+// The cube root of r in [0.2, 20]: an estimate from the exponent bits (within 6 %) and two Halley
+// steps (cubic convergence: below 2e-12). libm's cbrt, with its frexp / ldexp calls, was 5 % of a
+// solve.
+double cube_root(double r) noexcept {
+  std::uint64_t bits;
+  std::memcpy(&bits, &r, sizeof bits);
+  bits = bits / 3 + (std::uint64_t{682} << 52);  // exponent / 3: 682 = (2/3) x the exponent bias
+  double z;
+  std::memcpy(&z, &bits, sizeof z);
+  for (int k = 0; k < 2; ++k) {
+    const double z3 = z * z * z;
+    z *= (z3 + 2.0 * r) / (2.0 * z3 + r);
+  }
+  return z;
+}
+
+// The step-size factor clamp(0.8 y^(1/n), 0.5, 2) for the predictor orders n = 2, 4, 6, without
+// pow or cbrt (y^(1/6) only where the clamp does not act).
+double step_factor(double y, int n) noexcept {
   const double r = std::sqrt(y);
-  return n == 2 ? r : n == 4 ? std::sqrt(r) : std::cbrt(r);
+  if (n == 2) return std::clamp(0.8 * r, 0.5, 2.0);
+  if (n == 4) return std::clamp(0.8 * std::sqrt(r), 0.5, 2.0);
+  constexpr double low = 0.625 * 0.625 * 0.625, high = 2.5 * 2.5 * 2.5;  // (0.5 / 0.8)^3, (2 / 0.8)^3
+  if (!(r > low)) return 0.5;
+  if (r >= high) return 2.0;
+  return std::clamp(0.8 * cube_root(r), 0.5, 2.0);
 }
 
 StudyVector lane_point(const StudyLanes& x, int l) noexcept {
@@ -98,13 +129,6 @@ class LaneTracker {
       kernels_.step(H_, x_, s_, step_);
       kernels_.copy(correcting, step_.x_next, x_);
       for (int l = 0; l < kLanes; ++l) control(l);
-      for (int m = 0; m < kHistory; ++m) {  // the accepted points and their tangents
-        if (!pushed_[m]) continue;
-        kernels_.copy(push_[m], x_, history_x_[m]);
-        kernels_.copy(push_[m], step_.v, history_v_[m]);
-        push_[m] = Lanes{};
-        pushed_[m] = false;
-      }
     }
   }
 
@@ -116,7 +140,6 @@ class LaneTracker {
     LaneControl& c = lanes_[l];
     c = LaneControl{};
     for (int m = 0; m < kHistory; ++m) {  // stale points would meet zero weights: keep them finite
-      push_[m][l] = 0.0;
       for (int k = 0; k < 8; ++k) {
         history_x_[m][k].re[l] = history_x_[m][k].im[l] = 0.0;
         history_v_[m][k].re[l] = history_v_[m][k].im[l] = 0.0;
@@ -173,14 +196,21 @@ class LaneTracker {
     if (any) kernels_.predict(history_x_, history_v_, alpha, beta, flag, x_);
   }
 
-  // x_ and the tangent of lane l go to its history (copied after the control of all lanes).
+  // x_ and the tangent of lane l go to its history (lane by lane: about three lanes of eight accept
+  // per kernel call, fewer moves than masked copies of all lanes).
   void push_history(int l, double s) noexcept {
     LaneControl& c = lanes_[l];
     c.newest = (c.newest + 1) % kHistory;
     c.count = std::min(c.count + 1, kHistory);
     c.history_s[c.newest] = s;
-    push_[c.newest][l] = 1.0;
-    pushed_[c.newest] = true;
+    StudyLanes& hx = history_x_[c.newest];
+    StudyLanes& hv = history_v_[c.newest];
+    for (int k = 0; k < 8; ++k) {
+      hx[k].re[l] = x_[k].re[l];
+      hx[k].im[l] = x_[k].im[l];
+      hv[k].re[l] = step_.v[k].re[l];
+      hv[k].im[l] = step_.v[k].im[l];
+    }
   }
 
   void control(int l) noexcept {
@@ -240,8 +270,8 @@ class LaneTracker {
       finish(l, detail::end_path(target_, chart_, options_, lane_point(x_, l), 1.0, c.steps));
       return;
     }
-    const double factor = c.first > 0.0 ? 0.8 * root(options_.predictor_target / c.first, order) : 2.0;
-    c.h = std::min(dh * std::clamp(factor, 0.5, 2.0), options_.max_step);
+    const double factor = c.first > 0.0 ? step_factor(options_.predictor_target / c.first, order) : 2.0;
+    c.h = std::min(dh * factor, options_.max_step);
     c.phase = Phase::Predict;
   }
 
@@ -257,8 +287,6 @@ class LaneTracker {
   StudyLanes x_ = {};  // the point each lane's kernel call evaluates at
   Lanes s_ = {};
   StudyLanes history_x_[kHistory] = {}, history_v_[kHistory] = {};
-  Lanes push_[kHistory] = {};  // lanes whose x_ and tangent go to each history slot this round
-  bool pushed_[kHistory] = {};
   detail::LaneStep step_ = {};
 };
 

@@ -74,7 +74,7 @@ struct LuFactor {
 LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                            Complex gamma) noexcept;
 
-/// Weights of the Hermite predictor through `count` distinct nodes with values and derivatives:
+/// Weights of the Hermite predictor through `count` (<= kHistory) distinct nodes with values and derivatives:
 /// p(t) = sum_j alpha[j] x_j + beta[j] v_j is the polynomial of degree 2 count - 1 with p(s_j) = x_j,
 /// p'(s_j) = v_j (all_solutions/path_tracker.cpp).
 void hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept;
