@@ -72,22 +72,27 @@ double infinity_measure(const StudyVector& x) noexcept {
   return std::abs(x.head<4>().cwiseProduct(x.head<4>()).sum()) / x.squaredNorm();
 }
 
-PathResult end_path(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
-                    const StudyVector& x, double s, int steps) noexcept {
+PathResult end_refined(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
+                       const StudyVector& x, bool refined, int steps) noexcept {
   PathResult result;
   result.x = x;
   result.steps = steps;
+  classify_end(target, chart, options, result);
+  if (!refined && result.end == PathEnd::Finite) result.end = PathEnd::Singular;
+  return result;
+}
+
+PathResult end_path(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
+                    const StudyVector& x, double s, int steps) noexcept {
   if (s >= 1.0) {
-    // Refine at the target. A nonsingular end point converges quadratically from the tracking
-    // accuracy; one that does not is singular (or on its way to infinity) whatever its condition
-    // number says.
     StudyVector xr = x;
-    const bool refined = newton(target, chart, xr, 4, options.end_tolerance, 1e-2) <= options.end_converged;
-    if (refined) result.x = xr;
-    classify_end(target, chart, options, result);
-    if (!refined && result.end == PathEnd::Finite) result.end = PathEnd::Singular;
-    return result;
+    const bool refined = newton(target, chart, xr, kRefineIterations, options.end_tolerance, kRefineFirstStep) <=
+                         options.end_converged;
+    return end_refined(target, chart, options, refined ? xr : x, refined, steps);
   }
+  PathResult result;
+  result.x = x;
+  result.steps = steps;
   // The tracker stalled. With e.e small this is a path running to infinity; close to the target it
   // is the signature of a singular end point; otherwise a failure.
   if (infinity_measure(x) < options.stall_infinity_ratio) {

@@ -52,7 +52,7 @@ using detail::StudyLanes;
 
 // The scalar state of one lane; its points live in the lane's column of `Lanes` arrays.
 struct LaneControl {
-  enum class Phase { Idle, Start, Predict, Correct };
+  enum class Phase { Idle, Start, Predict, Correct, Refine };
   Phase phase = Phase::Idle;
   std::size_t path = 0;
   double s = 0.0, h = 0.0, s1 = 0.0;  // accepted s, step size, s being corrected towards
@@ -125,7 +125,8 @@ class LaneTracker {
     while (std::any_of(lanes_, lanes_ + kLanes, [](const LaneControl& c) { return c.phase != Phase::Idle; })) {
       predict();
       Lanes correcting{};
-      for (int l = 0; l < kLanes; ++l) correcting[l] = lanes_[l].phase == Phase::Correct;
+      for (int l = 0; l < kLanes; ++l)
+        correcting[l] = lanes_[l].phase == Phase::Correct || lanes_[l].phase == Phase::Refine;
       kernels_.step(H_, x_, s_, step_);
       kernels_.copy(correcting, step_.x_next, x_);
       for (int l = 0; l < kLanes; ++l) control(l);
@@ -217,6 +218,10 @@ class LaneTracker {
     LaneControl& c = lanes_[l];
     if (c.phase == Phase::Idle) return;
     const double r = step_.relative[l];
+    if (c.phase == Phase::Refine) {
+      refine(l, r);
+      return;
+    }
     if (c.phase == Phase::Start) {
       if (!std::isfinite(r)) {  // F_x singular at the start point
         PathResult result;
@@ -266,13 +271,27 @@ class LaneTracker {
       finish(l, result);
       return;
     }
-    if (c.s >= 1.0) {
-      finish(l, detail::end_path(target_, chart_, options_, lane_point(x_, l), 1.0, c.steps));
+    if (c.s >= 1.0) {  // the end game's refinement runs in the lanes too (x_ = the accepted point)
+      c.iteration = 0;
+      c.phase = Phase::Refine;
       return;
     }
     const double factor = c.first > 0.0 ? step_factor(options_.predictor_target / c.first, order) : 2.0;
     c.h = std::min(dh * factor, options_.max_step);
     c.phase = Phase::Predict;
+  }
+
+  // Newton at s = 1 (the kernel ran it; x_ holds the new point): detail::end_path's refinement, in the
+  // lanes instead of the scalar LU (a twentieth of a solve). The accepted point is the newest in the
+  // history.
+  void refine(int l, double r) noexcept {
+    LaneControl& c = lanes_[l];
+    const int k = c.iteration++;
+    const bool failed = !std::isfinite(r) || (k == 0 && r > detail::kRefineFirstStep);
+    if (!failed && r > options_.end_tolerance && c.iteration < detail::kRefineIterations) return;
+    const bool refined = !failed && r <= options_.end_converged;
+    const StudyVector x = refined ? lane_point(x_, l) : lane_point(history_x_[c.newest], l);
+    finish(l, detail::end_refined(target_, chart_, options_, x, refined, c.steps));
   }
 
   const detail::LaneKernels& kernels_ = detail::lane_kernels();

@@ -82,9 +82,21 @@ void hermite_weights(const double* nodes, int count, double t, double* alpha, do
 /// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
 double infinity_measure(const StudyVector& x) noexcept;
 
+/// The refinement of an end point at the target: Newton, at most this many steps, until a relative
+/// step below options.end_tolerance; the first step must be below kRefineFirstStep. A nonsingular end
+/// point converges quadratically from the tracking accuracy; one whose last step is still above
+/// options.end_converged is singular (or on its way to infinity) whatever its condition number says.
+/// The tracker runs it in its lanes (all_solutions/path_tracker.cpp), end_path in scalar code.
+inline constexpr int kRefineIterations = 4;
+inline constexpr double kRefineFirstStep = 1e-2;
+
 /// The end of a path (all_solutions/end_game.cpp): Newton refinement at the target and the
 /// classification of the end point. `s` is where the tracker stopped (1: it reached the target).
 PathResult end_path(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
                     const StudyVector& x, double s, int steps) noexcept;
+/// The classification of an end point at the target after its refinement: `x` is the refined point
+/// when `refined`, else the unrefined one (which cannot be Finite).
+PathResult end_refined(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
+                       const StudyVector& x, bool refined, int steps) noexcept;
 
 }  // namespace hexapod::all_solutions::detail
