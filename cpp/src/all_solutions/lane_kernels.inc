@@ -4,9 +4,9 @@
 // lane-wise copies.
 //
 // Included once per instruction set by all_solutions/lanes_{baseline,avx2,avx512}.cpp, which name
-// the namespace (HEXAPOD_LANE_ISA) and are compiled with that instruction set's flags. The eight
-// lanes are held in packs of the widest vector registers the flags allow (one AVX-512 register,
-// two AVX registers or four SSE2 registers per quantity). Nothing here may come from a header
+// the namespace (HEXAPOD_LANE_ISA) and are compiled with that instruction set's flags. A quantity
+// is held in one register of the widest width the flags allow, and the eight lanes of a call run in
+// groups of that width (AVX-512: one group; AVX2: two of four; SSE2: four of two). Nothing here may come from a header
 // with inline functions (the standard library, Eigen): a copy compiled for AVX-512 could otherwise
 // be the one the linker keeps for the whole program. For the same reason the lanes are read as
 // `.v[l]`, never through the inline Lanes::operator[] (an unoptimised build would emit it here).
@@ -42,10 +42,11 @@ using PackMask = long long __attribute__((vector_size(kPackBytes)));
 // of AVX2 and SSE2.
 constexpr int kPacks = 1;
 constexpr int kGroupLanes = kPackBytes / static_cast<int>(sizeof(double));
-constexpr int kGroups = kLanes / kGroupLanes;
+static_assert(kLanes % kGroupLanes == 0, "the lanes split into whole groups");
 
 #define HEXAPOD_LANE_INLINE [[gnu::always_inline]] inline
-// Loops of the elimination unrolled into straight code (GCC keeps them rolled: -7 % per call).
+// Loops of the elimination unrolled into straight code (GCC keeps them rolled; with the swaps out of
+// line: -6 % per call).
 #if defined(__GNUC__) && !defined(__clang__)
 #define HEXAPOD_UNROLL _Pragma("GCC unroll 16")
 #else
@@ -236,7 +237,7 @@ constexpr int kColumns = 9, kRhs = 7;
 
 // Rows c and pivot[l] of every lane l swapped, by selection. Out of line: swaps are rare (28 of
 // the 788 calls on the Dietmaier paths before the last two columns), and the elimination loops
-// unroll into straight code only without them (-7 % per call).
+// unroll into straight code only without them (-6 % per call, with HEXAPOD_UNROLL).
 [[gnu::noinline, gnu::cold]] void swap_rows(CW (&A)[kRows][kBuilt], int c, const W& pivot) noexcept {
   for (int r = c + 1; r < kRows; ++r) {
     const M swap = pivot == splat(r);
