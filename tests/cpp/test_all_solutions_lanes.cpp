@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <iterator>
 #include <vector>
 
 #include "hexapod/all_solutions/homotopy.hpp"
@@ -266,4 +267,17 @@ TEST_CASE("track_paths: lanes refilled after stalled, failed and unusable paths"
     CHECK(together[9].end == PathEnd::Failed);
     if (max_steps == 1) CHECK(failed == static_cast<int>(starts.size()));
   }
+}
+
+TEST_CASE("solve_all's path order (long paths first) is a permutation of the stored start system's paths") {
+  const StartSystem& S = stored_start_system();
+  const std::size_t n = std::size(detail::kLongPathsFirst);
+  REQUIRE(n == S.solutions.size());  // else solve_all falls back to the natural order: regenerate it
+  std::vector<int> seen(n, 0);
+  for (const int k : detail::kLongPathsFirst) {
+    REQUIRE(k >= 0);
+    REQUIRE(static_cast<std::size_t>(k) < n);
+    ++seen[static_cast<std::size_t>(k)];
+  }
+  for (std::size_t k = 0; k < n; ++k) CHECK(seen[k] == 1);
 }

@@ -70,6 +70,18 @@ struct LuFactor {
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b
 };
 
+/// The 40 paths of the stored start system (all_solutions/start_system.cpp), those with the most
+/// predictor-corrector steps on average first: solve_all tracks them in this order, so that the
+/// long paths do not start last and leave the other lanes idle at the end (mean steps 94 for path
+/// 2 down to 44 for path 12, over 300 random generic instances drawn as in bench_all_solutions, seed
+/// 4242, gamma = polar(1, 2); cross-validated over two halves of them the lane schedule's length
+/// shrinks by 1.7 %, on Dietmaier's instance by 5 %). Only the time depends on it, not a result.
+/// A regenerated start system needs a new order (or none: solve_all falls back to 0, 1, 2, ... when
+/// the size differs).
+inline constexpr int kLongPathsFirst[] = {2,  35, 17, 24, 23, 26, 27, 39, 37, 33, 1,  6,  16, 9,
+                                          30, 15, 36, 34, 7,  8,  14, 0,  22, 19, 3,  38, 4,  29,
+                                          32, 11, 20, 31, 28, 5,  10, 13, 25, 18, 21, 12};
+
 /// The homotopy from start to target with this gamma, in the layout of the lane kernels.
 LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                            Complex gamma) noexcept;

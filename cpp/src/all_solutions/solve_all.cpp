@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
+#include "all_solutions/path_tracker_internal.hpp"
 #include "hexapod/all_solutions/path_tracker.hpp"
 #include "hexapod/all_solutions/start_system.hpp"
 #include "hexapod/errors.hpp"
@@ -188,21 +190,35 @@ AllSolutionsResult solve_all(const StewartPlatform& platform, const LegVector& l
     if (capped) path_options.max_steps = static_cast<int>(share);
     r.attempts = attempt + 1;
     // The paths are independent: spread them over threads (each tracks its share eight at a time);
-    // merge in path order (deterministic).
-    std::vector<std::size_t> order;
-    for (std::size_t k = 0; k < num_paths; ++k)
-      if (todo[k]) order.push_back(k);
+    // merge in path order (deterministic: a path's result depends neither on its lane nor on its
+    // thread). The paths that take more steps on average are tracked first (all_solutions::
+    // kLongPathsFirst), dealt out in turn to the threads' shares, so that the lanes run idle less
+    // at the end.
+    std::vector<std::size_t> longest_first;
+    if (num_paths == std::size(all_solutions::detail::kLongPathsFirst)) {
+      for (const int k : all_solutions::detail::kLongPathsFirst)
+        if (todo[static_cast<std::size_t>(k)]) longest_first.push_back(static_cast<std::size_t>(k));
+    } else {  // another start system: its own order
+      for (std::size_t k = 0; k < num_paths; ++k)
+        if (todo[k]) longest_first.push_back(k);
+    }
+    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.num_threads)),
+                                                      std::max<std::size_t>(1, longest_first.size() / 8));
+    std::vector<std::size_t> order, share_begin;  // order: share 0's paths, then share 1's, ...
+    for (std::size_t t = 0; t < threads; ++t) {
+      share_begin.push_back(order.size());
+      for (std::size_t j = t; j < longest_first.size(); j += threads) order.push_back(longest_first[j]);
+    }
+    share_begin.push_back(order.size());
     std::vector<StudyVector> x0(order.size());
     for (std::size_t j = 0; j < order.size(); ++j) x0[j] = start.solutions[order[j]];
     std::vector<PathResult> tracked(order.size());
-    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options.num_threads)),
-                                                      std::max<std::size_t>(1, order.size() / 8));
-    // `threads` fixed contiguous shares, taken from a counter by whichever workers could start.
+    // `threads` fixed shares, taken from a counter by whichever workers could start.
     std::atomic<std::size_t> next_share{0};
     std::atomic<bool> stop{false};
     detail::run_threads(static_cast<unsigned>(threads), stop, [&](unsigned) {
       for (std::size_t t = next_share++; t < threads && !stop; t = next_share++) {
-        const std::size_t first = order.size() * t / threads, last = order.size() * (t + 1) / threads;
+        const std::size_t first = share_begin[t], last = share_begin[t + 1];
         all_solutions::track_paths(start.parameters, target, start.chart, gammas[std::max(0, attempt - 1)],
                                    x0.data() + first, tracked.data() + first, last - first, path_options);
       }
