@@ -281,3 +281,23 @@ TEST_CASE("solve_all's path order (long paths first) is a permutation of the sto
   }
   for (std::size_t k = 0; k < n; ++k) CHECK(seen[k] == 1);
 }
+
+TEST_CASE("LuFactor::inverse_norm_sq is the squared Frobenius norm of the inverse") {
+  std::mt19937 rng(23);
+  std::normal_distribution<double> n;
+  for (int trial = 0; trial < 20; ++trial) {
+    StudyMatrix A;
+    for (int r = 0; r < 8; ++r)
+      for (int k = 0; k < 8; ++k) A(r, k) = Complex(n(rng), n(rng));
+    if (trial % 4 == 0) A.row(2) = A.row(5) + 1e-6 * A.row(1);  // ill-conditioned: pivoting matters
+    detail::LuFactor lu;
+    REQUIRE(lu.factor(A));
+    double expected = 0.0;  // the eight solves for the unit vectors
+    for (int k = 0; k < 8; ++k) {
+      StudyVector column = StudyVector::Unit(k);
+      lu.solve(column);
+      expected += column.squaredNorm();
+    }
+    CHECK(lu.inverse_norm_sq() == doctest::Approx(expected).epsilon(1e-12));
+  }
+}

@@ -46,11 +46,7 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Path
   LuFactor lu;
   result.condition = HUGE_VAL;
   if (lu.factor(J)) {
-    for (int k = 0; k < 8; ++k) {  // column k of J^-1
-      StudyVector column = StudyVector::Unit(k);
-      lu.solve(column);
-      inverse_norm_sq += column.squaredNorm();
-    }
+    inverse_norm_sq = lu.inverse_norm_sq();
     result.condition = std::sqrt(norm_sq * inverse_norm_sq);
     if (!std::isfinite(result.condition)) result.condition = HUGE_VAL;
   }

@@ -68,6 +68,7 @@ struct LuFactor {
   bool factor(const StudyMatrix& A) noexcept;
   bool factor(SplitMatrix& A) noexcept;  ///< A is overwritten
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b
+  double inverse_norm_sq() const noexcept;   ///< ||A^-1||_F^2 (the eight solves for the unit vectors)
 };
 
 /// The 40 paths of the stored start system (all_solutions/start_system.cpp), those with the most

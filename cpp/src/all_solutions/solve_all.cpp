@@ -56,9 +56,12 @@ StudyParameters target_parameters(const StewartPlatform& platform, const LegVect
 
 bool same_point(const StudyVector& a, const StudyVector& b) { return (a - b).norm() <= 1e-7 * (1.0 + a.norm()); }
 
-// Appends x unless the same point is already there.
+// Appends x unless the same point is already there (same_point(x, y) for each y, in squares: one
+// square root per call instead of two per point compared).
 void add_distinct(std::vector<StudyVector>& points, const StudyVector& x) {
-  if (std::none_of(points.begin(), points.end(), [&](const StudyVector& y) { return same_point(x, y); }))
+  const double bound = 1e-7 * (1.0 + x.norm());
+  if (std::none_of(points.begin(), points.end(),
+                   [&](const StudyVector& y) { return (x - y).squaredNorm() <= bound * bound; }))
     points.push_back(x);
 }
 

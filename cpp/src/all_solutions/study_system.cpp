@@ -234,6 +234,13 @@ inline void substitute(const LuFactor& lu, double* br, double* bi, std::integer_
   (forward_column<k>(lu, br, bi), ...);
   (backward_column<kN - 1 - k>(lu, br, bi), ...);
 }
+// The same for b = e_j (after the permutation): the forward substitution starts at column j, the
+// entries above it stay zero.
+template <int... k>
+inline void substitute_unit(const LuFactor& lu, int j, double* br, double* bi, std::integer_sequence<int, k...>) noexcept {
+  ((k >= j ? forward_column<k>(lu, br, bi) : void()), ...);
+  (backward_column<kN - 1 - k>(lu, br, bi), ...);
+}
 
 }  // namespace
 
@@ -258,6 +265,19 @@ bool LuFactor::factor(SplitMatrix& A) noexcept {
       ui[k][r] = A.im[r][k];
     }
   return ok;
+}
+
+double LuFactor::inverse_norm_sq() const noexcept {
+  // P A = L U, so A^-1 = U^-1 L^-1 P: its columns are those of U^-1 L^-1 in another order, and the
+  // column j of U^-1 L^-1 is the solution for e_j without the permutation.
+  double sum = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    alignas(16) double br[kN] = {}, bi[kN] = {};
+    br[j] = 1.0;
+    substitute_unit(*this, j, br, bi, std::make_integer_sequence<int, kN>{});
+    for (int r = 0; r < kN; ++r) sum += br[r] * br[r] + bi[r] * bi[r];
+  }
+  return sum;
 }
 
 void LuFactor::solve(StudyVector& b) const noexcept {
