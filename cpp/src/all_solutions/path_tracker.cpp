@@ -19,28 +19,40 @@
 
 namespace hexapod::all_solutions {
 
-void detail::hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept {
-  // The cardinal basis of Hermite interpolation: with the Lagrange basis polynomial l_j of the nodes,
-  // alpha_j = (1 - 2 (t - s_j) l_j'(s_j)) l_j(t)^2 and beta_j = (t - s_j) l_j(t)^2.
+void detail::HermiteNodes::set(const double* s, int n) noexcept {
+  count = n;
+  for (int j = 0; j < n; ++j) nodes[j] = s[j];
   // One division per pair of nodes: 1 / (s_m - s_j) = -(1 / (s_j - s_m)) exactly.
-  double inverse[kHistory][kHistory];
-  for (int j = 0; j < count; ++j)
-    for (int m = j + 1; m < count; ++m) {
+  for (int j = 0; j < n; ++j)
+    for (int m = j + 1; m < n; ++m) {
       inverse[j][m] = 1.0 / (nodes[j] - nodes[m]);
       inverse[m][j] = -inverse[j][m];
     }
+  for (int j = 0; j < n; ++j) {
+    double d = 0.0;  // l_j'(s_j)
+    for (int m = 0; m < n; ++m)
+      if (m != j) d += inverse[j][m];
+    dl[j] = d;
+  }
+}
+
+void detail::HermiteNodes::weights(double t, double* alpha, double* beta) const noexcept {
+  // The cardinal basis of Hermite interpolation: with the Lagrange basis polynomial l_j of the nodes,
+  // alpha_j = (1 - 2 (t - s_j) l_j'(s_j)) l_j(t)^2 and beta_j = (t - s_j) l_j(t)^2.
   for (int j = 0; j < count; ++j) {
-    double l = 1.0, dl = 0.0;  // l_j(t) and l_j'(s_j)
-    for (int m = 0; m < count; ++m) {
-      if (m == j) continue;
-      const double inv = inverse[j][m];
-      l *= (t - nodes[m]) * inv;
-      dl += inv;
-    }
+    double l = 1.0;  // l_j(t)
+    for (int m = 0; m < count; ++m)
+      if (m != j) l *= (t - nodes[m]) * inverse[j][m];
     const double l2 = l * l;
-    alpha[j] = (1.0 - 2.0 * (t - nodes[j]) * dl) * l2;
+    alpha[j] = (1.0 - 2.0 * (t - nodes[j]) * dl[j]) * l2;
     beta[j] = (t - nodes[j]) * l2;
   }
+}
+
+void detail::hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept {
+  HermiteNodes h;
+  h.set(nodes, count);
+  h.weights(t, alpha, beta);
 }
 
 namespace {
@@ -60,6 +72,8 @@ struct LaneControl {
   int iteration = 0, steps = 0;
   int count = 0, newest = kHistory - 1;  // history: ring of accepted points
   double history_s[kHistory] = {};
+  int slots[kHistory] = {};      // the history slots in use, newest first
+  detail::HermiteNodes nodes;    // their s, with what the predictor's weights need of them
 };
 
 // The cube root of r in [0.2, 20]: an estimate from the exponent bits (within 6 %) and two Halley
@@ -180,16 +194,11 @@ class LaneTracker {
       c.phase = Phase::Correct;
       s_[l] = c.s1;
       // The predictor's weights for the history slots in use (newest first), zero for the others.
-      double nodes[kHistory], a[kHistory], b[kHistory];
-      int slots[kHistory];
+      double a[kHistory], b[kHistory];
+      c.nodes.weights(c.s1, a, b);
       for (int j = 0; j < c.count; ++j) {
-        slots[j] = (c.newest + kHistory - j) % kHistory;
-        nodes[j] = c.history_s[slots[j]];
-      }
-      detail::hermite_weights(nodes, c.count, c.s1, a, b);
-      for (int j = 0; j < c.count; ++j) {
-        alpha[slots[j]][l] = a[j];
-        beta[slots[j]][l] = b[j];
+        alpha[c.slots[j]][l] = a[j];
+        beta[c.slots[j]][l] = b[j];
       }
       flag[l] = 1.0;
       any = true;
@@ -204,6 +213,14 @@ class LaneTracker {
     c.newest = (c.newest + 1) % kHistory;
     c.count = std::min(c.count + 1, kHistory);
     c.history_s[c.newest] = s;
+    // The nodes change only here: what the weights need of them is computed once for all the
+    // predictions from them (and off the path from the control to the next kernel call).
+    double nodes[kHistory];
+    for (int j = 0; j < c.count; ++j) {
+      c.slots[j] = (c.newest + kHistory - j) % kHistory;
+      nodes[j] = c.history_s[c.slots[j]];
+    }
+    c.nodes.set(nodes, c.count);
     StudyLanes& hx = history_x_[c.newest];
     StudyLanes& hv = history_v_[c.newest];
     for (int k = 0; k < 8; ++k) {

@@ -87,6 +87,15 @@ inline constexpr int kLongPathsFirst[] = {2,  35, 17, 24, 23, 26, 27, 39, 37, 33
 LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                            Complex gamma) noexcept;
 
+/// The nodes of the Hermite predictor and what its weights need of them (hermite_weights in two
+/// parts: the tracker sets the nodes once per accepted point and takes the weights per prediction).
+struct HermiteNodes {
+  int count = 0;
+  double nodes[kHistory] = {}, inverse[kHistory][kHistory] = {}, dl[kHistory] = {};  // 1 / (s_j - s_m), l_j'(s_j)
+  void set(const double* s, int n) noexcept;                               ///< n <= kHistory distinct nodes
+  void weights(double t, double* alpha, double* beta) const noexcept;      ///< as hermite_weights
+};
+
 /// Weights of the Hermite predictor through `count` (<= kHistory) distinct nodes with values and derivatives:
 /// p(t) = sum_j alpha[j] x_j + beta[j] v_j is the polynomial of degree 2 count - 1 with p(s_j) = x_j,
 /// p'(s_j) = v_j (all_solutions/path_tracker.cpp).
