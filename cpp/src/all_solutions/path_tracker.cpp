@@ -7,7 +7,8 @@
 // dx/ds = -F_x^-1 F_s (degree 5; degree 3 with two points, 1 with one). Corrector: up to three Newton
 // steps at the new s, which must contract; the tangent comes from the last factorisation. Step size:
 // from the first correction (the predictor error, O(h^(2m)) with m points), halved on a rejected
-// step. Allocation-free: fixed-size types only.
+// step. At s = 1 the end game's Newton refinement runs in the lanes too; the classification of the
+// end point is scalar (all_solutions/end_game.cpp). Allocation-free: fixed-size types only.
 
 #include <algorithm>
 #include <cmath>
