@@ -65,7 +65,10 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Path
 }  // namespace
 
 double infinity_measure(const StudyVector& x) noexcept {
-  return std::abs(x.head<4>().cwiseProduct(x.head<4>()).sum()) / x.squaredNorm();
+  // sqrt(norm) instead of abs (hypot, 1 % of a solve); |e.e|^2 overflows only beyond |x| ~ 1e77.
+  const Complex ee = x.head<4>().cwiseProduct(x.head<4>()).sum();
+  const double ee_sq = std::norm(ee);
+  return (ee_sq < HUGE_VAL ? std::sqrt(ee_sq) : std::abs(ee)) / x.squaredNorm();
 }
 
 PathResult end_refined(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,

@@ -69,7 +69,7 @@ void add_distinct(std::vector<StudyVector>& points, const StudyVector& x) {
 bool real_pose(const StudyVector& x, const Normalisation& n, double imaginary_tolerance, Pose& T) {
   int k = 0;
   for (int j = 1; j < 4; ++j)
-    if (std::abs(x[j]) > std::abs(x[k])) k = j;
+    if (std::norm(x[j]) > std::norm(x[k])) k = j;  // the largest |x_k|, without hypot
   const StudyVector y = x / x[k];  // a real point of P^7 times a complex number: divide it out
   if (!(y.imag().norm() <= imaginary_tolerance * y.norm())) return false;
   Eigen::Vector4d e = y.head<4>().real(), g = y.tail<4>().real();
