@@ -46,11 +46,7 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Path
   LuFactor lu;
   result.condition = HUGE_VAL;
   if (lu.factor(J)) {
-    for (int k = 0; k < 8; ++k) {  // column k of J^-1
-      StudyVector column = StudyVector::Unit(k);
-      lu.solve(column);
-      inverse_norm_sq += column.squaredNorm();
-    }
+    inverse_norm_sq = lu.inverse_norm_sq();
     result.condition = std::sqrt(norm_sq * inverse_norm_sq);
     if (!std::isfinite(result.condition)) result.condition = HUGE_VAL;
   }
@@ -69,25 +65,33 @@ void classify_end(const StudyParameters& P, const StudyVector& chart, const Path
 }  // namespace
 
 double infinity_measure(const StudyVector& x) noexcept {
-  return std::abs(x.head<4>().cwiseProduct(x.head<4>()).sum()) / x.squaredNorm();
+  // sqrt(norm) instead of abs (hypot, 1 % of a solve); |e.e|^2 overflows only beyond |x| ~ 1e77.
+  const Complex ee = x.head<4>().cwiseProduct(x.head<4>()).sum();
+  const double ee_sq = std::norm(ee);
+  return (ee_sq < HUGE_VAL ? std::sqrt(ee_sq) : std::abs(ee)) / x.squaredNorm();
+}
+
+PathResult end_refined(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
+                       const StudyVector& x, bool refined, int steps) noexcept {
+  PathResult result;
+  result.x = x;
+  result.steps = steps;
+  classify_end(target, chart, options, result);
+  if (!refined && result.end == PathEnd::Finite) result.end = PathEnd::Singular;
+  return result;
 }
 
 PathResult end_path(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
                     const StudyVector& x, double s, int steps) noexcept {
+  if (s >= 1.0) {
+    StudyVector xr = x;
+    const bool refined = newton(target, chart, xr, kRefineIterations, options.end_tolerance, kRefineFirstStep) <=
+                         options.end_converged;
+    return end_refined(target, chart, options, refined ? xr : x, refined, steps);
+  }
   PathResult result;
   result.x = x;
   result.steps = steps;
-  if (s >= 1.0) {
-    // Refine at the target. A nonsingular end point converges quadratically from the tracking
-    // accuracy; one that does not is singular (or on its way to infinity) whatever its condition
-    // number says.
-    StudyVector xr = x;
-    const bool refined = newton(target, chart, xr, 4, options.end_tolerance, 1e-2) <= options.end_converged;
-    if (refined) result.x = xr;
-    classify_end(target, chart, options, result);
-    if (!refined && result.end == PathEnd::Finite) result.end = PathEnd::Singular;
-    return result;
-  }
   // The tracker stalled. With e.e small this is a path running to infinity; close to the target it
   // is the signature of a singular end point; otherwise a failure.
   if (infinity_measure(x) < options.stall_infinity_ratio) {

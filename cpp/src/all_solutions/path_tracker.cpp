@@ -7,31 +7,53 @@
 // dx/ds = -F_x^-1 F_s (degree 5; degree 3 with two points, 1 with one). Corrector: up to three Newton
 // steps at the new s, which must contract; the tangent comes from the last factorisation. Step size:
 // from the first correction (the predictor error, O(h^(2m)) with m points), halved on a rejected
-// step. Allocation-free: fixed-size types only.
+// step. At s = 1 the end game's Newton refinement runs in the lanes too; the classification of the
+// end point is scalar (all_solutions/end_game.cpp). Allocation-free: fixed-size types only.
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "all_solutions/path_tracker_internal.hpp"
 #include "all_solutions/lanes.hpp"
 
 namespace hexapod::all_solutions {
 
-void detail::hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept {
+void detail::HermiteNodes::set(const double* s, int n) noexcept {
+  count = n;
+  for (int j = 0; j < n; ++j) nodes[j] = s[j];
+  // One division per pair of nodes: 1 / (s_m - s_j) = -(1 / (s_j - s_m)) exactly.
+  for (int j = 0; j < n; ++j)
+    for (int m = j + 1; m < n; ++m) {
+      inverse[j][m] = 1.0 / (nodes[j] - nodes[m]);
+      inverse[m][j] = -inverse[j][m];
+    }
+  for (int j = 0; j < n; ++j) {
+    double d = 0.0;  // l_j'(s_j)
+    for (int m = 0; m < n; ++m)
+      if (m != j) d += inverse[j][m];
+    dl[j] = d;
+  }
+}
+
+void detail::HermiteNodes::weights(double t, double* alpha, double* beta) const noexcept {
   // The cardinal basis of Hermite interpolation: with the Lagrange basis polynomial l_j of the nodes,
   // alpha_j = (1 - 2 (t - s_j) l_j'(s_j)) l_j(t)^2 and beta_j = (t - s_j) l_j(t)^2.
   for (int j = 0; j < count; ++j) {
-    double l = 1.0, dl = 0.0;  // l_j(t) and l_j'(s_j)
-    for (int m = 0; m < count; ++m) {
-      if (m == j) continue;
-      const double inv = 1.0 / (nodes[j] - nodes[m]);
-      l *= (t - nodes[m]) * inv;
-      dl += inv;
-    }
+    double l = 1.0;  // l_j(t)
+    for (int m = 0; m < count; ++m)
+      if (m != j) l *= (t - nodes[m]) * inverse[j][m];
     const double l2 = l * l;
-    alpha[j] = (1.0 - 2.0 * (t - nodes[j]) * dl) * l2;
+    alpha[j] = (1.0 - 2.0 * (t - nodes[j]) * dl[j]) * l2;
     beta[j] = (t - nodes[j]) * l2;
   }
+}
+
+void detail::hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept {
+  HermiteNodes h;
+  h.set(nodes, count);
+  h.weights(t, alpha, beta);
 }
 
 namespace {
@@ -43,7 +65,7 @@ using detail::StudyLanes;
 
 // The scalar state of one lane; its points live in the lane's column of `Lanes` arrays.
 struct LaneControl {
-  enum class Phase { Idle, Start, Predict, Correct };
+  enum class Phase { Idle, Start, Predict, Correct, Refine };
   Phase phase = Phase::Idle;
   std::size_t path = 0;
   double s = 0.0, h = 0.0, s1 = 0.0;  // accepted s, step size, s being corrected towards
@@ -51,12 +73,36 @@ struct LaneControl {
   int iteration = 0, steps = 0;
   int count = 0, newest = kHistory - 1;  // history: ring of accepted points
   double history_s[kHistory] = {};
+  int slots[kHistory] = {};      // the history slots in use, newest first
+  detail::HermiteNodes nodes;    // their s, with what the predictor's weights need of them
 };
 
-// y^(1/n) for the predictor orders n = 2, 4, 6 without pow (a tenth of the tracker's own time).
-double root(double y, int n) noexcept {
+// The cube root of r in [0.2, 20]: an estimate from the exponent bits (within 6 %) and two Halley
+// steps (cubic convergence: below 2e-12). libm's cbrt, with its frexp / ldexp calls, was 5 % of a
+// solve.
+double cube_root(double r) noexcept {
+  std::uint64_t bits;
+  std::memcpy(&bits, &r, sizeof bits);
+  bits = bits / 3 + (std::uint64_t{682} << 52);  // exponent / 3: 682 = (2/3) x the exponent bias
+  double z;
+  std::memcpy(&z, &bits, sizeof z);
+  for (int k = 0; k < 2; ++k) {
+    const double z3 = z * z * z;
+    z *= (z3 + 2.0 * r) / (2.0 * z3 + r);
+  }
+  return z;
+}
+
+// The step-size factor clamp(0.8 y^(1/n), 0.5, 2) for the predictor orders n = 2, 4, 6, without
+// pow or cbrt (y^(1/6) only where the clamp does not act).
+double step_factor(double y, int n) noexcept {
   const double r = std::sqrt(y);
-  return n == 2 ? r : n == 4 ? std::sqrt(r) : std::cbrt(r);
+  if (n == 2) return std::clamp(0.8 * r, 0.5, 2.0);
+  if (n == 4) return std::clamp(0.8 * std::sqrt(r), 0.5, 2.0);
+  constexpr double low = 0.625 * 0.625 * 0.625, high = 2.5 * 2.5 * 2.5;  // (0.5 / 0.8)^3, (2 / 0.8)^3
+  if (!(r > low)) return 0.5;
+  if (r >= high) return 2.0;
+  return std::clamp(0.8 * cube_root(r), 0.5, 2.0);
 }
 
 StudyVector lane_point(const StudyLanes& x, int l) noexcept {
@@ -94,17 +140,11 @@ class LaneTracker {
     while (std::any_of(lanes_, lanes_ + kLanes, [](const LaneControl& c) { return c.phase != Phase::Idle; })) {
       predict();
       Lanes correcting{};
-      for (int l = 0; l < kLanes; ++l) correcting[l] = lanes_[l].phase == Phase::Correct;
+      for (int l = 0; l < kLanes; ++l)
+        correcting[l] = lanes_[l].phase == Phase::Correct || lanes_[l].phase == Phase::Refine;
       kernels_.step(H_, x_, s_, step_);
       kernels_.copy(correcting, step_.x_next, x_);
       for (int l = 0; l < kLanes; ++l) control(l);
-      for (int m = 0; m < kHistory; ++m) {  // the accepted points and their tangents
-        if (!pushed_[m]) continue;
-        kernels_.copy(push_[m], x_, history_x_[m]);
-        kernels_.copy(push_[m], step_.v, history_v_[m]);
-        push_[m] = Lanes{};
-        pushed_[m] = false;
-      }
     }
   }
 
@@ -116,7 +156,6 @@ class LaneTracker {
     LaneControl& c = lanes_[l];
     c = LaneControl{};
     for (int m = 0; m < kHistory; ++m) {  // stale points would meet zero weights: keep them finite
-      push_[m][l] = 0.0;
       for (int k = 0; k < 8; ++k) {
         history_x_[m][k].re[l] = history_x_[m][k].im[l] = 0.0;
         history_v_[m][k].re[l] = history_v_[m][k].im[l] = 0.0;
@@ -156,16 +195,11 @@ class LaneTracker {
       c.phase = Phase::Correct;
       s_[l] = c.s1;
       // The predictor's weights for the history slots in use (newest first), zero for the others.
-      double nodes[kHistory], a[kHistory], b[kHistory];
-      int slots[kHistory];
+      double a[kHistory], b[kHistory];
+      c.nodes.weights(c.s1, a, b);
       for (int j = 0; j < c.count; ++j) {
-        slots[j] = (c.newest + kHistory - j) % kHistory;
-        nodes[j] = c.history_s[slots[j]];
-      }
-      detail::hermite_weights(nodes, c.count, c.s1, a, b);
-      for (int j = 0; j < c.count; ++j) {
-        alpha[slots[j]][l] = a[j];
-        beta[slots[j]][l] = b[j];
+        alpha[c.slots[j]][l] = a[j];
+        beta[c.slots[j]][l] = b[j];
       }
       flag[l] = 1.0;
       any = true;
@@ -173,20 +207,39 @@ class LaneTracker {
     if (any) kernels_.predict(history_x_, history_v_, alpha, beta, flag, x_);
   }
 
-  // x_ and the tangent of lane l go to its history (copied after the control of all lanes).
+  // x_ and the tangent of lane l go to its history (lane by lane: about three lanes of eight accept
+  // per kernel call, fewer moves than masked copies of all lanes).
   void push_history(int l, double s) noexcept {
     LaneControl& c = lanes_[l];
     c.newest = (c.newest + 1) % kHistory;
     c.count = std::min(c.count + 1, kHistory);
     c.history_s[c.newest] = s;
-    push_[c.newest][l] = 1.0;
-    pushed_[c.newest] = true;
+    // The nodes change only here: what the weights need of them is computed once for all the
+    // predictions from them (and off the path from the control to the next kernel call).
+    double nodes[kHistory];
+    for (int j = 0; j < c.count; ++j) {
+      c.slots[j] = (c.newest + kHistory - j) % kHistory;
+      nodes[j] = c.history_s[c.slots[j]];
+    }
+    c.nodes.set(nodes, c.count);
+    StudyLanes& hx = history_x_[c.newest];
+    StudyLanes& hv = history_v_[c.newest];
+    for (int k = 0; k < 8; ++k) {
+      hx[k].re[l] = x_[k].re[l];
+      hx[k].im[l] = x_[k].im[l];
+      hv[k].re[l] = step_.v[k].re[l];
+      hv[k].im[l] = step_.v[k].im[l];
+    }
   }
 
   void control(int l) noexcept {
     LaneControl& c = lanes_[l];
     if (c.phase == Phase::Idle) return;
     const double r = step_.relative[l];
+    if (c.phase == Phase::Refine) {
+      refine(l, r);
+      return;
+    }
     if (c.phase == Phase::Start) {
       if (!std::isfinite(r)) {  // F_x singular at the start point
         PathResult result;
@@ -236,13 +289,27 @@ class LaneTracker {
       finish(l, result);
       return;
     }
-    if (c.s >= 1.0) {
-      finish(l, detail::end_path(target_, chart_, options_, lane_point(x_, l), 1.0, c.steps));
+    if (c.s >= 1.0) {  // the end game's refinement runs in the lanes too (x_ = the accepted point)
+      c.iteration = 0;
+      c.phase = Phase::Refine;
       return;
     }
-    const double factor = c.first > 0.0 ? 0.8 * root(options_.predictor_target / c.first, order) : 2.0;
-    c.h = std::min(dh * std::clamp(factor, 0.5, 2.0), options_.max_step);
+    const double factor = c.first > 0.0 ? step_factor(options_.predictor_target / c.first, order) : 2.0;
+    c.h = std::min(dh * factor, options_.max_step);
     c.phase = Phase::Predict;
+  }
+
+  // Newton at s = 1 (the kernel ran it; x_ holds the new point): detail::end_path's refinement, in the
+  // lanes instead of the scalar LU (a twentieth of a solve). The accepted point is the newest in the
+  // history.
+  void refine(int l, double r) noexcept {
+    LaneControl& c = lanes_[l];
+    const int k = c.iteration++;
+    const bool failed = !std::isfinite(r) || (k == 0 && r > detail::kRefineFirstStep);
+    if (!failed && r > options_.end_tolerance && c.iteration < detail::kRefineIterations) return;
+    const bool refined = !failed && r <= options_.end_converged;
+    const StudyVector x = refined ? lane_point(x_, l) : lane_point(history_x_[c.newest], l);
+    finish(l, detail::end_refined(target_, chart_, options_, x, refined, c.steps));
   }
 
   const detail::LaneKernels& kernels_ = detail::lane_kernels();
@@ -257,8 +324,6 @@ class LaneTracker {
   StudyLanes x_ = {};  // the point each lane's kernel call evaluates at
   Lanes s_ = {};
   StudyLanes history_x_[kHistory] = {}, history_v_[kHistory] = {};
-  Lanes push_[kHistory] = {};  // lanes whose x_ and tangent go to each history slot this round
-  bool pushed_[kHistory] = {};
   detail::LaneStep step_ = {};
 };
 

@@ -68,13 +68,35 @@ struct LuFactor {
   bool factor(const StudyMatrix& A) noexcept;
   bool factor(SplitMatrix& A) noexcept;  ///< A is overwritten
   void solve(StudyVector& b) const noexcept;  ///< b := A^-1 b
+  double inverse_norm_sq() const noexcept;   ///< ||A^-1||_F^2 (the eight solves for the unit vectors)
 };
+
+/// The 40 paths of the stored start system (all_solutions/start_system.cpp), those with the most
+/// predictor-corrector steps on average first: solve_all tracks them in this order, so that the
+/// long paths do not start last and leave the other lanes idle at the end (mean steps 94 for path
+/// 2 down to 44 for path 12, over 300 random generic instances drawn as in bench_all_solutions, seed
+/// 4242, gamma = polar(1, 2); cross-validated over two halves of them the lane schedule's length
+/// shrinks by 1.7 %, on Dietmaier's instance by 5 %). Only the time depends on it, not a result.
+/// A regenerated start system needs a new order (or none: solve_all falls back to 0, 1, 2, ... when
+/// the size differs).
+inline constexpr int kLongPathsFirst[] = {2,  35, 17, 24, 23, 26, 27, 39, 37, 33, 1,  6,  16, 9,
+                                          30, 15, 36, 34, 7,  8,  14, 0,  22, 19, 3,  38, 4,  29,
+                                          32, 11, 20, 31, 28, 5,  10, 13, 25, 18, 21, 12};
 
 /// The homotopy from start to target with this gamma, in the layout of the lane kernels.
 LaneHomotopy lane_homotopy(const StudyParameters& start, const StudyParameters& target, const StudyVector& chart,
                            Complex gamma) noexcept;
 
-/// Weights of the Hermite predictor through `count` distinct nodes with values and derivatives:
+/// The nodes of the Hermite predictor and what its weights need of them (hermite_weights in two
+/// parts: the tracker sets the nodes once per accepted point and takes the weights per prediction).
+struct HermiteNodes {
+  int count = 0;
+  double nodes[kHistory] = {}, inverse[kHistory][kHistory] = {}, dl[kHistory] = {};  // 1 / (s_j - s_m), l_j'(s_j)
+  void set(const double* s, int n) noexcept;                               ///< n <= kHistory distinct nodes
+  void weights(double t, double* alpha, double* beta) const noexcept;      ///< as hermite_weights
+};
+
+/// Weights of the Hermite predictor through `count` (<= kHistory) distinct nodes with values and derivatives:
 /// p(t) = sum_j alpha[j] x_j + beta[j] v_j is the polynomial of degree 2 count - 1 with p(s_j) = x_j,
 /// p'(s_j) = v_j (all_solutions/path_tracker.cpp).
 void hermite_weights(const double* nodes, int count, double t, double* alpha, double* beta) noexcept;
@@ -82,9 +104,21 @@ void hermite_weights(const double* nodes, int count, double t, double* alpha, do
 /// |e.e| / |x|^2: about 1 / (1 + |t|^2) for a pose with translation t (normalised units).
 double infinity_measure(const StudyVector& x) noexcept;
 
+/// The refinement of an end point at the target: Newton, at most this many steps, until a relative
+/// step below options.end_tolerance; the first step must be below kRefineFirstStep. A nonsingular end
+/// point converges quadratically from the tracking accuracy; one whose last step is still above
+/// options.end_converged is singular (or on its way to infinity) whatever its condition number says.
+/// The tracker runs it in its lanes (all_solutions/path_tracker.cpp), end_path in scalar code.
+inline constexpr int kRefineIterations = 4;
+inline constexpr double kRefineFirstStep = 1e-2;
+
 /// The end of a path (all_solutions/end_game.cpp): Newton refinement at the target and the
 /// classification of the end point. `s` is where the tracker stopped (1: it reached the target).
 PathResult end_path(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
                     const StudyVector& x, double s, int steps) noexcept;
+/// The classification of an end point at the target after its refinement: `x` is the refined point
+/// when `refined`, else the unrefined one (which cannot be Finite).
+PathResult end_refined(const StudyParameters& target, const StudyVector& chart, const PathTrackerOptions& options,
+                       const StudyVector& x, bool refined, int steps) noexcept;
 
 }  // namespace hexapod::all_solutions::detail
