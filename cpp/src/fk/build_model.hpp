@@ -11,4 +11,13 @@ namespace hexapod::detail {
 Status build_fk_model(const Anchors& base, const Anchors& platform, double min_length, double max_length,
                       double characteristic_length, bool with_canonical, FkModel& model) noexcept;
 
+/// Sets the anchors and their rows (FkModel::base_rows, platform_rows), nothing else.
+/// Real-time safe.
+inline void set_anchors(const Anchors& base, const Anchors& platform, FkModel& model) noexcept {
+  model.base = base;
+  model.platform = platform;
+  model.base_rows = base.transpose();
+  model.platform_rows = platform.transpose();
+}
+
 }  // namespace hexapod::detail

@@ -13,32 +13,51 @@
 
 namespace hexapod::detail {
 
+/// A strut shorter than this at an iterate counts as non-finite: with every length above it (and the
+/// residuals finite), the unit vectors s_i / |s_i| and so the whole Jacobian are finite, which spares
+/// testing J's 36 entries. (|s_i|^2 > 1e-300 cannot have underflowed.) The lane kernels test the same.
+inline constexpr double kShortestStrut = 1e-150;
+
 /// Length residuals on SO(3): x = Pose, step = base-frame twist (v, w) applied by retract().
+/// The six legs are computed at once, coordinate by coordinate (columns of 6-vectors, SIMD-friendly),
+/// with each leg's operations in the order of the per-leg Eigen expressions
+///   rotated = R p_i, strut = (rotated + t) - b_i, |strut|, w = strut / |strut|, rotated x w
+/// (R p: rows 0 and 1 as (t0 + t1) + t2, row 2 as t0 + (t1 + t2), as Eigen's Matrix3d * Vector3d sums
+/// them; |s|^2 as (s0^2 + s1^2) + s2^2), so that fk/newton_lane_kernels.inc reproduces it bit for bit.
 struct LengthSO3Problem {
   static constexpr int N = 6;
   using Vec = Vector6d;
   using Mat = Matrix6d;
   using State = Pose;
+  using Columns = Eigen::Array<double, kNumLegs, 3>;
 
   const FkModel& m;
   const LegVector& q;
 
+  /// R p_i (rotated) and the struts (R p_i + t - b_i) of the six legs; returns their lengths.
+  Eigen::Array<double, kNumLegs, 1> struts(const State& x, Columns& rotated, Columns& strut) const noexcept {
+    const auto p = m.platform_rows.array();
+    const Matrix3d& R = x.rotation;
+    for (int k = 0; k < 2; ++k) rotated.col(k) = (R(k, 0) * p.col(0) + R(k, 1) * p.col(1)) + R(k, 2) * p.col(2);
+    rotated.col(2) = R(2, 0) * p.col(0) + (R(2, 1) * p.col(1) + R(2, 2) * p.col(2));
+    for (int k = 0; k < 3; ++k) strut.col(k) = (rotated.col(k) + x.translation[k]) - m.base_rows.array().col(k);
+    return ((strut.col(0).square() + strut.col(1).square()) + strut.col(2).square()).sqrt();
+  }
   bool residual(const State& x, Vec& r) const noexcept {
-    for (int i = 0; i < kNumLegs; ++i)
-      r[i] = (x.rotation * m.platform.col(i) + x.translation - m.base.col(i)).norm() - q[i];
+    Columns rotated, strut;
+    r = struts(x, rotated, strut).matrix() - q;
     return r.allFinite();
   }
   bool jacobian(const State& x, Vec& r, Mat& J) const noexcept {
-    for (int i = 0; i < kNumLegs; ++i) {
-      const Vector3d rotated = x.rotation * m.platform.col(i);
-      const Vector3d strut = rotated + x.translation - m.base.col(i);
-      const double length = strut.norm();
-      r[i] = length - q[i];
-      const Vector3d w = strut / length;
-      J.row(i).head<3>() = w.transpose();
-      J.row(i).tail<3>() = rotated.cross(w).transpose();
-    }
-    return r.allFinite() && J.allFinite();
+    Columns rotated, strut;
+    const Eigen::Array<double, kNumLegs, 1> length = struts(x, rotated, strut);
+    r = length.matrix() - q;
+    auto w = J.leftCols<3>().array();
+    for (int k = 0; k < 3; ++k) w.col(k) = strut.col(k) / length;
+    J.col(3).array() = rotated.col(1) * w.col(2) - rotated.col(2) * w.col(1);
+    J.col(4).array() = rotated.col(2) * w.col(0) - rotated.col(0) * w.col(2);
+    J.col(5).array() = rotated.col(0) * w.col(1) - rotated.col(1) * w.col(0);
+    return r.allFinite() && (length > kShortestStrut).all();
   }
   void plus(const State& x, const Vec& dx, State& out) const noexcept { out = retract(x, dx); }
   double error(const Vec& r) const noexcept { return r.cwiseAbs().maxCoeff(); }

@@ -83,6 +83,12 @@ namespace {
 bool lengths_reachable(const FkModel& m, const LegVector& q) noexcept {
   // Upper joints P_i, P_j lie on spheres (b_i, q_i), (b_j, q_j); their fixed distance |p_i - p_j|
   // must lie between the nearest and farthest distance of two such points.
+  // At once for all pairs when q_i + q_j >= 2 min q and |q_i - q_j| <= max q - min q pass the bounds
+  // over all pairs (FkModel::pair_*): the three tests below then hold without their slack, whose
+  // 1e-9 relative margin covers the rounding of both (unless it underflows: sizes below 1e-290).
+  const double shortest = q.minCoeff(), longest = q.maxCoeff();
+  if (2.0 * shortest >= m.pair_excess && 2.0 * shortest >= m.pair_deficit && longest - shortest <= m.pair_sum)
+    return true;
   for (int i = 0; i < kNumLegs; ++i)
     for (int j = i + 1; j < kNumLegs; ++j) {
       const double db = m.base_distance(i, j), dp = m.platform_distance(i, j);

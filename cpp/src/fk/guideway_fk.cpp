@@ -17,8 +17,7 @@ Status guideway_equivalent(const GuidewayHexapod& hexapod, const LegVector& s, E
   if (parts != EquivalentParts::Anchors)
     return build_fk_model(hexapod.slider_points(s), hexapod.platform_anchors(), l, l, hexapod.characteristic_length(),
                           parts == EquivalentParts::WithCanonical, model);
-  model.base = hexapod.slider_points(s);
-  model.platform = hexapod.platform_anchors();
+  set_anchors(hexapod.slider_points(s), hexapod.platform_anchors(), model);
   model.min_length = model.max_length = l;
   model.characteristic_length = hexapod.characteristic_length();
   return Status::Ok;

@@ -1,7 +1,9 @@
 // Precomputation for the forward-kinematics solvers, including the canonical frames of F2.
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hexapod/fk/model.hpp"
 #include "fk/build_model.hpp"
@@ -109,8 +111,7 @@ void build_canonical(FkModel& m) noexcept {
 Status build_fk_model(const Anchors& base, const Anchors& platform, double min_length, double max_length,
                       double characteristic_length, bool with_canonical, FkModel& m) noexcept {
   if (!base.allFinite() || !platform.allFinite()) return Status::InvalidInput;
-  m.base = base;
-  m.platform = platform;
+  set_anchors(base, platform, m);
   m.min_length = min_length;
   m.max_length = max_length;
   m.characteristic_length = characteristic_length > 0.0 ? characteristic_length : 1.0;
@@ -119,6 +120,15 @@ Status build_fk_model(const Anchors& base, const Anchors& platform, double min_l
     for (int j = 0; j < kNumLegs; ++j) {
       m.base_distance(i, j) = (base.col(i) - base.col(j)).norm();
       m.platform_distance(i, j) = (platform.col(i) - platform.col(j)).norm();
+    }
+  m.pair_excess = m.pair_deficit = -std::numeric_limits<double>::infinity();
+  m.pair_sum = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kNumLegs; ++i)
+    for (int j = i + 1; j < kNumLegs; ++j) {
+      const double db = m.base_distance(i, j), dp = m.platform_distance(i, j);
+      m.pair_excess = std::max(m.pair_excess, dp - db);
+      m.pair_sum = std::min(m.pair_sum, dp + db);
+      m.pair_deficit = std::max(m.pair_deficit, db - dp);
     }
   m.canonical = CanonicalModel{};
   if (with_canonical) build_canonical(m);

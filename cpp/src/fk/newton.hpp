@@ -27,6 +27,15 @@ struct SolverCounters {
   int evaluations = 0;
 };
 
+/// Whether an iterate x + dx is finite, given that x had finite residuals and |dx| is finite. On SO(3)
+/// it always is: t + v cannot overflow (|t| < 1e154, or |s_i|^2 would have), so3_exp of a finite w is
+/// a bounded matrix and R stays a rotation; so the FK's Newton does not test it (nor do the lane
+/// kernels). Vector states (the squared formulations, F2) are tested.
+inline bool is_finite_step(const Pose&) noexcept { return true; }
+template <class Derived>
+bool is_finite_step(const Eigen::MatrixBase<Derived>& x) noexcept {
+  return x.allFinite();
+}
 inline bool is_finite_state(const Pose& x) noexcept { return x.is_finite(); }
 template <class Derived>
 bool is_finite_state(const Eigen::MatrixBase<Derived>& x) noexcept {
@@ -129,11 +138,13 @@ SolverExit test_then_step(const P& p, typename P::State& x, const SolverSettings
     }
     if (fresh && !factorise(rules, st)) return SolverExit::Singular;
     solve_step(rules, st, dx);
-    if (!dx.allFinite()) return SolverExit::Singular;
+    // |dx| finite stands for dx finite (it differs only for |dx| > 1e154, a meaningless step anyway).
+    const double step = dx.norm();
+    if (!std::isfinite(step)) return SolverExit::Singular;
     p.plus(x, dx, next);
-    if (!is_finite_state(next)) return SolverExit::NonFinite;
+    if (!is_finite_step(next)) return SolverExit::NonFinite;
     x = next;
-    if (dx.norm() <= s.step_tolerance) {
+    if (step <= s.step_tolerance) {
       ++c.iterations;
       if (!p.residual(x, st.r)) return SolverExit::NonFinite;
       ++c.evaluations;
@@ -156,7 +167,8 @@ SolverExit step_then_test(const P& p, typename P::State& x, const SolverSettings
   while (c.iterations < s.max_iterations && c.evaluations < s.max_evaluations) {
     if (!factorise(rules, st)) return SolverExit::Singular;
     solve_step(rules, st, dx);
-    if (!dx.allFinite()) return SolverExit::Singular;
+    const double step = dx.norm();  // finite for a finite dx (as in test_then_step)
+    if (!std::isfinite(step)) return SolverExit::Singular;
     p.plus(x, dx, next);
     x = next;  // a non-finite iterate has non-finite residuals: the residual test below catches it
     ++c.iterations;
@@ -164,7 +176,7 @@ SolverExit step_then_test(const P& p, typename P::State& x, const SolverSettings
     ++c.evaluations;
     st.error = p.error(st.r);
     if (st.error <= s.residual_tolerance) return SolverExit::Converged;
-    if (dx.norm() <= s.step_tolerance) return stalled_exit(st.error, s);
+    if (step <= s.step_tolerance) return stalled_exit(st.error, s);
     if (c.iterations >= s.max_iterations || c.evaluations >= s.max_evaluations) break;
     if (!p.jacobian(x, st.r, st.J)) return SolverExit::NonFinite;
     c.evaluations += 2;

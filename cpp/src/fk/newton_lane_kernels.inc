@@ -189,6 +189,7 @@ void step(const Geometry& g, const Iterate& x, const Lanes (&lengths)[6], LaneSt
   }
   W A[6][6], b[6];
   W probe = splat(0.0);
+  M short_strut{};  // a length not above kShortestStrut: J is then not tested entry by entry
   // LengthSO3Problem::jacobian.
   for (int i = 0; i < 6; ++i) {
     const double* p = g.platform[i];
@@ -210,10 +211,8 @@ void step(const Geometry& g, const Iterate& x, const Lanes (&lengths)[6], LaneSt
     store(r, out.r[i]);
     b[i] = -r;
     probe = probe + finite_probe(r);
-    for (int j = 0; j < 6; ++j) {
-      store(A[i][j], out.J[i][j]);
-      probe = probe + finite_probe(A[i][j]);
-    }
+    short_strut = short_strut | ~(length > splat(kShortestStrut));
+    for (int j = 0; j < 6; ++j) store(A[i][j], out.J[i][j]);
   }
   W error = abs(load(out.r[0]));
   for (int i = 1; i < 6; ++i) {
@@ -222,7 +221,7 @@ void step(const Geometry& g, const Iterate& x, const Lanes (&lengths)[6], LaneSt
   }
   store(error, out.error);
   for (int l = 0; l < kLanes; ++l) out.flags[l] = 0;
-  store_flags(~(probe == probe), kNotFinite, out.flags);
+  store_flags(~(probe == probe) | short_strut, kNotFinite, out.flags);
 
   // PartialPivLU, each lane choosing its own pivot rows; the right-hand side -r follows the swaps.
   M zero_pivot{};
@@ -281,15 +280,13 @@ void step(const Geometry& g, const Iterate& x, const Lanes (&lengths)[6], LaneSt
     }
     b[d] = b[d] / A[d][d];
   }
-  W step_probe = splat(0.0);
-  for (int k = 0; k < 6; ++k) {
-    store(b[k], out.dx[k]);
-    step_probe = step_probe + finite_probe(b[k]);
-  }
-  store_flags(~(step_probe == step_probe), kStepNotFinite, out.flags);
+  for (int k = 0; k < 6; ++k) store(b[k], out.dx[k]);
   W q[6];
   for (int k = 0; k < 6; ++k) q[k] = b[k] * b[k];
-  store(sqrt((q[0] + (q[2] + q[4])) + (q[1] + (q[3] + q[5]))), out.dx_norm);
+  const W dx_norm = sqrt((q[0] + (q[2] + q[4])) + (q[1] + (q[3] + q[5])));
+  store(dx_norm, out.dx_norm);
+  const W step_probe = finite_probe(dx_norm);  // |dx| finite stands for dx finite, as in fk/newton.hpp
+  store_flags(~(step_probe == step_probe), kStepNotFinite, out.flags);
   store((q[3] + q[4]) + q[5], out.theta2);
 }
 

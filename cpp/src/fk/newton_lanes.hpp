@@ -19,6 +19,8 @@ namespace hexapod::detail::fk_lanes {
 inline constexpr int kLanes = 8;
 /// fk/newton.hpp's kSingularPivotRatio (checked there by a static_assert in fk/solve_batch.cpp).
 inline constexpr double kPivotRatio = 1e-13;
+/// fk/formulations.hpp's kShortestStrut (likewise checked in fk/solve_batch.cpp).
+inline constexpr double kShortestStrut = 1e-150;
 
 /// One double per lane.
 struct alignas(64) Lanes {
@@ -39,9 +41,9 @@ struct Iterate {
 
 /// What a lane's step reports (bits of LaneStep::flags).
 enum : long long {
-  kNotFinite = 1,      ///< r or J not finite at x (the scalar solve's SolverExit::NonFinite)
+  kNotFinite = 1,      ///< r not finite or a strut <= kShortestStrut at x (SolverExit::NonFinite)
   kSingular = 2,       ///< the LU has a pivot below kPivotRatio of the largest (SolverExit::Singular)
-  kStepNotFinite = 4,  ///< dx not finite (SolverExit::Singular)
+  kStepNotFinite = 4,  ///< |dx| not finite (SolverExit::Singular)
   kUnusual = 8,        ///< a non-finite LU diagonal: the lane is solved again by the scalar path
 };
 

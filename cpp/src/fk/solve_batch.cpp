@@ -20,6 +20,7 @@ namespace hexapod {
 namespace detail {
 
 static_assert(fk_lanes::kPivotRatio == kSingularPivotRatio, "the lane kernels test singularity like fk/newton.hpp");
+static_assert(fk_lanes::kShortestStrut == kShortestStrut, "the lane kernels test the struts like fk/formulations.hpp");
 
 namespace {
 
@@ -156,8 +157,7 @@ class LaneBatch {
   /// The scalar loop after its step: accept the next iterate, or stop.
   void advance(int l) noexcept {
     Slot& s = slot_[l];
-    if (!lane_pose(next_, l).is_finite()) return finish(l, SolverExit::NonFinite, nullptr);
-    copy_lane(next_, l, x_);
+    copy_lane(next_, l, x_);  // finite, as the scalar loop knows (is_finite_step in fk/newton.hpp)
     ++s.counters.iterations;
     if (step_.dx_norm.v[l] <= s.settings.step_tolerance) {  // stalled: the residual at the new iterate
       const LengthSO3Problem problem{m_, s.q};

@@ -32,6 +32,15 @@ struct FkModel {
   LegVector length_offsets = LegVector::Zero();
   /// Pairwise joint distances |b_i - b_j| and |p_i - p_j|, for the no-real-solution test.
   Matrix6d base_distance = Matrix6d::Zero(), platform_distance = Matrix6d::Zero();
+  /// b_i and p_i as rows (base and platform transposed: column k = coordinate k of the six legs), for
+  /// the length residuals and Jacobian of all six legs at once (fk/formulations.hpp). Set with the
+  /// anchors by set_anchors (fk/build_model.hpp).
+  Eigen::Matrix<double, kNumLegs, 3> base_rows = Eigen::Matrix<double, kNumLegs, 3>::Zero();
+  Eigen::Matrix<double, kNumLegs, 3> platform_rows = Eigen::Matrix<double, kNumLegs, 3>::Zero();
+  /// Over all pairs: max(|p_i - p_j| - |b_i - b_j|), min(|p_i - p_j| + |b_i - b_j|) and
+  /// max(|b_i - b_j| - |p_i - p_j|): lengths with 2 min q >= the first and the third and
+  /// max q - min q <= the second pass the pairwise no-real-solution test at once.
+  double pair_excess = 0.0, pair_sum = 0.0, pair_deficit = 0.0;
   CanonicalModel canonical{};
 };
 
