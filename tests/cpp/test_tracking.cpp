@@ -126,7 +126,8 @@ TEST_CASE("bad input: NaN, out of stroke, jump, stalled sensor; recovery") {
   LegVector bad = lengths_of(s, truth[k]);
   bad[2] = std::nan("");
   CHECK(tracker.update(bad, r) == TrackStatus::InvalidInput);
-  CHECK(pose_error(r.T_base_platform, held).norm() == 0.0);
+  // Held bit for bit (pose_error(T, T) is only zero to rounding: R R^T is not exactly symmetric).
+  CHECK((r.T_base_platform.matrix() - held.matrix()).norm() == 0.0);
   ++k;
   bad = lengths_of(s, truth[k]);
   bad[0] = s.max_length() + 1.0;

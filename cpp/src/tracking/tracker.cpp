@@ -11,6 +11,7 @@
 #include "fk/guideway_equivalent.hpp"
 #include "fk/newton.hpp"
 #include "pose_distance.hpp"
+#include "tracking/small_motion.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 
@@ -36,7 +37,12 @@ struct Equivalent {
   LegVector lengths;
 };
 
-using Newton = detail::NewtonState<detail::LengthSO3Problem>;
+/// The FK's length formulation with the cycle's small-angle retraction (tracking/small_motion.hpp).
+struct CycleProblem : detail::LengthSO3Problem {
+  void plus(const State& x, const Vec& dx, State& out) const noexcept { out = detail::small_retract(x, dx); }
+};
+
+using Newton = detail::NewtonState<CycleProblem>;
 
 /// Newton on SO(3) with the FK's length formulation (detail::LengthSO3Problem) and the FK's Newton
 /// (fk/newton.hpp) in its tracker loop: at least one step, the step solved in normalised coordinates
@@ -44,7 +50,7 @@ using Newton = detail::NewtonState<detail::LengthSO3Problem>;
 /// Jacobian at the answer. A solve that ran out of iterations counts when below accept_residual.
 void solve(const Equivalent& e, const Pose& seed, const TrackerOptions& o, double L, Candidate& c,
            Newton& newton) noexcept {
-  const detail::LengthSO3Problem problem{*e.model, e.lengths};
+  const CycleProblem problem{{*e.model, e.lengths}};
   const double scale = std::max(1.0, e.lengths.maxCoeff());
   detail::SolverSettings settings;
   // Capped independently of the options: the work bound holds even for options never validated.
@@ -142,7 +148,7 @@ void try_seed(const Equivalent& e, const Pose& seed, const Pose& previous, const
   out.iterations += trial.iterations;
   trial.disagreement = std::numeric_limits<double>::infinity();
   if (!trial.converged) return;
-  trial.increment = pose_error(trial.pose, previous);
+  trial.increment = detail::small_pose_error(trial.pose, previous);
   trial.disagreement = twist_norm(trial.increment - predicted, L);
 }
 
@@ -171,7 +177,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
   const int steps = st.gap >= o.max_gap ? 1 : static_cast<int>(st.gap) + 1;
   if (st.gap >= o.max_gap) st.history.reset(previous);  // too old to extrapolate across
   const Vector6d predicted = predicted_increment(o.monitor_predictor, st.history, steps);
-  const Pose reference = retract(previous, predicted);
+  const Pose reference = detail::small_retract(previous, predicted);
   const double step = twist_norm(predicted, L);
   out.prediction = reference;
   const double floor = o.agreement_floor * L;
@@ -217,9 +223,9 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
         alternative = reference;
       } else if (k == 1) {
         if (!first_ok || best.disagreement <= floor) continue;
-        alternative = retract(reference, pose_error(reference, first));  // reflected away from it
+        alternative = detail::small_retract(reference, detail::small_pose_error(reference, first));  // reflected away from it
       } else {
-        alternative = retract(reference, (k == 2 ? h : -h) * twist);
+        alternative = detail::small_retract(reference, (k == 2 ? h : -h) * twist);
       }
       try_seed(e, alternative, previous, predicted, o, L, out, trial, trial_newton);
       if (!trial.converged) continue;
