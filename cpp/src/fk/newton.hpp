@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "hexapod/pose.hpp"
 
@@ -46,8 +47,8 @@ bool is_finite_state(const Eigen::MatrixBase<Derived>& x) noexcept {
 /// the largest (the Newton step is then meaningless, and sigma_min is taken as 0).
 inline constexpr double kSingularPivotRatio = 1e-13;
 
-template <class Mat>
-bool lu_is_singular(const Eigen::PartialPivLU<Mat>& lu) noexcept {
+template <class Lu>
+bool lu_is_singular(const Lu& lu) noexcept {
   const auto d = lu.matrixLU().diagonal().cwiseAbs();
   const double largest = d.maxCoeff();
   return !(largest > 0.0) || !(d.minCoeff() > kSingularPivotRatio * largest);
@@ -88,13 +89,24 @@ struct NewtonRules {
   double rotation_scale = 0.0;
 };
 
+/// The factorisation of a problem's Newton steps: P::Factorisation where the problem names one (the
+/// tracker's, tracking/cycle_lu.hpp), else Eigen's PartialPivLU (the FK's: its lane kernels repeat it).
+template <class P, class = void>
+struct FactorisationOf {
+  using type = Eigen::PartialPivLU<typename P::Mat>;
+};
+template <class P>
+struct FactorisationOf<P, std::void_t<typename P::Factorisation>> {
+  using type = typename P::Factorisation;
+};
+
 /// What the last iterations leave behind, for a caller that judges the answer.
 template <class P>
 struct NewtonState {
   typename P::Vec r;  ///< residuals at the returned x (when error is finite)
   double error = std::numeric_limits<double>::infinity();  ///< P::error(r)
   typename P::Mat J;  ///< the Jacobian last factorised (rotation columns divided by rotation_scale)
-  Eigen::PartialPivLU<typename P::Mat> lu;  ///< its factorisation
+  typename FactorisationOf<P>::type lu;  ///< its factorisation
   bool factorised = false;
   /// TestThenStep, converged on a fresh Jacobian: r and J (unscaled) at the returned x.
   Evaluation<P> at_answer;

@@ -11,6 +11,7 @@
 #include "fk/guideway_equivalent.hpp"
 #include "fk/newton.hpp"
 #include "pose_distance.hpp"
+#include "tracking/cycle_lu.hpp"
 #include "tracking/small_motion.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
@@ -37,8 +38,10 @@ struct Equivalent {
   LegVector lengths;
 };
 
-/// The FK's length formulation with the cycle's small-angle retraction (tracking/small_motion.hpp).
+/// The FK's length formulation with the cycle's small-angle retraction (tracking/small_motion.hpp)
+/// and LU (tracking/cycle_lu.hpp).
 struct CycleProblem : detail::LengthSO3Problem {
+  using Factorisation = detail::CycleLu;
   void plus(const State& x, const Vec& dx, State& out) const noexcept { out = detail::small_retract(x, dx); }
 };
 
@@ -75,13 +78,13 @@ void solve(const Equivalent& e, const Pose& seed, const TrackerOptions& o, doubl
 /// an upper bound, tight near a singularity where it matters; below `exact_below` the exact SVD.
 /// `direction` (normalised coordinates) is the warm start and the output.
 double sigma_min_estimate(const Newton& newton, int iterations, double exact_below, Vector6d& direction) noexcept {
-  const Eigen::PartialPivLU<Matrix6d>& lu = newton.lu;
+  const detail::CycleLu& lu = newton.lu;
   const Matrix6d& J = newton.J;
   if (!newton.factorised) return 0.0;  // the core refuses singular factors (kSingularPivotRatio)
   // (J^T J)^-1 = J^-1 J^-T = U^-1 L^-1 P P^T L^-T U^-T = U^-1 L^-1 L^-T U^-T with P J = L U: the
   // permutation cancels. Four 6x6 triangular solves on the factors, reciprocal pivots computed once.
-  const Matrix6d& f = lu.matrixLU();
-  const Vector6d inverse_pivot = f.diagonal().cwiseInverse();
+  const detail::CycleLu::Factors& f = lu.matrixLU();
+  const Vector6d& inverse_pivot = lu.inverse_pivots();
   iterations = std::clamp(iterations, 0, kMaxTrackerSigmaIterations);
   for (int k = 0; k < iterations; ++k) {
     Vector6d y = direction;
