@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "hexapod/fk/model.hpp"
+#include "fk/so3_retract.hpp"
 #include "hexapod/pose.hpp"
 
 namespace hexapod::detail {
@@ -18,7 +19,8 @@ namespace hexapod::detail {
 /// testing J's 36 entries. (|s_i|^2 > 1e-300 cannot have underflowed.) The lane kernels test the same.
 inline constexpr double kShortestStrut = 1e-150;
 
-/// Length residuals on SO(3): x = Pose, step = base-frame twist (v, w) applied by retract().
+/// Length residuals on SO(3): x = Pose, step = base-frame twist (v, w) applied by so3_retract()
+/// (fk/so3_retract.hpp: retract() with so3_exp's coefficients by their series below 0.1 rad).
 /// The six legs are computed at once, coordinate by coordinate (columns of 6-vectors, SIMD-friendly),
 /// with each leg's operations in the order of the per-leg Eigen expressions
 ///   rotated = R p_i, strut = (rotated + t) - b_i, |strut|, w = strut / |strut|, rotated x w
@@ -59,7 +61,7 @@ struct LengthSO3Problem {
     J.col(5).array() = rotated.col(0) * w.col(1) - rotated.col(1) * w.col(0);
     return r.allFinite() && (length > kShortestStrut).all();
   }
-  void plus(const State& x, const Vec& dx, State& out) const noexcept { out = retract(x, dx); }
+  void plus(const State& x, const Vec& dx, State& out) const noexcept { out = so3_retract(x, dx); }
   double error(const Vec& r) const noexcept { return r.cwiseAbs().maxCoeff(); }
   Vec typical_step() const noexcept {
     Vec h;

@@ -14,6 +14,7 @@
 
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
+#include "fk/so3_retract.hpp"
 #include "fk/solve_steps.hpp"
 
 namespace hexapod {
@@ -25,21 +26,6 @@ static_assert(fk_lanes::kShortestStrut == kShortestStrut, "the lane kernels test
 namespace {
 
 using fk_lanes::kLanes;
-
-/// so3_exp's coefficients (pose.cpp), R = I + a [w]x + b [w]x^2, in the same operations; false for
-/// its huge-angle branch, which the kernels do not have.
-bool exp_coefficients(double theta2, double& a, double& b) noexcept {
-  if (theta2 < 1e-12) {
-    a = 1.0 - theta2 / 6.0;
-    b = 0.5 - theta2 / 24.0;
-    return true;
-  }
-  if (!(theta2 < 1e16)) return false;
-  const double theta = std::sqrt(theta2);
-  a = std::sin(theta) / theta;
-  b = (1.0 - std::cos(theta)) / theta2;
-  return true;
-}
 
 Pose lane_pose(const fk_lanes::Iterate& x, int l) noexcept {
   Pose p;
@@ -150,7 +136,8 @@ class LaneBatch {
     }
     if (flags & fk_lanes::kUnusual) return solve_again(l), false;
     if (flags & (fk_lanes::kSingular | fk_lanes::kStepNotFinite)) return finish(l, SolverExit::Singular, nullptr), false;
-    if (!exp_coefficients(step_.theta2.v[l], a_.v[l], b_.v[l])) return solve_again(l), false;
+    // so3_retract's coefficients; false for so3_exp's huge-angle branch, which the kernels do not have.
+    if (!so3_exp_coefficients(step_.theta2.v[l], a_.v[l], b_.v[l])) return solve_again(l), false;
     return true;
   }
 
