@@ -37,22 +37,6 @@ inline Pose small_retract(const Pose& pose, const Vector6d& twist) noexcept {
   return out;
 }
 
-/// R (3I - R^T R) / 2, the first-order projection onto the rotations, written out: R^T R by its six
-/// distinct entries (symmetric), then R times (3I - R^T R) / 2.
-inline Matrix3d reorthonormalised(const Matrix3d& R) noexcept {
-  double m[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j) {
-      const double d = R(0, i) * R(0, j) + R(1, i) * R(1, j) + R(2, i) * R(2, j);
-      m[i][j] = m[j][i] = -0.5 * d;
-    }
-  for (int i = 0; i < 3; ++i) m[i][i] += 1.5;
-  Matrix3d out;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) out(i, j) = R(i, 0) * m[0][j] + R(i, 1) * m[1][j] + R(i, 2) * m[2][j];
-  return out;
-}
-
 /// so3_log(R): through the quaternion (w, v) as pose.cpp, the angle factor 2 atan2(|v|, w) / |v| by
 /// the series of atan(t) / t, t = |v| / w, below t = 1e-3 (first omitted term t^8 / 9 < 2e-25).
 inline Vector3d small_so3_log(const Matrix3d& rotation) noexcept {

@@ -260,7 +260,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
   // 5. Verdict; accept the answer. Chained exponential-map updates let R drift from orthonormality
   // by rounding (about 1e-16 per cycle, linearly): one first-order projection R (3I - R^T R) / 2
   // per cycle keeps it at rounding level.
-  best.pose.rotation = detail::reorthonormalised(best.pose.rotation);
+  best.pose.rotation = 0.5 * best.pose.rotation * (3.0 * Matrix3d::Identity() - best.pose.rotation.transpose() * best.pose.rotation);
   st.singular_direction = direction;
   out.T_base_platform = best.pose;
   out.residual_norm = best.residual;
