@@ -3,6 +3,8 @@
 // r and J at the answer, and normalising the rotation columns changes the step by rounding only.
 #include <doctest/doctest.h>
 
+#include <random>
+
 #include "fk/build_model.hpp"
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
@@ -112,4 +114,42 @@ TEST_CASE("newton core: normalised rotation columns change the iterates by round
   SolverCounters c3;
   NewtonState<LengthSO3Problem> s3;
   CHECK(newton(problem, x, tight(), NewtonRules{}, c3, s3) == SolverExit::Singular);
+}
+
+// Issue 15, item 6: LengthSO3Problem computes the six legs at once; each leg's operations are those
+// of the per-leg Eigen expressions (the lane kernels repeat them), so r and J are the same bits.
+TEST_CASE("length residuals and Jacobian of all legs at once equal the per-leg expressions bit for bit") {
+  Fixture f;
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 500; ++k) {
+    Vector6d x;
+    x << u(rng), u(rng), 7.5 + u(rng), 0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng);
+    const Pose T = pose_from_xyz_rpy(x);
+    const LengthSO3Problem problem{f.model, f.q};
+    Vector6d r, r_only;
+    Matrix6d J;
+    REQUIRE(problem.jacobian(T, r, J));
+    REQUIRE(problem.residual(T, r_only));
+    for (int i = 0; i < kNumLegs; ++i) {
+      const Vector3d rotated = T.rotation * f.model.platform.col(i);
+      const Vector3d strut = rotated + T.translation - f.model.base.col(i);
+      const double length = strut.norm();
+      const Vector3d w = strut / length;
+      const Vector3d m = rotated.cross(w);
+      CHECK(r[i] == length - f.q[i]);
+      CHECK(r_only[i] == r[i]);
+      for (int k2 = 0; k2 < 3; ++k2) {
+        CHECK(J(i, k2) == w[k2]);
+        CHECK(J(i, 3 + k2) == m[k2]);
+      }
+    }
+  }
+  // A strut of (nearly) zero length is non-finite for the solver: J is not tested entry by entry.
+  Pose collapsed;
+  collapsed.translation = f.model.base.col(0) - f.model.platform.col(0) + Vector3d(1e-160, 0.0, 0.0);
+  Vector6d r;
+  Matrix6d J;
+  const LegVector q = LegVector::Ones();
+  CHECK_FALSE((LengthSO3Problem{f.model, q}.jacobian(collapsed, r, J)));
 }
