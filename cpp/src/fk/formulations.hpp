@@ -59,7 +59,8 @@ struct LengthSO3Problem {
     J.col(3).array() = rotated.col(1) * w.col(2) - rotated.col(2) * w.col(1);
     J.col(4).array() = rotated.col(2) * w.col(0) - rotated.col(0) * w.col(2);
     J.col(5).array() = rotated.col(0) * w.col(1) - rotated.col(1) * w.col(0);
-    return r.allFinite() && (length > kShortestStrut).all();
+    // (A NaN length, which minCoeff may skip, makes r NaN: the result is that of (length > ...).all().)
+    return length.minCoeff() > kShortestStrut && r.allFinite();
   }
   void plus(const State& x, const Vec& dx, State& out) const noexcept { out = so3_retract(x, dx); }
   double error(const Vec& r) const noexcept { return r.cwiseAbs().maxCoeff(); }

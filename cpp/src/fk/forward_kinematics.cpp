@@ -161,7 +161,8 @@ Status prepare_fk(const FkModel& m, const LegVector& q, const Pose& guess, const
 
 Status finish_fk(const FkModel& m, const LegVector& q, const Pose& answer, SolverExit exit, const SolverCounters& c,
                  const FkOptions& o, FkResult& out, const Evaluation<LengthSO3Problem>* length_jacobian) noexcept {
-  if (answer.is_finite()) out.T_base_platform = answer;  // else keep the initial guess
+  // Else keep the initial guess. (Converged with r and J at the answer: finite, as r is.)
+  if ((length_jacobian && length_jacobian->valid) || answer.is_finite()) out.T_base_platform = answer;
   out.iterations = c.iterations;
   out.evaluations = c.evaluations;
   out.status = status_of(exit);

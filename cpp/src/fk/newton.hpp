@@ -153,9 +153,13 @@ SolverExit test_then_step(const P& p, typename P::State& x, const SolverSettings
     // |dx| finite stands for dx finite (it differs only for |dx| > 1e154, a meaningless step anyway).
     const double step = dx.norm();
     if (!std::isfinite(step)) return SolverExit::Singular;
-    p.plus(x, dx, next);
-    if (!is_finite_step(next)) return SolverExit::NonFinite;
-    x = next;
+    if constexpr (std::is_same_v<typename P::State, Pose>) {
+      p.plus(x, dx, x);  // finite: see is_finite_step
+    } else {
+      p.plus(x, dx, next);
+      if (!is_finite_step(next)) return SolverExit::NonFinite;
+      x = next;
+    }
     if (step <= s.step_tolerance) {
       ++c.iterations;
       if (!p.residual(x, st.r)) return SolverExit::NonFinite;
