@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "hexapod/pose.hpp"
 
@@ -27,6 +28,15 @@ struct SolverCounters {
   int evaluations = 0;
 };
 
+/// Whether an iterate x + dx is finite, given that x had finite residuals and |dx| is finite. On SO(3)
+/// it always is: t + v cannot overflow (|t| < 1e154, or |s_i|^2 would have), so3_exp of a finite w is
+/// a bounded matrix and R stays a rotation; so the FK's Newton does not test it (nor do the lane
+/// kernels). Vector states (the squared formulations, F2) are tested.
+inline bool is_finite_step(const Pose&) noexcept { return true; }
+template <class Derived>
+bool is_finite_step(const Eigen::MatrixBase<Derived>& x) noexcept {
+  return x.allFinite();
+}
 inline bool is_finite_state(const Pose& x) noexcept { return x.is_finite(); }
 template <class Derived>
 bool is_finite_state(const Eigen::MatrixBase<Derived>& x) noexcept {
@@ -37,8 +47,8 @@ bool is_finite_state(const Eigen::MatrixBase<Derived>& x) noexcept {
 /// the largest (the Newton step is then meaningless, and sigma_min is taken as 0).
 inline constexpr double kSingularPivotRatio = 1e-13;
 
-template <class Mat>
-bool lu_is_singular(const Eigen::PartialPivLU<Mat>& lu) noexcept {
+template <class Lu>
+bool lu_is_singular(const Lu& lu) noexcept {
   const auto d = lu.matrixLU().diagonal().cwiseAbs();
   const double largest = d.maxCoeff();
   return !(largest > 0.0) || !(d.minCoeff() > kSingularPivotRatio * largest);
@@ -79,13 +89,24 @@ struct NewtonRules {
   double rotation_scale = 0.0;
 };
 
+/// The factorisation of a problem's Newton steps: P::Factorisation where the problem names one (the
+/// tracker's, tracking/cycle_lu.hpp), else Eigen's PartialPivLU (the FK's: its lane kernels repeat it).
+template <class P, class = void>
+struct FactorisationOf {
+  using type = Eigen::PartialPivLU<typename P::Mat>;
+};
+template <class P>
+struct FactorisationOf<P, std::void_t<typename P::Factorisation>> {
+  using type = typename P::Factorisation;
+};
+
 /// What the last iterations leave behind, for a caller that judges the answer.
 template <class P>
 struct NewtonState {
   typename P::Vec r;  ///< residuals at the returned x (when error is finite)
   double error = std::numeric_limits<double>::infinity();  ///< P::error(r)
   typename P::Mat J;  ///< the Jacobian last factorised (rotation columns divided by rotation_scale)
-  Eigen::PartialPivLU<typename P::Mat> lu;  ///< its factorisation
+  typename FactorisationOf<P>::type lu;  ///< its factorisation
   bool factorised = false;
   /// TestThenStep, converged on a fresh Jacobian: r and J (unscaled) at the returned x.
   Evaluation<P> at_answer;
@@ -129,11 +150,17 @@ SolverExit test_then_step(const P& p, typename P::State& x, const SolverSettings
     }
     if (fresh && !factorise(rules, st)) return SolverExit::Singular;
     solve_step(rules, st, dx);
-    if (!dx.allFinite()) return SolverExit::Singular;
-    p.plus(x, dx, next);
-    if (!is_finite_state(next)) return SolverExit::NonFinite;
-    x = next;
-    if (dx.norm() <= s.step_tolerance) {
+    // |dx| finite stands for dx finite (it differs only for |dx| > 1e154, a meaningless step anyway).
+    const double step = dx.norm();
+    if (!std::isfinite(step)) return SolverExit::Singular;
+    if constexpr (std::is_same_v<typename P::State, Pose>) {
+      p.plus(x, dx, x);  // finite: see is_finite_step
+    } else {
+      p.plus(x, dx, next);
+      if (!is_finite_step(next)) return SolverExit::NonFinite;
+      x = next;
+    }
+    if (step <= s.step_tolerance) {
       ++c.iterations;
       if (!p.residual(x, st.r)) return SolverExit::NonFinite;
       ++c.evaluations;
@@ -156,7 +183,8 @@ SolverExit step_then_test(const P& p, typename P::State& x, const SolverSettings
   while (c.iterations < s.max_iterations && c.evaluations < s.max_evaluations) {
     if (!factorise(rules, st)) return SolverExit::Singular;
     solve_step(rules, st, dx);
-    if (!dx.allFinite()) return SolverExit::Singular;
+    const double step = dx.norm();  // finite for a finite dx (as in test_then_step)
+    if (!std::isfinite(step)) return SolverExit::Singular;
     p.plus(x, dx, next);
     x = next;  // a non-finite iterate has non-finite residuals: the residual test below catches it
     ++c.iterations;
@@ -164,7 +192,7 @@ SolverExit step_then_test(const P& p, typename P::State& x, const SolverSettings
     ++c.evaluations;
     st.error = p.error(st.r);
     if (st.error <= s.residual_tolerance) return SolverExit::Converged;
-    if (dx.norm() <= s.step_tolerance) return stalled_exit(st.error, s);
+    if (step <= s.step_tolerance) return stalled_exit(st.error, s);
     if (c.iterations >= s.max_iterations || c.evaluations >= s.max_evaluations) break;
     if (!p.jacobian(x, st.r, st.J)) return SolverExit::NonFinite;
     c.evaluations += 2;

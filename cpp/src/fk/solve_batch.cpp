@@ -18,6 +18,7 @@
 #include "fk/formulations.hpp"
 #include "fk/newton.hpp"
 #include "fk/sigma_lanes.hpp"
+#include "fk/so3_retract.hpp"
 #include "fk/solve_steps.hpp"
 #include "smallest_singular_value.hpp"
 
@@ -25,25 +26,11 @@ namespace hexapod {
 namespace detail {
 
 static_assert(fk_lanes::kPivotRatio == kSingularPivotRatio, "the lane kernels test singularity like fk/newton.hpp");
+static_assert(fk_lanes::kShortestStrut == kShortestStrut, "the lane kernels test the struts like fk/formulations.hpp");
 
 namespace {
 
 using fk_lanes::kLanes;
-
-/// so3_exp's coefficients (pose.cpp), R = I + a [w]x + b [w]x^2, in the same operations; false for
-/// its huge-angle branch, which the kernels do not have.
-bool exp_coefficients(double theta2, double& a, double& b) noexcept {
-  if (theta2 < 1e-12) {
-    a = 1.0 - theta2 / 6.0;
-    b = 0.5 - theta2 / 24.0;
-    return true;
-  }
-  if (!(theta2 < 1e16)) return false;
-  const double theta = std::sqrt(theta2);
-  a = std::sin(theta) / theta;
-  b = (1.0 - std::cos(theta)) / theta2;
-  return true;
-}
 
 Pose lane_pose(const fk_lanes::Iterate& x, int l) noexcept {
   Pose p;
@@ -161,15 +148,15 @@ class LaneBatch {
     }
     if (flags & fk_lanes::kUnusual) return solve_again(l), false;
     if (flags & (fk_lanes::kSingular | fk_lanes::kStepNotFinite)) return finish(l, SolverExit::Singular, nullptr), false;
-    if (!exp_coefficients(step_.theta2.v[l], a_.v[l], b_.v[l])) return solve_again(l), false;
+    // so3_retract's coefficients; false for so3_exp's huge-angle branch, which the kernels do not have.
+    if (!so3_exp_coefficients(step_.theta2.v[l], a_.v[l], b_.v[l])) return solve_again(l), false;
     return true;
   }
 
   /// The scalar loop after its step: accept the next iterate, or stop.
   void advance(int l) noexcept {
     Slot& s = slot_[l];
-    if (!lane_pose(next_, l).is_finite()) return finish(l, SolverExit::NonFinite, nullptr);
-    copy_lane(next_, l, x_);
+    copy_lane(next_, l, x_);  // finite, as the scalar loop knows (is_finite_step in fk/newton.hpp)
     ++s.counters.iterations;
     if (step_.dx_norm.v[l] <= s.settings.step_tolerance) {  // stalled: the residual at the new iterate
       const LengthSO3Problem problem{m_, s.q};

@@ -11,6 +11,8 @@
 #include "fk/guideway_equivalent.hpp"
 #include "fk/newton.hpp"
 #include "pose_distance.hpp"
+#include "tracking/cycle_lu.hpp"
+#include "tracking/small_motion.hpp"
 #include "hexapod/errors.hpp"
 #include "hexapod/metrics.hpp"
 
@@ -36,7 +38,14 @@ struct Equivalent {
   LegVector lengths;
 };
 
-using Newton = detail::NewtonState<detail::LengthSO3Problem>;
+/// The FK's length formulation with the cycle's small-angle retraction (tracking/small_motion.hpp)
+/// and LU (tracking/cycle_lu.hpp).
+struct CycleProblem : detail::LengthSO3Problem {
+  using Factorisation = detail::CycleLu;
+  void plus(const State& x, const Vec& dx, State& out) const noexcept { out = detail::small_retract(x, dx); }
+};
+
+using Newton = detail::NewtonState<CycleProblem>;
 
 /// Newton on SO(3) with the FK's length formulation (detail::LengthSO3Problem) and the FK's Newton
 /// (fk/newton.hpp) in its tracker loop: at least one step, the step solved in normalised coordinates
@@ -44,7 +53,7 @@ using Newton = detail::NewtonState<detail::LengthSO3Problem>;
 /// Jacobian at the answer. A solve that ran out of iterations counts when below accept_residual.
 void solve(const Equivalent& e, const Pose& seed, const TrackerOptions& o, double L, Candidate& c,
            Newton& newton) noexcept {
-  const detail::LengthSO3Problem problem{*e.model, e.lengths};
+  const CycleProblem problem{{*e.model, e.lengths}};
   const double scale = std::max(1.0, e.lengths.maxCoeff());
   detail::SolverSettings settings;
   // Capped independently of the options: the work bound holds even for options never validated.
@@ -69,13 +78,13 @@ void solve(const Equivalent& e, const Pose& seed, const TrackerOptions& o, doubl
 /// an upper bound, tight near a singularity where it matters; below `exact_below` the exact SVD.
 /// `direction` (normalised coordinates) is the warm start and the output.
 double sigma_min_estimate(const Newton& newton, int iterations, double exact_below, Vector6d& direction) noexcept {
-  const Eigen::PartialPivLU<Matrix6d>& lu = newton.lu;
+  const detail::CycleLu& lu = newton.lu;
   const Matrix6d& J = newton.J;
   if (!newton.factorised) return 0.0;  // the core refuses singular factors (kSingularPivotRatio)
   // (J^T J)^-1 = J^-1 J^-T = U^-1 L^-1 P P^T L^-T U^-T = U^-1 L^-1 L^-T U^-T with P J = L U: the
   // permutation cancels. Four 6x6 triangular solves on the factors, reciprocal pivots computed once.
-  const Matrix6d& f = lu.matrixLU();
-  const Vector6d inverse_pivot = f.diagonal().cwiseInverse();
+  const detail::CycleLu::Factors& f = lu.matrixLU();
+  const Vector6d& inverse_pivot = lu.inverse_pivots();
   iterations = std::clamp(iterations, 0, kMaxTrackerSigmaIterations);
   for (int k = 0; k < iterations; ++k) {
     Vector6d y = direction;
@@ -142,7 +151,7 @@ void try_seed(const Equivalent& e, const Pose& seed, const Pose& previous, const
   out.iterations += trial.iterations;
   trial.disagreement = std::numeric_limits<double>::infinity();
   if (!trial.converged) return;
-  trial.increment = pose_error(trial.pose, previous);
+  trial.increment = detail::small_pose_error(trial.pose, previous);
   trial.disagreement = twist_norm(trial.increment - predicted, L);
 }
 
@@ -171,7 +180,7 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
   const int steps = st.gap >= o.max_gap ? 1 : static_cast<int>(st.gap) + 1;
   if (st.gap >= o.max_gap) st.history.reset(previous);  // too old to extrapolate across
   const Vector6d predicted = predicted_increment(o.monitor_predictor, st.history, steps);
-  const Pose reference = retract(previous, predicted);
+  const Pose reference = detail::small_retract(previous, predicted);
   const double step = twist_norm(predicted, L);
   out.prediction = reference;
   const double floor = o.agreement_floor * L;
@@ -217,9 +226,9 @@ TrackStatus track_cycle(const Model& m, const TrackerOptions& o, double max_step
         alternative = reference;
       } else if (k == 1) {
         if (!first_ok || best.disagreement <= floor) continue;
-        alternative = retract(reference, pose_error(reference, first));  // reflected away from it
+        alternative = detail::small_retract(reference, detail::small_pose_error(reference, first));  // reflected away from it
       } else {
-        alternative = retract(reference, (k == 2 ? h : -h) * twist);
+        alternative = detail::small_retract(reference, (k == 2 ? h : -h) * twist);
       }
       try_seed(e, alternative, previous, predicted, o, L, out, trial, trial_newton);
       if (!trial.converged) continue;
