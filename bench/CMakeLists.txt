@@ -22,6 +22,18 @@ add_test(NAME perf_fk_lanes
          COMMAND bench_fk_lanes 5 --json "${CMAKE_BINARY_DIR}/perf/bench_fk_lanes.json" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(perf_fk_lanes PROPERTIES LABELS perf RUN_SERIAL TRUE)
 
+# The default FK against the bare Newton loop and without sigma_min (issue #15 items 2 and 6).
+add_test(NAME perf_fk COMMAND bench_fk 2 --json "${CMAKE_BINARY_DIR}/perf/bench_fk.json" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(perf_fk PROPERTIES LABELS perf RUN_SERIAL TRUE)
+# The tracker's cycle: median against plain Newton, and the tail of its own work (issue #15 item 6).
+add_test(NAME perf_tracking
+         COMMAND bench_tracking 20000 --json "${CMAKE_BINARY_DIR}/perf/bench_tracking.json" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(perf_tracking PROPERTIES LABELS perf RUN_SERIAL TRUE)
+# Dietmaier's 40 modes against multi-start Newton (issue #15 item 6), no random instances.
+add_test(NAME perf_all_solutions
+         COMMAND bench_all_solutions 0 20 --json "${CMAKE_BINARY_DIR}/perf/bench_all_solutions.json"
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(perf_all_solutions PROPERTIES LABELS perf RUN_SERIAL TRUE)
 
 # The working-area evaluation's paper configuration at a coarse step (bench/README.md, issue #15 item 3).
 add_test(NAME perf_workspace

@@ -1,7 +1,7 @@
 // All assembly modes: timing of solve_all on Dietmaier's platform (40 real solutions), the
 // completeness count over seeded random generic instances, special designs, and the batch form
 // on 1 vs 2 threads. Baseline in the same run: dense multi-start Newton (real arithmetic).
-//   bench_all_solutions [random_instances=1000] [repeats=200]
+//   bench_all_solutions [random_instances=1000] [repeats=200] [--json OUT SOURCE_DIR] (ctest -L perf)
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <time.h>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "hexapod/all_solutions/solve_all.hpp"
 #include "hexapod/presets.hpp"
 #include "all_solutions/reference_solutions.hpp"
+#include "perf_record.hpp"
 
 using namespace hexapod;
 using Clock = std::chrono::steady_clock;
@@ -69,7 +71,9 @@ void report_design(const char* name, const StewartPlatform& platform, const LegV
 
 int main(int argc, char** argv) {
   const int instances = argc > 1 ? std::atoi(argv[1]) : 1000;
-  const int repeats = argc > 2 ? std::atoi(argv[2]) : 200;
+  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 200;
+  const std::string json_path = argc > 5 && std::string(argv[3]) == "--json" ? argv[4] : "";
+  const std::string source_dir = argc > 5 ? argv[5] : ".";
 
   std::printf("path tracker kernels: %s (HEXAPOD_LANE_KERNELS=baseline|avx2|avx512 chooses)\n\n",
               all_solutions::path_tracker_kernels());
@@ -181,6 +185,14 @@ int main(int argc, char** argv) {
     const double ms = ms_since(t0);
     std::printf("solve_all_batch, %zu length sets, %d thread(s): %.1f ms total, %.3f ms per set\n", batch.size(),
                 threads, ms, ms / batch.size());
+  }
+  if (!json_path.empty()) {
+    const std::vector<bench::Record> records = {
+        {"solve_all, Dietmaier's 40 real modes, thread CPU median", 1e6 * c_solve.median,
+         "multi-start Newton, 2000 starts, thread CPU median", 1e6 * c_newton.median}};
+    const bool ok = bench::write_records(json_path, "bench_all_solutions", source_dir, records);
+    std::printf("\nrecord: %s\n", ok ? json_path.c_str() : "NOT WRITTEN");
+    return ok ? 0 : 1;
   }
   return 0;
 }

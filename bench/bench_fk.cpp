@@ -2,7 +2,7 @@
 // 1000 seeded random poses (|x|, |y| <= 0.1, |z - 0.5| <= 0.1, angles within +-15 deg); cold start
 // from home and warm start from the previous pose. Baseline in the same run: a plain Eigen Newton
 // loop (exact Jacobian, SO(3) update, fixed tolerance) with no input checks and no result analysis.
-// Usage: bench_fk [repeats=20]
+// Usage: bench_fk [repeats=20] [--json OUT SOURCE_DIR] (the performance record of ctest -L perf)
 #include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
@@ -10,10 +10,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <hexapod/hexapod.hpp>
 #include <hexapod/presets.hpp>
+
+#include "perf_record.hpp"
 
 using namespace hexapod;
 using Clock = std::chrono::steady_clock;
@@ -62,6 +65,9 @@ void print(const char* name, const Stats& s, double baseline_median, int failure
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  const std::string json_path = argc > 4 && std::string(argv[2]) == "--json" ? argv[3] : "";
+  const std::string source_dir = argc > 4 ? argv[4] : ".";
+  std::vector<bench::Record> records;
   const StewartPlatform platform = industrial_hexapod();
   Pose home;
   home.translation.z() = 0.5;
@@ -130,6 +136,10 @@ int main(int argc, char** argv) {
     // Issue 15, item 2: the default (sigma_min) against the same solve without it, same run.
     std::printf("%-44s %8s %8.3f   (target <= 1.30x)\n", "  default / no sigma_min, median", "",
                 full.first.median / fast.first.median);
+    const std::string start = warm ? "warm" : "cold";
+    records.push_back({start + " FK, no sigma_min", fast.first.median, start + " bare Newton loop", base.first.median});
+    records.push_back({start + " FK, default (sigma_min)", full.first.median, start + " FK, no sigma_min",
+                       fast.first.median});
     for (int f = 1; f < kNumFormulations; ++f) {
       FkOptions o = no_sigma;
       o.formulation = static_cast<Formulation>(f);
@@ -139,6 +149,11 @@ int main(int argc, char** argv) {
       std::snprintf(name, sizeof name, "ForwardKinematics NR %s, no sigma_min", to_string(o.formulation));
       print(name, r.first, base.first.median, r.second);
     }
+  }
+  if (!json_path.empty()) {
+    const bool ok = bench::write_records(json_path, "bench_fk", source_dir, records);
+    std::printf("\nrecord: %s\n", ok ? json_path.c_str() : "NOT WRITTEN");
+    return ok ? 0 : 1;
   }
   return 0;
 }

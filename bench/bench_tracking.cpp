@@ -1,16 +1,20 @@
 // Per-cycle latency of the tracker on the semi-regular industrial hexapod (see bench/README.md,
 // "Tracking latency"). Baseline in the same run: a plain Newton loop (ForwardKinematics::solve
-// seeded with the previous solution, no monitor, no sigma_min). Usage: bench_tracking [cycles].
+// seeded with the previous solution, no monitor, no sigma_min).
+// Usage: bench_tracking [cycles] [--json OUT SOURCE_DIR] (the performance record of ctest -L perf).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <tuple>
 #include <vector>
 
 #include <Eigen/LU>
 #include <hexapod/hexapod.hpp>
+
+#include "perf_record.hpp"
 
 using namespace hexapod;
 using Clock = std::chrono::steady_clock;
@@ -44,7 +48,10 @@ void print(const char* name, const Stats& s, const Stats& base) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int cycles = argc > 1 ? std::atoi(argv[1]) : 1000000;
+  const int cycles = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1000000;
+  const std::string json_path = argc > 4 && std::string(argv[2]) == "--json" ? argv[3] : "";
+  const std::string source_dir = argc > 4 ? argv[4] : ".";
+  std::vector<bench::Record> records;
   const StewartPlatform platform = industrial_hexapod();
   const Pose home = industrial_home();
   // Lengths precomputed: the loop times only the tracker.
@@ -115,6 +122,9 @@ int main(int argc, char** argv) {
       return r.residual_norm;
     });
     print(name, s, base);
+    if (predictor == Predictor::Quadratic && guard)
+      records.push_back({"tracker (default), median", s.median, "plain Newton from the previous solution, median",
+                         base.median});
     std::printf("   worst Newton iterations in a cycle: %d; cycles not ok: %d%s%s\n", worst_iterations, flagged,
                 flagged ? ", last: " : "", flagged ? to_string(last_flag) : "");
   }
@@ -142,7 +152,9 @@ int main(int argc, char** argv) {
       checksum += r.residual_norm;
       fastest[static_cast<std::size_t>(k)] = best;
     }
-    print("tracker default, per-cycle work", stats(fastest), base);
+    const Stats work = stats(fastest);
+    print("tracker default, per-cycle work", work, base);
+    records.push_back({"tracker (default) per-cycle work, p99.9", work.p999, "the same, median", work.median});
     std::printf("   (each cycle the fastest of %d runs from the same state: interrupts and preemption left out)\n",
                 kRepeats);
   }
@@ -172,4 +184,10 @@ int main(int argc, char** argv) {
     if (!flagged.empty()) print("  cycles with guard re-solves", stats(flagged), base);
   }
   std::printf("checksum %.3g\n", checksum);
+  if (!json_path.empty()) {
+    const bool ok = bench::write_records(json_path, "bench_tracking", source_dir, records);
+    std::printf("\nrecord: %s\n", ok ? json_path.c_str() : "NOT WRITTEN");
+    return ok ? 0 : 1;
+  }
+  return 0;
 }
