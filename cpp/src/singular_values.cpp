@@ -152,6 +152,11 @@ void orthogonalise_columns(Columns& a, Columns& w, double pending[6]) noexcept {
         d[p] = (n[j] - n[i]) * q;
         gamma[p] = dot(a.col[i], a.col[j]);
         on[p] = gamma[p] * gamma[p] > (kTolerance * kTolerance) * (ab * (q * q)) && ab > 1e-300;
+        // Without a refinement to follow, a rotation that would move both squared norms by less
+        // than rounding (t x.y <= x.y^2 / |d| <= eps/4 min(|x|^2, |y|^2)) is skipped: the norms
+        // are then the pair's singular values to eps/4 relative.
+        if constexpr (!Accumulate)
+          on[p] = on[p] && gamma[p] * gamma[p] > (0.25 * kEps) * (std::abs(d[p]) * q * std::min(n[i], n[j]));
       }
       if (!(on[0] | on[1] | on[2])) continue;
       rotated = true;
