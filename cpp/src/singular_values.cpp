@@ -53,13 +53,27 @@ inline double dot(const double* x, const double* y) noexcept {
   return _mm_cvtsd_f64(_mm_add_sd(acc, _mm_unpackhi_pd(acc, acc)));
 }
 
-/// (x, y) <- (cx x - (t cy) y, cy y + (t cx) x).
+/// (x, y) <- (cx x - t (cy y), cy y + t (cx x)).
 inline void rotate(double* x, double* y, double cx, double cy, double t) noexcept {
-  const __m128d a = _mm_set1_pd(cx), b = _mm_set1_pd(cy), ta = _mm_set1_pd(t * cx), tb = _mm_set1_pd(t * cy);
+  const __m128d a = _mm_set1_pd(cx), b = _mm_set1_pd(cy), tt = _mm_set1_pd(t);
+  for (int i = 0; i < 6; i += 2) {
+    const __m128d x0 = _mm_mul_pd(a, _mm_load_pd(x + i)), y0 = _mm_mul_pd(b, _mm_load_pd(y + i));
+    _mm_store_pd(x + i, _mm_sub_pd(x0, _mm_mul_pd(tt, y0)));
+    _mm_store_pd(y + i, _mm_add_pd(y0, _mm_mul_pd(tt, x0)));
+  }
+}
+
+/// y -= f v.
+inline void subtract_multiple(double* y, double f, const double* v) noexcept {
+  const __m128d ff = _mm_set1_pd(f);
+  for (int i = 0; i < 6; i += 2) _mm_store_pd(y + i, _mm_sub_pd(_mm_load_pd(y + i), _mm_mul_pd(ff, _mm_load_pd(v + i))));
+}
+
+inline void swap_columns(double* x, double* y) noexcept {
   for (int i = 0; i < 6; i += 2) {
     const __m128d x0 = _mm_load_pd(x + i), y0 = _mm_load_pd(y + i);
-    _mm_store_pd(x + i, _mm_sub_pd(_mm_mul_pd(a, x0), _mm_mul_pd(tb, y0)));
-    _mm_store_pd(y + i, _mm_add_pd(_mm_mul_pd(b, y0), _mm_mul_pd(ta, x0)));
+    _mm_store_pd(x + i, y0);
+    _mm_store_pd(y + i, x0);
   }
 }
 #else
@@ -71,11 +85,22 @@ inline double dot(const double* x, const double* y) noexcept {
 }
 
 inline void rotate(double* x, double* y, double cx, double cy, double t) noexcept {
-  const double ta = t * cx, tb = t * cy;
   for (int i = 0; i < 6; ++i) {
-    const double x0 = x[i], y0 = y[i];
-    x[i] = cx * x0 - tb * y0;
-    y[i] = cy * y0 + ta * x0;
+    const double x0 = cx * x[i], y0 = cy * y[i];
+    x[i] = x0 - t * y0;
+    y[i] = y0 + t * x0;
+  }
+}
+
+inline void subtract_multiple(double* y, double f, const double* v) noexcept {
+  for (int i = 0; i < 6; ++i) y[i] -= f * v[i];
+}
+
+inline void swap_columns(double* x, double* y) noexcept {
+  for (int i = 0; i < 6; ++i) {
+    const double x0 = x[i];
+    x[i] = y[i];
+    y[i] = x0;
   }
 }
 #endif
@@ -93,10 +118,11 @@ void pivoted_qr(Columns& a, Columns& v, double beta[6]) noexcept {
     for (int j = k; j < 6; ++j) {
       double n = 0.0;
       for (int i = k; i < 6; ++i) n += a.col[j][i] * a.col[j][i];
-      if (n > best) best = n, pivot = j;
+      const bool larger = n > best;  // selects, not branches: the pivots are unpredictable
+      best = larger ? n : best;
+      pivot = larger ? j : pivot;
     }
-    if (pivot != k)
-      for (int i = 0; i < 6; ++i) std::swap(a.col[k][i], a.col[pivot][i]);
+    swap_columns(a.col[k], a.col[pivot]);  // also when pivot == k
     // The rest is left as it is (still an orthogonal transform of A) when its largest column is
     // below 1e-140 of sigma_max: a reflector of such a column would be built from squares in the
     // subnormal range, and |v|^2 could round to 0 (a NaN reflector).
@@ -111,7 +137,7 @@ void pivoted_qr(Columns& a, Columns& v, double beta[6]) noexcept {
     for (int j = k + 1; j < 6; ++j) {
       double* y = a.col[j];
       const double f = beta[k] * dot(vk, y);  // vk is zero above k: rows above k are untouched
-      for (int i = 0; i < 6; ++i) y[i] -= f * vk[i];
+      subtract_multiple(y, f, vk);
     }
     for (int i = k + 1; i < 6; ++i) x[i] = 0.0;
     x[k] = alpha;
@@ -142,32 +168,31 @@ void orthogonalise_columns(Columns& a, Columns& w, double pending[6]) noexcept {
 #pragma GCC unroll 5
     for (int r = 0; r < 5; ++r) {
       const auto& round = kRounds[r];
-      // The angle from the stored columns' dot product g_s = g / (c_i c_j): d scaled alike.
-      double gamma[3], d[3];
+      // The angle from the stored columns' dot product x.y / (c_i c_j): half of d scaled alike.
+      double gamma[3], e[3];
       bool on[3];
 #pragma GCC unroll 3
       for (int p = 0; p < 3; ++p) {
         const int i = round[p][0], j = round[p][1];
         const double ab = n[i] * n[j], q = secant[i] * secant[j];
-        d[p] = (n[j] - n[i]) * q;
+        e[p] = 0.5 * (n[j] - n[i]) * q;
         gamma[p] = dot(a.col[i], a.col[j]);
         on[p] = gamma[p] * gamma[p] > (kTolerance * kTolerance) * (ab * (q * q)) && ab > 1e-300;
         // Without a refinement to follow, a rotation that would move both squared norms by less
         // than rounding (t x.y <= x.y^2 / |d| <= eps/4 min(|x|^2, |y|^2)) is skipped: the norms
         // are then the pair's singular values to eps/4 relative.
         if constexpr (!Accumulate)
-          on[p] = on[p] && gamma[p] * gamma[p] > (0.25 * kEps) * (std::abs(d[p]) * q * std::min(n[i], n[j]));
+          on[p] = on[p] && gamma[p] * gamma[p] > (0.5 * kEps) * (std::abs(e[p]) * q * std::min(n[i], n[j]));
       }
       if (!(on[0] | on[1] | on[2])) continue;
       rotated = true;
 #pragma GCC unroll 3
       for (int p = 0; p < 3; ++p) {
         const int i = round[p][0], j = round[p][1];
-        // The rotation that zeroes x . y, the smaller angle: t = sign(d) g / (|d| + sqrt(d^2 + g^2)),
-        // d = |y|^2 - |x|^2, g = 2 x . y; |x'|^2 = |x|^2 - t x.y, |y'|^2 = |y|^2 + t x.y.
-        const double g = 2.0 * gamma[p];
-        const double h = std::abs(d[p]) + std::sqrt(d[p] * d[p] + g * g);
-        const double t = on[p] ? std::copysign(1.0, d[p]) * g / h : 0.0;
+        // The rotation that zeroes x . y, the smaller angle: with e = (|y|^2 - |x|^2) / 2,
+        // t = x.y / (e + sign(e) sqrt(e^2 + x.y^2)); |x'|^2 = |x|^2 - t x.y, |y'|^2 = |y|^2 + t x.y.
+        const double h = e[p] + std::copysign(std::sqrt(e[p] * e[p] + gamma[p] * gamma[p]), e[p]);
+        const double t = on[p] ? gamma[p] / h : 0.0;
         const double sec = std::sqrt(1.0 + t * t), cosine = 1.0 / sec;
         largest_tangent = std::max(largest_tangent, std::abs(t));
         const double ci = pending[i], cj = pending[j];
@@ -223,11 +248,16 @@ inline double power_of_two(int e) noexcept {
 
 Vector6d singular_values(const Matrix6d& A) noexcept {
   const double* in = A.data();
-  double largest = 0.0, poison = 0.0;
-  for (int k = 0; k < 36; ++k) {
-    poison += in[k] * 0.0;  // NaN if any entry is NaN or infinite
-    largest = std::max(largest, std::abs(in[k]));
-  }
+  // Six independent accumulators (the order does not change a maximum, nor a sum of zeros): the
+  // 36 entries need no chain of 36 dependent operations.
+  double top[6] = {0, 0, 0, 0, 0, 0}, zeros[6] = {0, 0, 0, 0, 0, 0};
+  for (int k = 0; k < 36; k += 6)
+    for (int i = 0; i < 6; ++i) {
+      zeros[i] += in[k + i] * 0.0;  // NaN if an entry is NaN or infinite
+      top[i] = std::max(top[i], std::abs(in[k + i]));
+    }
+  const double largest = std::max(std::max(std::max(top[0], top[1]), std::max(top[2], top[3])), std::max(top[4], top[5]));
+  const double poison = ((zeros[0] + zeros[1]) + (zeros[2] + zeros[3])) + (zeros[4] + zeros[5]);
   if (!(poison == 0.0)) return Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
   if (largest == 0.0) return Vector6d::Zero();
   // Scale by a power of two (exact) to a largest entry in [0.5, 1): no square overflows, and a
