@@ -114,7 +114,8 @@ inline void swap_columns(double* x, double* y) noexcept {
 void pivoted_qr(Columns& a, Columns& v, double beta[6]) noexcept {
   std::memset(v.col, 0, sizeof v.col);
   for (int k = 0; k < 6; ++k) beta[k] = 0.0;
-  for (int k = 0; k < 6; ++k) {
+  // Five reflections: the sixth would only flip the sign of R_55 (H_5 = I is kept, beta_5 = 0).
+  for (int k = 0; k < 5; ++k) {
     int pivot = k;
     double best = -1.0;
     for (int j = k; j < 6; ++j) {
