@@ -109,8 +109,8 @@ inline void swap_columns(double* x, double* y) noexcept {
 
 /// A P = Q R by Householder reflections with column pivoting. `a` (A's columns) becomes R^T's
 /// columns (the rows of R): Jacobi on R^T needs about one sweep fewer than on A (its columns are
-/// nearly orthogonal and graded), and R^T = P^T A^T Q has A's singular values. Q = H_0 ... H_5
-/// with H_k = I - beta_k v_k v_k^T, v_k = v.col[k] (zero above k).
+/// nearly orthogonal and graded), and R^T = P^T A^T Q has A's singular values. Q = H_0 ... H_4
+/// with H_k = I - beta_k v_k v_k^T, v_k = v.col[k] (zero above k); beta_5 = 0.
 void pivoted_qr(Columns& a, Columns& v, double beta[6]) noexcept {
   std::memset(v.col, 0, sizeof v.col);
   for (int k = 0; k < 6; ++k) beta[k] = 0.0;
@@ -265,8 +265,11 @@ Vector6d singular_values(const Matrix6d& A) noexcept {
   if (largest == 0.0) return Vector6d::Zero();
   // Scale by a power of two (exact) to a largest entry in [0.5, 1): no square overflows, and a
   // column norm squared underflows only below 1e-150 of the largest singular value.
-  int exponent = 0;
-  std::frexp(largest, &exponent);
+  std::uint64_t bits;
+  std::memcpy(&bits, &largest, sizeof bits);
+  const int biased = static_cast<int>(bits >> 52);  // largest > 0: no sign bit
+  int exponent = biased - 1022;                      // largest = m 2^exponent, m in [0.5, 1)
+  if (biased == 0) std::frexp(largest, &exponent);   // subnormal
   // Two exact steps: 2^-exponent alone over- or underflows for |exponent| > 1022.
   const int half = -exponent / 2;
   const double down1 = power_of_two(half), down2 = power_of_two(-exponent - half);
