@@ -33,13 +33,14 @@ constexpr double kRecomputeBelow = 1.0 / 1024.0;
 
 /// Parallel (round-robin) ordering: the three pairs of a round touch disjoint columns, so their
 /// rotations are independent and the CPU overlaps their square roots and divisions. Of the 120
-/// orders of these five rounds this one needs the fewest rounds with a rotation (13.6 per paper
-/// type 1 Jacobian against 14.7 in the round-robin order; 15.8 against 16.3 on Gaussian matrices).
-constexpr int kRounds[5][3][2] = {{{0, 5}, {1, 4}, {2, 3}},
-                                  {{0, 2}, {1, 3}, {4, 5}},
-                                  {{0, 4}, {3, 5}, {1, 2}},
-                                  {{0, 3}, {2, 4}, {1, 5}},
-                                  {{0, 1}, {2, 5}, {3, 4}}};
+/// orders of the five rounds and the 720 labellings of the columns, this one (neighbours in R's
+/// grading first) needs the fewest rounds with a rotation: 13.3 per paper type 1 Jacobian against
+/// 14.7 in the plain round-robin order, 15.7 against 16.3 on Gaussian matrices.
+constexpr int kRounds[5][3][2] = {{{0, 1}, {2, 3}, {4, 5}},
+                                  {{0, 4}, {1, 2}, {3, 5}},
+                                  {{0, 5}, {1, 3}, {2, 4}},
+                                  {{0, 3}, {1, 4}, {2, 5}},
+                                  {{0, 2}, {1, 5}, {3, 4}}};
 
 /// Six columns of six, each 16-byte aligned (three SSE2 pairs): col[j][i] is entry (i, j).
 struct Columns {
