@@ -69,7 +69,8 @@ inline void rotate(double* x, double* y, double cx, double cy, double t) noexcep
 /// y -= f v.
 inline void subtract_multiple(double* y, double f, const double* v) noexcept {
   const __m128d ff = _mm_set1_pd(f);
-  for (int i = 0; i < 6; i += 2) _mm_store_pd(y + i, _mm_sub_pd(_mm_load_pd(y + i), _mm_mul_pd(ff, _mm_load_pd(v + i))));
+  for (int i = 0; i < 6; i += 2)
+    _mm_store_pd(y + i, _mm_sub_pd(_mm_load_pd(y + i), _mm_mul_pd(ff, _mm_load_pd(v + i))));
 }
 
 inline void swap_columns(double* x, double* y) noexcept {
@@ -260,7 +261,8 @@ Vector6d singular_values(const Matrix6d& A) noexcept {
       zeros[i] += in[k + i] * 0.0;  // NaN if an entry is NaN or infinite
       top[i] = std::max(top[i], std::abs(in[k + i]));
     }
-  const double largest = std::max(std::max(std::max(top[0], top[1]), std::max(top[2], top[3])), std::max(top[4], top[5]));
+  const double largest =
+      std::max(std::max(std::max(top[0], top[1]), std::max(top[2], top[3])), std::max(top[4], top[5]));
   const double poison = ((zeros[0] + zeros[1]) + (zeros[2] + zeros[3])) + (zeros[4] + zeros[5]);
   if (!(poison == 0.0)) return Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
   if (largest == 0.0) return Vector6d::Zero();

@@ -11,8 +11,8 @@
 namespace hexapod::detail {
 
 /// Singular values of A, descending. Every entry of A must be finite (the caller checks; a
-/// non-finite A answers NaN). ~6.5x faster than Eigen::JacobiSVD<Matrix6d> by minima and medians (bench_singular_values,
-/// bench/README.md).
+/// non-finite A answers NaN). ~6.5x faster than Eigen::JacobiSVD<Matrix6d> by minima and medians
+/// (bench_singular_values, bench/README.md).
 /// Real-time safe: no allocation, no exceptions.
 Vector6d singular_values(const Matrix6d& A) noexcept;
 
