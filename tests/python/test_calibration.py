@@ -162,6 +162,21 @@ def test_cli_calibration_poses(tmp_path, capsys):
     assert main(["calibration-poses", "paper-type2", "-k", "8", "--candidates", "100"]) == 0
 
 
+def test_cli_calibration_poses_writes_its_file_before_the_table(tmp_path, capsys, monkeypatch):
+    """`hexapod calibration-poses ... --out F | head -1`: the pipe closes while the table prints; the
+    file is written before the first line, so it is there and whole (exit 141, as for SIGPIPE)."""
+    from hexapod.cli import _common
+
+    def closed_pipe(text, data_on_stdout=False):
+        raise BrokenPipeError
+
+    monkeypatch.setattr(_common, "result", closed_pipe)
+    out = tmp_path / "poses.csv"
+    assert main(["calibration-poses", "paper-type1", "-k", "8", "--candidates", "100", "--out", str(out)]) == 141
+    P, q = read_measurements(out)
+    assert P.shape == (8, 4, 4) and q.shape == (8, 6)
+
+
 def test_plot_returns_a_figure(machine):
     nominal, _, poses, lengths = machine
     fig = plot_residuals(hx.calibrate(nominal, poses, lengths, free_parameters=["length_offsets"]))

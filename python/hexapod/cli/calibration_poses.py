@@ -41,6 +41,10 @@ def run(args) -> int:
         raise hx.HexapodError(f"-k {args.k}: only {len(candidates)} feasible candidates were found")
     chosen = select_calibration_poses(model, candidates, args.k, args.free)
     first = calibration_design(model, candidates[: args.k], args.free)
+    if args.out:  # the file first: a reader of the table that closes early (| head) must not cost it
+        poses = candidates[chosen.indices]
+        with c.output_path(args.out, ".csv") as tmp:
+            write_measurements(tmp, poses, model.inverse_kinematics(poses))
     say(f"{args.k} of {len(candidates)} feasible candidates, chosen for the largest det(J^T J):")
     say(f"{'':<22}{'chosen':>14}{'first K':>14}")
     for label, a, b in [("observability index", chosen.observability_index, first.observability_index),
@@ -53,8 +57,5 @@ def run(args) -> int:
         x = hx.xyz_rpy_from_pose(candidates[k])
         say(f"{n:>3} {x[0]:>11.5g} {x[1]:>11.5g} {x[2]:>11.5g} " + " ".join(f"{v:>9.3f}" for v in np.degrees(x[3:])))
     if args.out:
-        poses = candidates[chosen.indices]
-        with c.output_path(args.out, ".csv") as tmp:
-            write_measurements(tmp, poses, model.inverse_kinematics(poses))
         c.message(args, f"poses: {args.out}", to_stdout)
     return 0
