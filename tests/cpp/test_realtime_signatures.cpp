@@ -130,6 +130,47 @@ static_assert(noexcept(reset(ref<GuidewayTracker>(), cref<Frames>(), cref<Pose>(
 static_assert(noexcept(validate_move(cref<StewartPlatform>(), cref<Frames>(), cref<Pose>(), cref<Pose>(), cref<MoveOptions>())));
 static_assert(noexcept(validate_move(cref<GuidewayHexapod>(), cref<Frames>(), cref<Pose>(), cref<Pose>(), cref<MoveOptions>())));
 
+// frames.hpp (every function in it)
+static_assert(noexcept(cref<Frames>().platform_from_user_tool(cref<Pose>())));
+static_assert(noexcept(cref<Frames>().user_tool_from_platform(cref<Pose>())));
+static_assert(noexcept(cref<Frames>().base_tool_from_platform(cref<Pose>())));
+static_assert(noexcept(cref<Frames>().platform_from_base_tool(cref<Pose>())));
+static_assert(noexcept(cref<Frames>().pivot_in_platform()));
+static_assert(noexcept(cref<Frames>().pivot_in_base(cref<Pose>())));
+static_assert(noexcept(cref<Frames>().displace(cref<Pose>(), cref<Pose>(), Frame::Tool)));
+static_assert(noexcept(cref<Frames>().platform_twist(cref<Pose>(), cref<Vector6d>(), Frame::User)));
+static_assert(noexcept(cref<Frames>().platform_wrench(cref<Pose>(), cref<Vector6d>(), Frame::Base)));
+static_assert(noexcept(rotate_about(cref<Pose>(), cref<Matrix3d>(), cref<Vector3d>())));
+static_assert(noexcept(to_string(Frame::User)));
+
+// velocity_statics.hpp (everything above its trajectory section)
+static_assert(noexcept(leg_rates_from_twist(cref<StewartPlatform>(), cref<Pose>(), cref<Vector6d>(), ref<LegVector>())));
+static_assert(noexcept(leg_rates_from_twist(cref<GuidewayHexapod>(), cref<Pose>(), cref<Vector6d>(), ref<LegVector>())));
+static_assert(noexcept(twist_from_leg_rates(cref<StewartPlatform>(), cref<Pose>(), cref<LegVector>(), ref<Vector6d>())));
+static_assert(noexcept(twist_from_leg_rates(cref<GuidewayHexapod>(), cref<Pose>(), cref<LegVector>(), ref<Vector6d>())));
+static_assert(noexcept(leg_forces_from_wrench(cref<StewartPlatform>(), cref<Pose>(), cref<Vector6d>(), ref<LegVector>())));
+static_assert(noexcept(leg_forces_from_wrench(cref<GuidewayHexapod>(), cref<Pose>(), cref<Vector6d>(), ref<LegVector>())));
+static_assert(noexcept(wrench_from_leg_forces(cref<StewartPlatform>(), cref<Pose>(), cref<LegVector>(), ref<Vector6d>())));
+static_assert(noexcept(wrench_from_leg_forces(cref<GuidewayHexapod>(), cref<Pose>(), cref<LegVector>(), ref<Vector6d>())));
+
+// move_validation.hpp and axis_limits.hpp
+static_assert(noexcept(StraightMove::between(cref<Pose>(), cref<Pose>(), cref<Vector3d>())));
+static_assert(noexcept(cref<StraightMove>().at(0.5)));
+static_assert(noexcept(cref<StraightMove>().point_speed_bound(cref<Vector3d>())));
+static_assert(noexcept(validate_move(cref<StewartPlatform>(), cref<Pose>(), cref<Pose>(), cref<MoveOptions>())));
+static_assert(noexcept(validate_move(cref<GuidewayHexapod>(), cref<Pose>(), cref<Pose>(), cref<MoveOptions>())));
+static_assert(noexcept(validate_move(cref<StewartPlatform>(), cref<StraightMove>(), cref<MoveOptions>())));
+static_assert(noexcept(validate_move(cref<GuidewayHexapod>(), cref<StraightMove>(), cref<MoveOptions>())));
+static_assert(noexcept(constraint_margins(cref<StewartPlatform>(), cref<Pose>(), cref<MoveOptions>())));
+static_assert(noexcept(constraint_margins(cref<GuidewayHexapod>(), cref<Pose>(), cref<MoveOptions>())));
+static_assert(noexcept(to_string(MoveLimit::MaxStroke)));
+static_assert(noexcept(axis_limits(cref<StewartPlatform>(), cref<Pose>(), cref<MoveOptions>())));
+static_assert(noexcept(axis_limits(cref<GuidewayHexapod>(), cref<Pose>(), cref<MoveOptions>())));
+
+// constraints.hpp and workspace.hpp: the names of their enums
+static_assert(noexcept(to_string(Constraint::None)));
+static_assert(noexcept(to_string(PointLimit::Inside)));
+
 }  // namespace
 
 TEST_CASE("real-time entry points are noexcept (checked at compile time above)") { CHECK(true); }
