@@ -1,7 +1,7 @@
 """Figures of the controller features (docs/controller.md): the six axis intervals around a pose, and a
 move's constraint margins along s with the certified first violation. matplotlib is imported lazily.
 
-Regenerate the docs figure with ``python -m hexapod.controller_plot docs/controller/controller.png``."""
+Regenerate the docs figure with ``python -m hexapod.controller_plot docs/results/controller/controller.png``."""
 
 from __future__ import annotations
 
@@ -84,4 +84,4 @@ def controller_figure(path: str | Path) -> Path:
 
 
 if __name__ == "__main__":  # pragma: no cover
-    print(controller_figure(sys.argv[1] if len(sys.argv) > 1 else "docs/controller/controller.png"))
+    print(controller_figure(sys.argv[1] if len(sys.argv) > 1 else "docs/results/controller/controller.png"))

@@ -41,7 +41,7 @@ def test_reproduce_is_a_cli_command(capsys):
 
 
 def test_the_report_re_evaluates_the_committed_design_result(tmp_path):
-    """Section 5 evaluates the design study's best design (docs/design) again: at the study's grid
+    """Section 5 evaluates the design study's best design (docs/results/design) again: at the study's grid
     step it gives the study's numbers, and the paper design is the paper preset's."""
     import json
 
@@ -50,7 +50,7 @@ def test_the_report_re_evaluates_the_committed_design_result(tmp_path):
 
     from hexapod.studies.reproduce import stage_design
 
-    results_dir = Path(__file__).resolve().parents[2] / "docs" / "design"  # the sanitizer run stages the package
+    results_dir = Path(__file__).resolve().parents[2] / "docs" / "results" / "design"  # the sanitizer run stages the package
     summary = json.loads((results_dir / "type1_summary.json").read_text())
     plan = Plan.make(quick=True, quiet=True)
     assert plan.evaluation_step == summary["step"]  # the study's step: its numbers must come back exactly

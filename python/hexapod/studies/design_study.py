@@ -1,11 +1,11 @@
-"""The design study of docs/design/: paper type 1 with its base radius (50) and stroke ratio
+"""The design study of docs/design/README.md: paper type 1 with its base radius (50) and stroke ratio
 (85/45) fixed; the platform radius, the pair angles α, β and the shortest strut length free.
 
 1. The Pareto front working-area volume (max) vs mean κ (min), NSGA-II.
 2. The largest working area at mean κ no worse than the paper design's (``kappa<=start``),
    DIRECT-L with two parallel starts.
 
-``python -m hexapod.studies.design_study docs/design [--step 3] [--scheduler ADDR]`` writes
+``python -m hexapod.studies.design_study docs/results/design [--step 3] [--scheduler ADDR]`` writes
 ``pareto/`` and ``volume/`` (each a full run directory: result.json, best.toml, records.jsonl,
 figures), ``pareto_volume_kappa.png`` (both runs' designs in the volume-κ plane) and
 ``summary.json`` (the best design re-evaluated at step 1 next to the paper design).
@@ -85,7 +85,7 @@ def _combined(front, best):
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m hexapod.studies.design_study", description=__doc__.split("\n\n")[0])
-    p.add_argument("out", nargs="?", default="docs/design")
+    p.add_argument("out", nargs="?", default="docs/results/design")
     p.add_argument("--step", type=float, default=3.0)
     p.add_argument("--pareto-evaluations", type=int, default=600)
     p.add_argument("--search-evaluations", type=int, default=400)

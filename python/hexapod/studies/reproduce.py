@@ -217,16 +217,16 @@ def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, 
             "division_modes": len(modes), "division_time": float(naive["time"][k])}
 
 
-DESIGN_RESULTS = Path(__file__).resolve().parents[3] / "docs" / "design"  # in a source checkout
+DESIGN_RESULTS = Path(__file__).resolve().parents[3] / "docs" / "results" / "design"  # in a source checkout
 
 
 def stage_design(report: Report, plan: Plan, results_dir: Path = DESIGN_RESULTS) -> Dict:
-    """The design optimisation's result (docs/design, hexapod.studies.design_study), re-evaluated here."""
+    """The design optimisation's result (docs/results/design, hexapod.studies.design_study), re-evaluated here."""
     report.heading("5. Design optimisation (beyond the paper)")
     best_toml = results_dir / "type1_best.toml"
     if not best_toml.exists():
         report.paragraph("The design study's result is not next to this package (it is committed in the "
-                         "repository's docs/design/); `python -m hexapod.studies.design_study OUT` recomputes it.")
+                         "repository's docs/results/design/); `python -m hexapod.studies.design_study OUT` recomputes it.")
         return {}
     settings = EvaluationSettings(step=plan.evaluation_step)
     rows, found = [], {}

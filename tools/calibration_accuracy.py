@@ -1,12 +1,18 @@
 """Measured accuracy of hexapod.calibrate on synthetic machines (the tables of docs/calibration.md).
 
-    PYTHONPATH=python python docs/calibration/accuracy.py > docs/calibration/accuracy.md
+    PYTHONPATH=python python tools/calibration_accuracy.py [OUT]
+
+writes docs/results/calibration/accuracy.md (of this checkout) or OUT (``-``: stdout).
 
 Each case: a nominal geometry, a "real machine" with every free parameter moved by N(0, error^2),
 readings at measured poses with N(0, noise^2) added, calibrate(), then the readings of 200 fresh
 poses predicted by the calibrated model compared with the real machine's. Seeded: reruns agree.
 """
 from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -66,36 +72,57 @@ def case(label, nominal, error, noise, num_poses, seed, free=None, optimal=False
             f"{np.max(r.std):.3g} |")
 
 
-def main() -> None:
+DEFAULT_OUT = Path(__file__).resolve().parents[1] / "docs" / "results" / "calibration" / "accuracy.md"
+
+
+def tables() -> str:
+    """Both tables as Markdown."""
+    lines = []
+    emit = lines.append
     t1, ind, t2 = hx.StewartPlatform.paper_type1(), hx.industrial_hexapod(), hx.GuidewayHexapod.paper_type2()
     big = hx.StewartPlatform.from_parameters(base_radius=800, platform_radius=300, alpha=0.3, beta=0.5,
                                              min_length=700, max_length=1300)
-    print("| machine | poses | noise | prediction RMS before | after | mean z^2 | max abs z | largest std |")
-    print("|---|---|---|---|---|---|---|---|")
-    print(case("type 1 (r1 = 50), errors 0.3, all 42", t1, 0.3, 0.005, 60, 1))
-    print(case("type 1, all 42", t1, 0.3, 0.005, 30, 2))
-    print(case("type 1, all 42", t1, 0.3, 0.005, 30, 2, optimal=True))
-    print(case("type 1, all 42", t1, 0.3, 0.005, 200, 3))
-    print(case("type 1, offsets only (joints exact)", t1, 0.3, 0.005, 10, 4, free=["length_offsets"],
-               joints=False))
-    print(case("industrial (~0.5), errors 2e-3, all 42", ind, 2e-3, 1e-5, 60, 5))
-    print(case("1000-size 6-6, errors 2, all 42", big, 2.0, 0.02, 60, 6))
-    print(case("guideway type 2, errors 0.2, rails + joints + l", t2, 0.2, 0.003, 80, 7, offsets=False))
-    print(case("guideway type 2, joints + offsets + l (rails exact)", t2, 0.2, 0.003, 40, 8,
-               free=["platform_anchors", "length_offsets", "strut_length"], rails=False))
-    print(case("type 1, all 42, too few poses", t1, 0.3, 0.005, 6, 9))
-    print()
-    print("How many poses (type 1, all 42, errors 0.3, noise 0.005): random vs D-optimal from 500 candidates")
-    print()
-    print("| poses | random: prediction RMS after | largest std | D-optimal: prediction RMS after | largest std |")
-    print("|---|---|---|---|---|")
+    emit("| machine | poses | noise | prediction RMS before | after | mean z^2 | max abs z | largest std |")
+    emit("|---|---|---|---|---|---|---|---|")
+    emit(case("type 1 (r1 = 50), errors 0.3, all 42", t1, 0.3, 0.005, 60, 1))
+    emit(case("type 1, all 42", t1, 0.3, 0.005, 30, 2))
+    emit(case("type 1, all 42", t1, 0.3, 0.005, 30, 2, optimal=True))
+    emit(case("type 1, all 42", t1, 0.3, 0.005, 200, 3))
+    emit(case("type 1, offsets only (joints exact)", t1, 0.3, 0.005, 10, 4, free=["length_offsets"],
+              joints=False))
+    emit(case("industrial (~0.5), errors 2e-3, all 42", ind, 2e-3, 1e-5, 60, 5))
+    emit(case("1000-size 6-6, errors 2, all 42", big, 2.0, 0.02, 60, 6))
+    emit(case("guideway type 2, errors 0.2, rails + joints + l", t2, 0.2, 0.003, 80, 7, offsets=False))
+    emit(case("guideway type 2, joints + offsets + l (rails exact)", t2, 0.2, 0.003, 40, 8,
+              free=["platform_anchors", "length_offsets", "strut_length"], rails=False))
+    emit(case("type 1, all 42, too few poses", t1, 0.3, 0.005, 6, 9))
+    emit("")
+    emit("How many poses (type 1, all 42, errors 0.3, noise 0.005): random vs D-optimal from 500 candidates")
+    emit("")
+    emit("| poses | random: prediction RMS after | largest std | D-optimal: prediction RMS after | largest std |")
+    emit("|---|---|---|---|---|")
     for n in (8, 10, 15, 20, 30, 60):
         cells = []
         for optimal in (False, True):
             row = case("", t1, 0.3, 0.005, n, 100 + n, optimal=optimal).split("|")
             cells += [row[5].strip(), row[8].strip()] if "not solved" not in row[5] else [row[5].strip(), ""]
-        print(f"| {n} | " + " | ".join(cells) + " |")
+        emit(f"| {n} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="tools/calibration_accuracy.py", description=__doc__.split("\n\n")[0])
+    p.add_argument("out", nargs="?", default=str(DEFAULT_OUT), help="output file, '-' for stdout (default: %(default)s)")
+    args = p.parse_args(argv)
+    text = tables()
+    if args.out == "-":
+        sys.stdout.write(text)
+    else:
+        from hexapod.files import write_text
+
+        print(write_text(args.out, text))
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())
