@@ -146,7 +146,7 @@ def _fit_section(fit: Optional[dict]) -> list[str]:
     c, t1, t2 = fit["common"], fit["type1"], fit["type2"]
     worst = lambda d: max(abs(x) for x in d.values())  # noqa: E731
     return [
-        "## The closest reading of the paper (joint search, [fit.md](fit.md))",
+        "## The closest reading of the paper (joint search, [docs/evaluation/fit.md](../../evaluation/fit.md))",
         "",
         f"The defaults above are this project's reading, chosen before the comparison. A joint search over the "
         f"open points (`python -m hexapod.studies.fidelity_study`, {fit['readings_tried']} readings at step "
