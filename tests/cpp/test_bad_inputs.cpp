@@ -397,7 +397,18 @@ TEST_CASE("catalogue: FkOptions out of range: one rule set, one message for both
   CHECK(check_fk_options(o) == Status::Ok);
   CHECK_NOTHROW(validate_fk_options(o));
   o.max_iterations = 0;
-  CHECK(message(o) == "FkOptions out of range (max_iterations 0: must be >= 1)");
+  CHECK(message(o) == "FkOptions out of range (max_iterations 0: must be in [1, 10000])");
+  // Above the caps: the work of one real-time solve stays bounded whatever the options.
+  o.max_iterations = kMaxFkIterations + 1;
+  CHECK(message(o) == "FkOptions out of range (max_iterations 10001: must be in [1, 10000])");
+  CHECK(check_fk_options(o) == Status::InvalidInput);
+  o = FkOptions{};
+  o.max_evaluations = 2147483647;
+  CHECK(message(o) == "FkOptions out of range (max_evaluations 2147483647: must be in [1, 1000000])");
+  o = FkOptions{};
+  o.max_iterations = kMaxFkIterations;
+  o.max_evaluations = kMaxFkEvaluations;
+  CHECK(check_fk_options(o) == Status::Ok);
   o = FkOptions{};
   o.accept_tolerance = -kInf;
   CHECK(message(o) == "FkOptions out of range (accept_tolerance -inf: must be finite and >= 0)");

@@ -16,6 +16,8 @@
 
 namespace hexapod {
 
+static_assert(kMaxFkIterations == 10000 && kMaxFkEvaluations == 1000000, "the messages below name the caps");
+
 namespace {
 
 /// An option out of range: its field, its value and the rule it breaks (field == nullptr: none).
@@ -30,8 +32,10 @@ BadOption first_bad_option(const FkOptions& o) noexcept {
   const int f = static_cast<int>(o.formulation), a = static_cast<int>(o.algorithm);
   if (f < 0 || f >= kNumFormulations) return {"formulation", double(f), "is not a Formulation"};
   if (a < 0 || a >= kNumAlgorithms) return {"algorithm", double(a), "is not an Algorithm"};
-  if (o.max_iterations < 1) return {"max_iterations", double(o.max_iterations), "must be >= 1"};
-  if (o.max_evaluations < 1) return {"max_evaluations", double(o.max_evaluations), "must be >= 1"};
+  if (o.max_iterations < 1 || o.max_iterations > kMaxFkIterations)
+    return {"max_iterations", double(o.max_iterations), "must be in [1, 10000]"};
+  if (o.max_evaluations < 1 || o.max_evaluations > kMaxFkEvaluations)
+    return {"max_evaluations", double(o.max_evaluations), "must be in [1, 1000000]"};
   const std::pair<const char*, double> tolerances[] = {{"residual_tolerance", o.residual_tolerance},
                                                        {"step_tolerance", o.step_tolerance},
                                                        {"accept_tolerance", o.accept_tolerance},
@@ -51,7 +55,12 @@ void validate_fk_options(const FkOptions& o) {
   const BadOption bad = first_bad_option(o);
   if (!bad.field) return;
   std::ostringstream message;  // default stream format: 0, 2.5e-07, nan
-  message << "FkOptions out of range (" << bad.field << " " << bad.value << ": " << bad.rule << ")";
+  message << "FkOptions out of range (" << bad.field << " ";
+  if (bad.value == std::floor(bad.value) && std::abs(bad.value) < 1e15)
+    message << static_cast<long long>(bad.value);  // the counts, whole: 2147483647, not 2.14748e+09
+  else
+    message << bad.value;
+  message << ": " << bad.rule << ")";
   throw InvalidGeometry(message.str());
 }
 

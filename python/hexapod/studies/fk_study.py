@@ -208,7 +208,7 @@ def _cell(v):
 
 def _table(report, rows: List[dict], caption: str = "") -> None:
     keys = list(rows[0].keys())
-    report.table(keys, [[_cell(r[k]) for k in keys] for r in rows], caption)
+    report.table(keys, [[_cell(r[k]) for k in keys] for r in rows], caption, show=10)  # the rest folded
 
 
 def write_outputs(rows: List[dict], out_dir: pathlib.Path, title: str, command: str, plot: bool = True) -> List[pathlib.Path]:

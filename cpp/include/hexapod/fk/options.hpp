@@ -43,14 +43,20 @@ inline constexpr int kNumAlgorithms = 6;
 const char* to_string(Formulation formulation) noexcept;
 const char* to_string(Algorithm algorithm) noexcept;
 
+/// Largest FkOptions::max_iterations and max_evaluations: one solve's work stays bounded whatever
+/// the options (at the caps a solve takes milliseconds to a few tenths of a second).
+inline constexpr int kMaxFkIterations = 10000;
+inline constexpr int kMaxFkEvaluations = 1000000;
+
 struct FkOptions {
   Formulation formulation = Formulation::LengthSO3;
   Algorithm algorithm = Algorithm::NewtonRaphson;
   /// Bound on the iterations of the Newton-type methods (NR, NR with a constant Jacobian, LM).
   /// The minimisers (Hooke-Jeeves, steepest descent, Fletcher-Powell) count their moves in
-  /// FkResult::iterations but are bounded by max_evaluations only.
+  /// FkResult::iterations but are bounded by max_evaluations only. In [1, kMaxFkIterations].
   int max_iterations = 50;
-  /// Bound on residual evaluations, for every algorithm; what stops the minimisers.
+  /// Bound on residual evaluations, for every algorithm; what stops the minimisers. In
+  /// [1, kMaxFkEvaluations].
   int max_evaluations = 20000;
   /// Converged when every residual, converted to length units, is below
   /// residual_tolerance * max(1, longest strut length).
