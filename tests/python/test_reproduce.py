@@ -1,5 +1,7 @@
 """`hexapod reproduce --quick`: the report's parts exist and its numbers agree with the library API."""
 
+import json
+
 import numpy as np
 
 import hexapod as hx
@@ -21,6 +23,11 @@ def test_reproduce_quick_report_matches_the_api(tmp_path):
     for figure in ("fig5_paper-type1.png", "fig5_paper-type2.png", "fk_study.png"):
         assert (tmp_path / figure).stat().st_size > 1000 and f"({figure})" in text
     assert page.read_text().count("data:image/png;base64,") == len(list(tmp_path.glob("*.png")))
+    # issue 19: the fidelity fit (read from docs/evaluation/fit.json) and the guideway division-point study
+    assert "### The closest reading of the paper" in text  # its content: test_the_fit_subsection_reads_fit_json
+    assert "### The guideway hexapod (type 2) through a division point" in text and "t = 1.363 s" in text
+    guideway = results["tracking"]["guideway"]
+    assert guideway["naive_silent_wrong"] > 100 and guideway["silent_wrong"][-1] == 0 and guideway["modes_real"] == [4]
 
     # the same numbers, recomputed through the public API
     plan = Plan.make(quick=True)
@@ -33,6 +40,27 @@ def test_reproduce_quick_report_matches_the_api(tmp_path):
     b = tracking.run_study("B")
     assert [r["silent_wrong"] for r in results["tracking"]["B"]] == [r["silent_wrong"] for r in b]
     assert np.isfinite(results["seconds"])
+
+
+def test_the_fit_subsection_reads_fit_json(tmp_path):
+    """Section 1's fidelity fit: the committed docs/evaluation/fit.json as it is (the sanitizer run stages the
+    package away from docs/, so the path comes from this file), and one line when it is missing."""
+    from pathlib import Path
+
+    from hexapod.studies.report import Report
+    from hexapod.studies.reproduce import _fit_subsection
+
+    path = Path(__file__).resolve().parents[2] / "docs" / "evaluation" / "fit.json"
+    fit = json.loads(path.read_text())
+    report = Report(tmp_path, "fit")
+    assert _fit_subsection(report, path) == {k: fit[k]["score"] for k in ("type1", "type2", "common")}
+    text = report.markdown()
+    assert "docs/evaluation/fit.md" in text and f"{fit['readings_tried']} readings" in text
+    assert f"| worst \\|Δ\\| |  |  | {100 * fit['type1']['score']:.1f}% |" in text
+    assert "| cone: half-angle 45° instead of 22.5° |" in text  # the single choices that matter
+    missing = Report(tmp_path / "missing", "fit")
+    assert _fit_subsection(missing, tmp_path / "fit.json") == {}
+    assert "No fidelity fit next to this package" in missing.markdown()
 
 
 def test_reproduce_is_a_cli_command(capsys):

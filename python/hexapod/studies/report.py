@@ -78,6 +78,11 @@ def _cell(value: object) -> str:
     return str(value)
 
 
+def _md_escape(text: str) -> str:
+    """A Markdown table cell: a literal '|' (as in |det J|) would end the cell."""
+    return text.replace("|", "\\|")
+
+
 def _is_numeric(value: object) -> bool:
     if isinstance(value, bool):
         return False
@@ -126,9 +131,9 @@ class Report:
                 if b.caption:
                     lines += [f"*{b.caption}*" + (f" <sub>({b.source})</sub>" if b.source else ""), ""]
                 numeric = _numeric_columns(b)
-                lines.append("| " + " | ".join(b.headers) + " |")
+                lines.append("| " + " | ".join(_md_escape(h) for h in b.headers) + " |")
                 lines.append("|" + "".join("---:|" if n else ":---|" for n in numeric))
-                lines += ["| " + " | ".join(_cell(c) for c in row) + " |" for row in b.rows]
+                lines += ["| " + " | ".join(_md_escape(_cell(c)) for c in row) + " |" for row in b.rows]
                 lines.append("")
             elif isinstance(b, _Figure):
                 lines += [f"![{b.caption}]({b.path.name})", "",

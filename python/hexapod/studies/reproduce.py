@@ -16,13 +16,13 @@ from typing import Callable, Dict, List
 import numpy as np
 
 from .. import _core
-from . import fk_study, tracking
+from . import fk_study, guideway_tracking_study, tracking
 from ..evaluation import PAPER_TABLE, EvaluationSettings, cross_section, evaluate, plot_section
 from ..geometry_io import resolve_geometry
 from ..machine import machine_line
 from ..presets import DIETMAIER_LENGTHS, dietmaier_platform, preset
 from ..progress import ProgressBar
-from .report import Report
+from .report import Report, format_number
 
 
 @dataclass(frozen=True)
@@ -102,7 +102,86 @@ def stage_evaluation(report: Report, plan: Plan) -> Dict:
         f"count as singular; no joint-cone limit and strut diameter {diameters['paper-type1']:g} / "
         f"{diameters['paper-type2']:g} (TABLE I gives neither). "
         f"How each assumption moves each number: docs/results/evaluation/README.md (sensitivity table).")
-    return {"summaries": summaries, "seconds": timings}
+    fit = _fit_subsection(report)
+    return {"summaries": summaries, "seconds": timings, "fit": fit}
+
+
+FIT_JSON = Path(__file__).resolve().parents[3] / "docs" / "evaluation" / "fit.json"  # in a source checkout
+_MEASURES = (("volume", "working-area volume"), ("kappa", "mean κ"), ("sigma_min", "mean σ_min"),
+             ("det_j", "mean |det J|"))
+
+
+_CHOICE = {"cone": "cone: half-angle 45° instead of 22.5°", "spin": "spin search about the tool axis",
+           "L": "normalisation length L (another value)", "orientation": "sampling of tool axes (rings × azimuths)",
+           "kappa cut": "κ cut-off", "cones": "joint cones", "strut_diameter": "strut diameter",
+           "jacobian": "Jacobian in the normalised slider parameter s", "higher": "guideway end that is higher",
+           "root": "slider root", "pairing": "leg pairing on the rails"}
+
+
+def _share(d: float) -> str:
+    return f"{100.0 * d:+.1f}%" if math.isfinite(d) else "no working area"
+
+
+def _worst(score: float) -> str:
+    """A fit's score: the worst |relative difference| (infinite: no working area)."""
+    return f"{100.0 * score:.1f}%" if math.isfinite(score) else "no working area"
+
+
+def _fit_subsection(report: Report, path: Path = FIT_JSON) -> Dict:
+    """The joint search's best readings, read from fit.json (hexapod.studies.fidelity_study); nothing is
+    recomputed here."""
+    from .evaluation_study import load_fit
+    from .fidelity_report import describe
+
+    report.heading("The closest reading of the paper", level=3)
+    if not path.exists():
+        report.paragraph(f"No fidelity fit next to this package ({path} is missing; "
+                         "`python -m hexapod.studies.fidelity_study docs/evaluation` writes it).")
+        return {}
+    fit = load_fit(path)
+    t1, t2, c = fit["type1"], fit["type2"], fit["common"]
+    report.paragraph(
+        f"The numbers above use this project's reading of the paper, fixed before the comparison. A joint search "
+        f"over the open points ({fit['readings_tried']} readings at grid step {fit['search_step']:g}, the best "
+        f"re-evaluated at step {fit['confirm_step']:g}; `python -m hexapod.studies.fidelity_study`) finds the "
+        f"reading below; its numbers are read from docs/evaluation/fit.json, not recomputed in this run. "
+        f"Best reading, type 1: {describe(t1['settings'], t1['geometry_reading'])} (geometry `{t1['geometry']}`). "
+        f"Type 2: {describe(t2['settings'], t2['geometry_reading'])} (geometry `{t2['geometry']}`). "
+        f"The decisive choice is φ_max = 45° read as the apex angle of the cone of tool axes (half-angle 22.5°) "
+        f"with no spin about the tool axis.")
+    rows = [[label, t1["paper"][key], t1["ours"][key], _share(t1["diffs"][key]),
+             t2["paper"][key], t2["ours"][key], _share(t2["diffs"][key])] for key, label in _MEASURES]
+    rows.append(["worst |Δ|", "", "", _worst(t1['score']), "", "", _worst(t2['score'])])
+    report.table(["quantity", "paper type 1", "best type 1", "Δ", "paper type 2", "best type 2", "Δ"], rows,
+                 f"The best reading of each type at grid step {fit['confirm_step']:g} beside the paper's TABLE I/II.",
+                 source="docs/evaluation/fit.json (hexapod.studies.fidelity_study)")
+    worst = lambda d: max(abs(x) for x in d.values())  # noqa: E731
+    report.paragraph(
+        f"One reading for both types ({describe(c['settings'], {})}, the preset geometries): worst of the eight numbers {_worst(c['score'])} (type 1 "
+        f"{_worst(worst(c['diffs']['type1']))}, type 2 {_worst(worst(c['diffs']['type2']))}).")
+    report.table(["fit", "rank", "reading", "worst |Δ|"],
+                 [[label, i, describe(f["settings"], f.get("geometry_reading", {})), _worst(f['score'])]
+                  for label, r in (("type 1", t1), ("type 2", t2), ("both types", c))
+                  for i, f in enumerate(r["confirmed"][:4], 1)],
+                 f"How unique the fit is: the best readings and their runners-up, re-evaluated at grid step "
+                 f"{fit['confirm_step']:g} (worst |Δ| over the numbers of the fit).",
+                 source="docs/evaluation/fit.json, confirmed")
+    groups: Dict[str, List[float]] = {}
+    for kind, column in (("type1", 0), ("type2", 1)):
+        for f in fit[kind]["around_best"]:
+            best = groups.setdefault(f["group"], [math.nan, math.nan])
+            if not best[column] <= f["score"]:  # the mildest change within the group (NaN: none yet)
+                best[column] = f["score"]
+    order = sorted(groups, key=lambda g: -max(s for s in groups[g] if not math.isnan(s)))
+    report.table(["choice changed", "worst |Δ|, type 1", "worst |Δ|, type 2"],
+                 [[_CHOICE.get(g, g), *("– (type 2 only)" if math.isnan(s) else _worst(s) for s in groups[g])]
+                  for g in order],
+                 f"Which single choices matter: each row changes one choice of the best reading (its mildest "
+                 f"alternative; grid step {fit['search_step']:g}, where the best readings score "
+                 f"{_worst(t1['coarse']['score'])} / {_worst(t2['coarse']['score'])}). All alternatives, the "
+                 f"runners-up and the search space: docs/evaluation/fit.md.",
+                 source="docs/evaluation/fit.json, around_best")
+    return {"type1": t1["score"], "type2": t2["score"], "common": c["score"]}
 
 
 def stage_forward_kinematics(report: Report, plan: Plan) -> Dict:
@@ -157,7 +236,7 @@ def stage_tracking(report: Report, plan: Plan) -> Dict:
     report.heading("3. Dynamic tracking of trajectories A and B at 1 kHz (paper §IV, Figs. 7–10)")
     report.paragraph("Geometry: the `division-point` preset (docs/tracking/README.md says how it was chosen: "
                      "movement B crosses the singular surface, movement A does not).")
-    out: Dict[str, List[Dict]] = {}
+    out: Dict = {}
     for name in ("A", "B"):
         with plan.bar(len(tracking.default_variants()), f"track movement {name}") as bar:
             results = tracking.run_study(name, progress=bar.advance)
@@ -175,7 +254,51 @@ def stage_tracking(report: Report, plan: Plan) -> Dict:
             report.figure(path, f"Movement {name}, {r['variant'].name}: the worst absolute error in each 100-ms "
                                 f"window, positions (left) and angles (right); ticks at the bottom mark the cycles "
                                 f"the tracker flagged.", source="hexapod.studies.tracking.plot_errors")
+    out["guideway"] = _guideway_subsection(report)
     return out
+
+
+def _guideway_subsection(report: Report) -> Dict:
+    """The guideway hexapod through its division points (hexapod.studies.guideway_tracking_study; well under a
+    second, so --quick runs it whole)."""
+    report.heading("The guideway hexapod (type 2) through a division point", level=3)
+    study = guideway_tracking_study.run_study()
+    points = ", ".join(f"t = {d['time']:.3f} s (σ_min {format_number(d['sigma_min'])})"
+                       for d in study["division_points"])
+    report.paragraph(
+        f"Geometry: the TABLE I type-2 preset (`paper-type2`). Movement G (1 ms period, 4 s) twists the platform "
+        f"about the vertical up to 100° and back, with small translations and tilts, crossing the preset's twist "
+        f"singularity (about 77°) twice. The measurement is the six slider parameters; the tracker solves the "
+        f"equivalent 6-6 (struts of length l on the current sliders). Division points (local minima of σ_min of "
+        f"the guideway Jacobian; median along the path {format_number(study['sigma_min_median'])}): {points}.")
+    report.table(["variant", "stayed on true branch", "max error", "cycles error > 1e-6",
+                  "silent wrong (error > 1e-6, status ok)", "flagged cycles", "worst iterations / cycle"],
+                 [[r["variant"], "yes" if r["wrong"] == 0 else "NO", r["max_error"], r["wrong"], r["silent_wrong"],
+                   r["flagged"], r["max_iterations"]] for r in study["runs"]],
+                 "Movement G: 4000 control cycles at T = 1 ms, the predictors × guard of the type-1 study.",
+                 source="hexapod.studies.guideway_tracking_study.run_study")
+    report.table(["t [s]", "offset [ms]", "σ_min (true pose)", "real modes", "finite", "complete",
+                  "nearest three"],
+                 [[f"{m['time']:.3f}", f"{m['offset_ms']:+d}", m["sigma_min"], m["real"], m["finite"],
+                   "yes" if m["complete"] else "no", ", ".join(format_number(d) for d in m["nearest"])]
+                  for m in study["modes"]],
+                 "The real assembly modes of the equivalent 6-6 (solve_all on the sliders of the true pose) before, "
+                 "at and after each division point; nearest = distances of the closest modes to the true pose "
+                 "(|Δt| + ‖ΔR‖_F): the first is the true pose, the second is the mode that meets it.",
+                 source="hexapod.studies.guideway_tracking_study.assembly_modes, hexapod.solve_all")
+    finite = sorted({m["finite"] for m in study["modes"]})
+    report.paragraph(
+        f"'complete: no' does not mean modes are missing: `complete` means all 40 solutions of a generic 6-6 were "
+        f"found, and this equivalent 6-6 (six equal struts on the sliders of a symmetric design) is a special, "
+        f"non-generic one with only {'/'.join(map(str, finite))} finite complex solutions. Every isolated "
+        f"nonsingular solution is the end point of some homotopy path, so its real modes are all found "
+        f"(docs/all_solutions.md, section 5; a numerical judgement, not a certified one). Exactly at a division "
+        f"point two modes coincide and that argument no longer covers them; the sampled poses lie just off it, "
+        f"and the count of real modes is the same on both sides. Full study: docs/results/tracking/guideway.md.")
+    naive = study["runs"][0]
+    return {"division_points": study["division_points"], "naive_silent_wrong": naive["silent_wrong"],
+            "silent_wrong": [r["silent_wrong"] for r in study["runs"]],
+            "modes_real": sorted({m["real"] for m in study["modes"]})}
 
 
 def stage_all_solutions(report: Report, plan: Plan, tracking_results: Dict[str, List[Dict]]) -> Dict:
