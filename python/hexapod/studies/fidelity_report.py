@@ -158,6 +158,22 @@ def render(report: dict) -> str:
               "confirmation tables show how much the step moves it.",
               "- *the type-2 Jacobian in normalised s* is derived, not evaluated: all six guideways have the same "
               "length G, so it is J / G (κ unchanged, σ_min / G, |det J| / G⁶).",
+              "- *strut diameter, type 1*: it changes nothing at the fitted reading. The collision check skips "
+              "struts that share a joint (with α = β = 0 every strut shares one with two others), and the other "
+              "pairs of the octahedral 3-3 stay far apart: at the fitted type-1 settings, assumed_strut_diameter "
+              "0, 1, 3 and 6 (and every diameter up to 26) give the same numbers (step 4: volume 16640, κ 1.8549; "
+              "step 1: 16916, κ 1.8466); the volume first drops at 27 (16894 at step 1), a strut thicker than the "
+              "platform radius 25. (Type 2 is searched: diameters 0, 1 and 3.)",
+              "- *orientation of the guideway pairs, type 2*: radial (each rail parallel to the radius through "
+              "its pair's centre, d/2 off it). The paper says the guideways \"can be defined using four "
+              "parameters\", d, r11, r12 and h (Fig. 3); any other orientation needs a fifth (a skew angle), and "
+              "with ends on the circles r11 = 75 and r12 = 10 every rail passes within 10 of the centre: whatever "
+              "its direction it runs from the rim to the centre, and the only other orientation is a pinwheel skew. Measured once at the fitted type-2 "
+              "settings, the inner ends turned by ψ about the vertical axis: worst 2.2 % (ψ = 0, radial), 1.3 % "
+              "(5°), 1.6 % (10°), 5.6 % (15°) at step 1; volume −17.5 % (30°) and −50.5 % (90°, the rail "
+              "tangent to the inner circle) at step 4, κ, σ_min and |det J| within 3 % up to 30°. A few degrees "
+              "of skew improve the worst a little by moving the volume only: a tuned knob like the rim's azimuth "
+              "count, not a reading of the text, so the radial layout stays.",
               ""]
     return "\n".join(lines)
 
