@@ -11,11 +11,14 @@
 
 namespace hexapod::detail {
 
-/// R = I + a [w]x + b [w]x^2 for theta2 = |w|^2. Below 1e-2: the series to theta^8 (first omitted
-/// terms theta^10 / 11! and theta^10 / 12!: below 3e-18); up to 1e16 as pose.cpp's so3_exp; false
-/// beyond (its huge-angle branch, which reduces the angle modulo 2 pi).
+/// theta^2 below which so3_exp_coefficients takes the series (theta < 0.1 rad).
+inline constexpr double kSo3SeriesLimit = 1e-2;
+
+/// R = I + a [w]x + b [w]x^2 for theta2 = |w|^2. Below kSo3SeriesLimit: the series to theta^8
+/// (first omitted terms theta^10 / 11! and theta^10 / 12!: below 3e-18); up to 1e16 as pose.cpp's
+/// so3_exp; false beyond (its huge-angle branch, which reduces the angle modulo 2 pi).
 inline bool so3_exp_coefficients(double theta2, double& a, double& b) noexcept {
-  if (theta2 < 1e-2) {
+  if (theta2 < kSo3SeriesLimit) {
     a = 1.0 - theta2 / 6.0 * (1.0 - theta2 / 20.0 * (1.0 - theta2 / 42.0 * (1.0 - theta2 / 72.0)));
     b = 0.5 * (1.0 - theta2 / 12.0 * (1.0 - theta2 / 30.0 * (1.0 - theta2 / 56.0 * (1.0 - theta2 / 90.0))));
     return true;

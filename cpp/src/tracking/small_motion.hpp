@@ -1,22 +1,23 @@
 #pragma once
 // The SO(3) maps of one tracker cycle, whose rotations are small (1e-4 rad per millisecond at the
-// bench's speeds): so3_exp and so3_log by their Taylor series below 0.01 rad, without sincos and atan2
-// (private header). The tracker's own arithmetic: the FK keeps pose.cpp's maps, whose operations
+// bench's speeds): so3_exp by the FK's series of its coefficients below 0.1 rad (fk/so3_retract.hpp)
+// and so3_log by its own below 0.01 rad, without sincos and atan2 (private header). The tracker's own arithmetic: the FK keeps pose.cpp's maps, whose operations
 // the lane kernels of solve_batch repeat bit for bit (docs/fk_lanes.md). Real-time safe.
 
 #include <cmath>
 
+#include "fk/so3_retract.hpp"
 #include "hexapod/pose.hpp"
 
 namespace hexapod::detail {
 
-/// so3_exp(w): R = I + a [w]x + b [w]x^2 with [w]x^2 = w w^T - |w|^2 I, a and b by their series
-/// below |w| = 0.01 (first omitted terms |w|^8 / 9! and |w|^8 / 10!: below 3e-22), else so3_exp.
+/// so3_exp(w): R = I + a [w]x + b [w]x^2 with [w]x^2 = w w^T - |w|^2 I, a and b from
+/// so3_exp_coefficients' series below |w| = 0.1, else so3_exp.
 inline Matrix3d small_so3_exp(const Vector3d& w) noexcept {
   const double theta2 = w.squaredNorm();
-  if (!(theta2 < 1e-4)) return so3_exp(w);
-  const double a = 1.0 - theta2 / 6.0 * (1.0 - theta2 / 20.0 * (1.0 - theta2 / 42.0));
-  const double b = 0.5 * (1.0 - theta2 / 12.0 * (1.0 - theta2 / 30.0 * (1.0 - theta2 / 56.0)));
+  double a, b;
+  if (!(theta2 < kSo3SeriesLimit)) return so3_exp(w);
+  so3_exp_coefficients(theta2, a, b);
   Matrix3d R;
   for (int i = 0; i < 3; ++i) R(i, i) = 1.0 + b * (w[i] * w[i] - theta2);
   const double bxy = b * w[0] * w[1], bxz = b * w[0] * w[2], byz = b * w[1] * w[2];
